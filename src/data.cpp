@@ -20,6 +20,8 @@ Data::Data(const Model& model)
       tau(Eigen::VectorXd::Zero(n)),
       qdd(Eigen::VectorXd::Zero(n)),
       llt(n),
+      sin_q(Eigen::VectorXd::Zero(n)),
+      cos_q(Eigen::VectorXd::Ones(n)),
       Xup(static_cast<size_t>(n)),
       X0(static_cast<size_t>(n)),
       f_ext(static_cast<size_t>(n)),

@@ -46,6 +46,7 @@ struct Data {
 
   // --- the recursive algorithms (rnea.hpp, crba.hpp, aba.hpp); spatial quantities are in the
   //     aligned joint frames of Model::tree() ---
+  Eigen::VectorXd sin_q, cos_q;         ///< sin q_i, cos q_i of the last joint transforms (n)
   std::vector<spatial::Transform> Xup;  ///< iX_parent(i) (n)
   std::vector<spatial::Transform> X0;   ///< iX_0, only when external wrenches are given (n)
   std::vector<spatial::Force> f_ext;    ///< external wrenches in body coordinates (n x 6)

@@ -16,14 +16,14 @@ using spatial::Inertia;
 using spatial::Motion;
 using spatial::Transform;
 
-/// Xup = XJ(q) Xtree. Revolute: XJ = rot_z(q), so E = Rz(q)^T E_tree; prismatic: XJ =
-/// xlt(q e_z), so r = r_tree + q E_tree^T e_z.
-inline void transform(JointType type, double q, const Transform& X_tree, Transform& Xup) {
+/// Xup = XJ(q) Xtree, with sin q and cos q given (revolute). Revolute: XJ = rot_z(q), so
+/// E = Rz(q)^T E_tree; prismatic: XJ = xlt(q e_z), so r = r_tree + q E_tree^T e_z.
+inline void transform(JointType type, double q, double sin_q, double cos_q,
+                      const Transform& X_tree, Transform& Xup) {
   if (type == JointType::revolute) {
-    const double s = std::sin(q), c = std::cos(q);
     const Eigen::Matrix3d& E = X_tree.E;
-    Xup.E.row(0) = c * E.row(0) + s * E.row(1);
-    Xup.E.row(1) = c * E.row(1) - s * E.row(0);
+    Xup.E.row(0) = cos_q * E.row(0) + sin_q * E.row(1);
+    Xup.E.row(1) = cos_q * E.row(1) - sin_q * E.row(0);
     Xup.E.row(2) = E.row(2);
     Xup.r = X_tree.r;
   } else {

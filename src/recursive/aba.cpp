@@ -6,6 +6,7 @@
 #include <eldyn/joint.hpp>
 
 #include "external.hpp"
+#include "transforms.hpp"
 
 namespace eldyn {
 
@@ -19,11 +20,11 @@ void aba(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd
   check_vector("tau", tau, model.n());
   const Tree& t = model.tree();
   const int n = model.n();
+  detail::joint_transforms(model, data, q);
   for (int i = 0; i < n; ++i) {
     const size_t s = static_cast<size_t>(i);
     const int p = t.parent[s];
     const JointType type = t.type[s];
-    joint::transform(type, q[i], t.X_tree[s], data.Xup[s]);
     // v_i = Xup v_p + S qd_i;  c_i = v_i x S qd_i
     data.v[s] = joint::S_times(type, qd[i]);
     if (p >= 0) data.v[s] += data.Xup[s].apply(data.v[static_cast<size_t>(p)]);

@@ -5,6 +5,8 @@
 #include <eldyn/error.hpp>
 #include <eldyn/joint.hpp>
 
+#include "transforms.hpp"
+
 namespace eldyn {
 
 using spatial::Force;
@@ -16,12 +18,12 @@ void christoffel(const Model& model, Data& data, const VectorRef& q) {
   const Tree& t = model.tree();
   const int n = model.n();
   bool single_chain = true;
+  detail::joint_transforms(model, data, q);
   for (int i = 0; i < n; ++i) {
     const size_t s = static_cast<size_t>(i);
     const int p = t.parent[s];
     single_chain = single_chain && p == i - 1;
-    // Xup_i = XJ(q_i) Xtree_i;  iX_0 = Xup_i pX_0;  S_i = 0X_i S;  IC_i = iX_0^T I_i iX_0
-    joint::transform(t.type[s], q[i], t.X_tree[s], data.Xup[s]);
+    // iX_0 = Xup_i pX_0;  S_i = 0X_i S;  IC_i = iX_0^T I_i iX_0
     data.X0[s] = p < 0 ? data.Xup[s] : data.X0[static_cast<size_t>(p)].then(data.Xup[s]);
     data.S_world[s] = joint::S_transformed_back(t.type[s], data.X0[s]);
     data.IC_world[s] = t.I[s].transformed_back(data.X0[s]);

@@ -4,6 +4,8 @@
 #include <eldyn/error.hpp>
 #include <eldyn/joint.hpp>
 
+#include "transforms.hpp"
+
 namespace eldyn {
 namespace {
 
@@ -30,12 +32,12 @@ void coriolis_matrix(const Model& model, Data& data, const VectorRef& q, const V
   check_vector("qd", qd, model.n());
   const Tree& t = model.tree();
   const int n = model.n();
+  detail::joint_transforms(model, data, q);
   for (int i = 0; i < n; ++i) {
     const size_t s = static_cast<size_t>(i);
     const int p = t.parent[s];
     const JointType type = t.type[s];
-    // Xup_i = XJ(q_i) Xtree_i;  iX_0 = Xup_i pX_0
-    joint::transform(type, q[i], t.X_tree[s], data.Xup[s]);
+    // iX_0 = Xup_i pX_0
     data.X0[s] = p < 0 ? data.Xup[s] : data.X0[static_cast<size_t>(p)].then(data.Xup[s]);
     // S_i = 0X_i S;  v_i = v_p + S_i qd_i;  Sdot_i = v_i x S_i
     const Motion& S = data.S_world[s] = joint::S_transformed_back(type, data.X0[s]);
@@ -91,11 +93,11 @@ void coriolis_transpose_forces(const Model& model, Data& data, const VectorRef& 
   check_vector("qd", qd, model.n());
   const Tree& t = model.tree();
   const int n = model.n();
+  detail::joint_transforms(model, data, q);
   for (int i = 0; i < n; ++i) {
     const size_t s = static_cast<size_t>(i);
     const int p = t.parent[s];
     // v_i = Xup_i v_p + S qd_i;  hC_i = I_i v_i
-    joint::transform(t.type[s], q[i], t.X_tree[s], data.Xup[s]);
     data.v[s] = joint::S_times(t.type[s], qd[i]);
     if (p >= 0) data.v[s] += data.Xup[s].apply(data.v[static_cast<size_t>(p)]);
     data.hC[s] = t.I[s] * data.v[s];

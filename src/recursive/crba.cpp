@@ -3,6 +3,8 @@
 #include <eldyn/error.hpp>
 #include <eldyn/joint.hpp>
 
+#include "transforms.hpp"
+
 namespace eldyn {
 
 void crba(const Model& model, Data& data, const VectorRef& q) {
@@ -10,11 +12,8 @@ void crba(const Model& model, Data& data, const VectorRef& q) {
   const Tree& t = model.tree();
   const int n = model.n();
   // Xup_i = XJ(q_i) Xtree_i;  IC_i = I_i
-  for (int i = 0; i < n; ++i) {
-    const size_t s = static_cast<size_t>(i);
-    joint::transform(t.type[s], q[i], t.X_tree[s], data.Xup[s]);
-    data.IC[s] = t.I[s];
-  }
+  detail::joint_transforms(model, data, q);
+  for (int i = 0; i < n; ++i) data.IC[static_cast<size_t>(i)] = t.I[static_cast<size_t>(i)];
   for (int i = n - 1; i >= 0; --i) {
     const size_t s = static_cast<size_t>(i);
     const int p = t.parent[s];

@@ -3,16 +3,18 @@
 #include <eldyn/jacobians.hpp>
 #include <eldyn/joint.hpp>
 
+#include "transforms.hpp"
+
 namespace eldyn {
 
 void jacobians(const Model& model, Data& data, const VectorRef& q) {
   check_vector("q", q, model.n());
   const Tree& t = model.tree();
+  detail::joint_transforms(model, data, q);
   for (int i = 0; i < model.n(); ++i) {
     const size_t s = static_cast<size_t>(i);
     const int p = t.parent[s];
-    // iX_0 = XJ Xtree pX_0
-    joint::transform(t.type[s], q[i], t.X_tree[s], data.Xup[s]);
+    // iX_0 = Xup_i pX_0
     data.X0[s] = p < 0 ? data.Xup[s] : data.X0[static_cast<size_t>(p)].then(data.Xup[s]);
     // J_i = 0X_i S_i
     const spatial::Motion S = data.X0[s].apply_inverse(joint::S_times(t.type[s], 1.0));

@@ -4,6 +4,8 @@
 #include <eldyn/joint.hpp>
 #include <eldyn/minv.hpp>
 
+#include "transforms.hpp"
+
 namespace eldyn {
 
 using spatial::Force;
@@ -19,9 +21,9 @@ void mass_matrix_inverse(const Model& model, Data& data, const VectorRef& q) {
   const Tree& t = model.tree();
   const int n = model.n();
   // Xup_i;  IA_i = I_i;  F_i = 0 on the columns of i's subtree
+  detail::joint_transforms(model, data, q);
   for (int i = 0; i < n; ++i) {
     const size_t s = static_cast<size_t>(i);
-    joint::transform(t.type[s], q[i], t.X_tree[s], data.Xup[s]);
     data.IA[s] = spatial::ArticulatedInertia::from(t.I[s]);
     data.F[s].middleCols(i, t.subtree_end[s] - i).setZero();
   }

@@ -6,6 +6,7 @@
 #include <eldyn/rnea.hpp>
 
 #include "external.hpp"
+#include "transforms.hpp"
 
 namespace eldyn {
 namespace {
@@ -19,6 +20,7 @@ template <bool kVelocity, bool kAcceleration, bool kGravity>
 void forward_pass(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
                   const VectorRef& qdd) {
   const Tree& t = model.tree();
+  detail::joint_transforms(model, data, q);
   // a_0 = -a_g: gravity as a fictitious upward acceleration of the base
   const Motion a0{Eigen::Vector3d::Zero(),
                   kGravity ? Eigen::Vector3d(-model.gravity()) : Eigen::Vector3d::Zero()};
@@ -26,8 +28,7 @@ void forward_pass(const Model& model, Data& data, const VectorRef& q, const Vect
     const size_t s = static_cast<size_t>(i);
     const int p = t.parent[s];
     const JointType type = t.type[s];
-    spatial::Transform& X = data.Xup[s];
-    joint::transform(type, q[i], t.X_tree[s], X);
+    const spatial::Transform& X = data.Xup[s];
     // a_i = Xup a_p + S qdd_i + v_i x S qd_i
     data.a[s] = X.apply(p < 0 ? a0 : data.a[static_cast<size_t>(p)]);
     if constexpr (kAcceleration) data.a[s] += joint::S_times(type, qdd[i]);

@@ -1,0 +1,59 @@
+// Vectorizable sin / cos (see sincos.hpp). x = j pi/2 + r with j = round(x 2/pi), |r| <= pi/4;
+// sin x and cos x are +-sin r or +-cos r by the quadrant j mod 4.
+#include <cmath>
+#include <eldyn/sincos.hpp>
+
+namespace eldyn::math {
+namespace {
+
+// pi/2 = kPio2Hi + kPio2Lo to 3.5e-27; kPio2Hi has 33 significant bits, so j kPio2Hi is exact
+// for |j| < 2^20 and x - j kPio2Hi is exact (Sterbenz).
+constexpr double kPio2Hi = 1.57079632673412561417e+00;
+constexpr double kPio2Lo = 6.07710050650619224932e-11;
+constexpr double k2OverPi = 6.36619772367581382433e-01;
+// (y + kRound) - kRound rounds y to the nearest integer for |y| < 2^51.
+constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52
+constexpr double kMaxReduced = 1e5;
+
+// sin r = r + r z (-1/3! + z (1/5! - ...)), z = r^2: truncation below 1e-19 on |r| <= pi/4.
+inline double sin_taylor(double r, double z) {
+  const double p =
+      -1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
+      z * (1.0 / 6227020800 + z * (-1.0 / 1307674368000 + z * (1.0 / 355687428096000)))))));
+  return r + r * z * p;
+}
+
+// cos r = 1 - z / 2 + z^2 (1/4! - z (1/6! - ...)): truncation below 1e-20 on |r| <= pi/4.
+inline double cos_taylor(double z) {
+  const double p =
+      1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 + z * (1.0 / 479001600 +
+      z * (-1.0 / 87178291200 + z * (1.0 / 20922789888000 + z * (-1.0 / 6402373705728000)))))));
+  return 1.0 - 0.5 * z + z * z * p;
+}
+
+}  // namespace
+
+void sincos(const double* x, double* s, double* c, int n) {
+  for (int i = 0; i < n; ++i) {
+    // j = round(x 2/pi), r = x - j pi/2, quadrant m = j mod 4 = j - 4 floor(j / 4)
+    const double j = (x[i] * k2OverPi + kRound) - kRound;
+    const double r = (x[i] - j * kPio2Hi) - j * kPio2Lo;
+    const double m = j - 4.0 * (((0.25 * j - 0.375) + kRound) - kRound);
+    const double z = r * r;
+    const double sr = sin_taylor(r, z), cr = cos_taylor(z);
+    // m = 0: (sin r, cos r); 1: (cos r, -sin r); 2: (-sin r, -cos r); 3: (-cos r, sin r)
+    const bool odd = m == 1.0 || m == 3.0;
+    const double sv = odd ? cr : sr, cv = odd ? sr : cr;
+    s[i] = m >= 2.0 ? -sv : sv;
+    c[i] = (m == 1.0 || m == 2.0) ? -cv : cv;
+  }
+  // outside the reduction's range (rare: joint angles are small)
+  for (int i = 0; i < n; ++i) {
+    if (!(std::abs(x[i]) <= kMaxReduced)) {
+      s[i] = std::sin(x[i]);
+      c[i] = std::cos(x[i]);
+    }
+  }
+}
+
+}  // namespace eldyn::math

@@ -1,0 +1,18 @@
+#include "transforms.hpp"
+
+#include <eldyn/joint.hpp>
+#include <eldyn/sincos.hpp>
+
+namespace eldyn::detail {
+
+void joint_transforms(const Model& model, Data& data, const VectorRef& q) {
+  const Tree& t = model.tree();
+  math::sincos(q.data(), data.sin_q.data(), data.cos_q.data(), model.n());
+  // Xup_i = XJ(q_i) Xtree_i
+  for (int i = 0; i < model.n(); ++i) {
+    const size_t s = static_cast<size_t>(i);
+    joint::transform(t.type[s], q[i], data.sin_q[i], data.cos_q[i], t.X_tree[s], data.Xup[s]);
+  }
+}
+
+}  // namespace eldyn::detail
