@@ -26,6 +26,9 @@ target_include_directories(eldyn PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(eldyn PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model yaml-cpp)
 target_compile_options(eldyn PRIVATE -Wall -Wextra)
+# packed.hpp's always-inlined 32-byte vector functions: GCC's note that their ABI differs
+# with and without AVX concerns out-of-line copies, of which there are none
+target_compile_options(eldyn PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 
 # --- the command-line tool ---
 if(ELDYN_BUILD_APPS)

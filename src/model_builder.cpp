@@ -124,6 +124,8 @@ Tree aligned_tree(const std::vector<Body>& bodies) {
     t.friction.push_back(b.friction);
     t.has_joint_terms = t.has_joint_terms || b.rotor_inertia != 0 || !b.friction.is_zero();
     t.R_align.push_back(Rc);
+    t.X_tree_packed.push_back(packed::Transform::from(t.X_tree.back()));
+    t.I_packed.push_back(packed::Inertia::from(t.I.back()));
   }
   // depth-first order: a subtree is contiguous, and ends where its last descendant does
   t.subtree_end.resize(bodies.size());

@@ -63,6 +63,14 @@ struct Data {
   Eigen::VectorXd Cqd;                  ///< coriolis_forces: C(q, qd) qd (n)
   Eigen::VectorXd b;                    ///< bias_forces: C(q, qd) qd + g(q) (n)
 
+  /// The same quantities packed (packed.hpp), for the hot loops of RNEA, CRBA and ABA.
+  struct Hot {
+    std::vector<packed::Transform> Xup;  ///< iX_parent(i) (n)
+    std::vector<packed::Motion> v;       ///< body spatial velocities (n)
+    std::vector<packed::Motion> a;       ///< body spatial accelerations, gravity included (n)
+    std::vector<packed::Force> f;        ///< body forces of RNEA (n)
+  } hot;
+
   // --- M^-1 (minv.hpp) and the link Jacobians (jacobians.hpp) ---
   Eigen::MatrixXd Minv;         ///< M(q)^-1, rotor inertia included (n x n)
   std::vector<Matrix6X> F;      ///< articulated forces per unit joint torque, rows [n; f] (n x 6 x n)

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <eldyn/model.hpp>
+#include <eldyn/packed.hpp>
 #include <eldyn/spatial.hpp>
 
 namespace eldyn::joint {
@@ -75,6 +76,45 @@ inline Motion S_transformed_back(JointType type, const Transform& X) {
   const Eigen::Vector3d z = X.E.row(2).transpose();
   if (type == JointType::revolute) return {z, X.r.cross(z)};
   return {Eigen::Vector3d::Zero(), z};
+}
+
+// --- the same on packed vectors (packed.hpp), for the hot loops ---
+
+/// Xup = XJ(q) Xtree, packed. Revolute: the rows of E = Rz(q)^T E_tree are [c r0 + s r1;
+/// c r1 - s r0; r2], and each column [x, y, z] of E_tree becomes [c x + s y, c y - s x, z].
+ELDYN_PACKED void transform(JointType type, double q, double sin_q, double cos_q,
+                      const packed::Transform& X_tree, packed::Transform& Xup) {
+  if (type == JointType::revolute) {
+    Xup.row[0] = cos_q * X_tree.row[0] + sin_q * X_tree.row[1];
+    Xup.row[1] = cos_q * X_tree.row[1] - sin_q * X_tree.row[0];
+    Xup.row[2] = X_tree.row[2];
+    const packed::Vec c{cos_q, cos_q, 1.0, 0.0}, s{sin_q, -sin_q, 0.0, 0.0};
+    for (int k = 0; k < 3; ++k)
+      Xup.col[k] = c * X_tree.col[k] + s * __builtin_shufflevector(X_tree.col[k], X_tree.col[k], 1, 0, 2, 3);
+    Xup.r = X_tree.r;
+  } else {
+    Xup = X_tree;
+    Xup.r = X_tree.r + q * X_tree.row[2];  // r_tree + q E_tree^T e_z
+  }
+}
+
+/// m += S x, packed.
+ELDYN_PACKED void add_S_times(JointType type, double x, packed::Motion& m) {
+  const packed::Vec ez{0.0, 0.0, x, 0.0};
+  (type == JointType::revolute ? m.w : m.v) += ez;
+}
+
+/// S^T f, packed.
+ELDYN_PACKED double S_transpose(JointType type, const packed::Force& f) {
+  return type == JointType::revolute ? f.n[2] : f.f[2];
+}
+
+/// m x (S x), packed: with w x e_z = [w_y, -w_x, 0].
+ELDYN_PACKED packed::Motion cross_S(JointType type, const packed::Motion& m, double x) {
+  const packed::Vec sx{x, -x, 0.0, 0.0};
+  const packed::Vec wz = sx * __builtin_shufflevector(m.w, m.w, 1, 0, 3, 3);
+  if (type == JointType::revolute) return {wz, sx * __builtin_shufflevector(m.v, m.v, 1, 0, 3, 3)};
+  return {packed::Vec{}, wz};
 }
 
 }  // namespace eldyn::joint

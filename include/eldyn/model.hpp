@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <eldyn/packed.hpp>
 #include <eldyn/spatial.hpp>
 #include <limits>
 #include <string>
@@ -103,6 +104,8 @@ struct Tree {
   std::vector<Friction> friction;            ///< joint friction
   bool has_joint_terms = false;              ///< some joint has rotor inertia or friction
   std::vector<Eigen::Matrix3d> R_align;      ///< aligned frame in body frame: R_align e_z = axis
+  std::vector<packed::Transform> X_tree_packed;  ///< X_tree, packed (packed.hpp) for the hot loops
+  std::vector<packed::Inertia> I_packed;         ///< I, packed
 };
 
 /// An immutable kinematic tree. Build it with ModelBuilder or a loader (io/urdf.hpp, io/dh.hpp).

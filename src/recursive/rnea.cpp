@@ -11,48 +11,51 @@
 namespace eldyn {
 namespace {
 
-using spatial::Force;
-using spatial::Motion;
+using packed::Force;
+using packed::Motion;
 
 // Forward pass of RNEA: velocities (if kVelocity), accelerations qdd (if kAcceleration),
-// gravity (if kGravity), and the body forces f_i.
+// gravity (if kGravity), and the body forces f_i; on packed vectors (data.hot).
 template <bool kVelocity, bool kAcceleration, bool kGravity>
 void forward_pass(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
                   const VectorRef& qdd) {
   const Tree& t = model.tree();
-  detail::joint_transforms(model, data, q);
+  Data::Hot& h = data.hot;
+  detail::packed_joint_transforms(model, data, q);
   // a_0 = -a_g: gravity as a fictitious upward acceleration of the base
-  const Motion a0{Eigen::Vector3d::Zero(),
-                  kGravity ? Eigen::Vector3d(-model.gravity()) : Eigen::Vector3d::Zero()};
+  const Motion a0{packed::Vec{}, kGravity ? -packed::load(model.gravity()) : packed::Vec{}};
   for (int i = 0; i < model.n(); ++i) {
     const size_t s = static_cast<size_t>(i);
     const int p = t.parent[s];
     const JointType type = t.type[s];
-    const spatial::Transform& X = data.Xup[s];
+    const packed::Transform& X = h.Xup[s];
+    const packed::Inertia& I = t.I_packed[s];
     // a_i = Xup a_p + S qdd_i + v_i x S qd_i
-    data.a[s] = X.apply(p < 0 ? a0 : data.a[static_cast<size_t>(p)]);
-    if constexpr (kAcceleration) data.a[s] += joint::S_times(type, qdd[i]);
+    Motion a = X.apply(p < 0 ? a0 : h.a[static_cast<size_t>(p)]);
+    if constexpr (kAcceleration) joint::add_S_times(type, qdd[i], a);
     if constexpr (kVelocity) {
       // v_i = Xup v_p + S qd_i
-      data.v[s] = joint::S_times(type, qd[i]);
-      if (p >= 0) data.v[s] += X.apply(data.v[static_cast<size_t>(p)]);
-      data.a[s] += joint::cross_S(type, data.v[s], qd[i]);
+      Motion v = p < 0 ? Motion{} : X.apply(h.v[static_cast<size_t>(p)]);
+      joint::add_S_times(type, qd[i], v);
+      a += joint::cross_S(type, v, qd[i]);
       // f_i = I_i a_i + v_i x* I_i v_i
-      data.f[s] = t.I[s] * data.a[s] + spatial::cross(data.v[s], t.I[s] * data.v[s]);
+      h.f[s] = I * a + packed::cross(v, I * v);
+      h.v[s] = v;
     } else {
-      data.f[s] = t.I[s] * data.a[s];
+      h.f[s] = I * a;
     }
+    h.a[s] = a;
   }
 }
 
 // Backward pass of RNEA: out_i = S_i^T f_i, f_p += Xup_i^T f_i.
 void backward_pass(const Model& model, Data& data, Eigen::VectorXd& out) {
   const Tree& t = model.tree();
+  Data::Hot& h = data.hot;
   for (int i = model.n() - 1; i >= 0; --i) {
     const size_t s = static_cast<size_t>(i);
-    out[i] = joint::S_transpose(t.type[s], data.f[s]);
-    if (t.parent[s] >= 0)
-      data.f[static_cast<size_t>(t.parent[s])] += data.Xup[s].apply_transpose(data.f[s]);
+    out[i] = joint::S_transpose(t.type[s], h.f[s]);
+    if (t.parent[s] >= 0) h.f[static_cast<size_t>(t.parent[s])] += h.Xup[s].apply_transpose(h.f[s]);
   }
 }
 
@@ -65,8 +68,12 @@ void rnea(const Model& model, Data& data, const VectorRef& q, const VectorRef& q
   check_vector("qdd", qdd, model.n());
   forward_pass<true, true, true>(model, data, q, qd, qdd);
   // f_i -= iX*_0 f_ext,i
-  if (detail::external_body_forces(model, data, wrenches))
-    for (size_t s = 0; s < static_cast<size_t>(model.n()); ++s) data.f[s] -= data.f_ext[s];
+  if (!wrenches.empty()) {
+    detail::joint_transforms(model, data, q);
+    detail::external_body_forces(model, data, wrenches);
+    for (size_t s = 0; s < static_cast<size_t>(model.n()); ++s)
+      data.hot.f[s] -= packed::load(data.f_ext[s]);
+  }
   backward_pass(model, data, data.tau);
   // tau_i += rotor inertia qdd_i + tau_f(qd_i)
   const Tree& t = model.tree();

@@ -15,4 +15,15 @@ void joint_transforms(const Model& model, Data& data, const VectorRef& q) {
   }
 }
 
+void packed_joint_transforms(const Model& model, Data& data, const VectorRef& q) {
+  const Tree& t = model.tree();
+  math::sincos(q.data(), data.sin_q.data(), data.cos_q.data(), model.n());
+  // Xup_i = XJ(q_i) Xtree_i
+  for (int i = 0; i < model.n(); ++i) {
+    const size_t s = static_cast<size_t>(i);
+    joint::transform(t.type[s], q[i], data.sin_q[i], data.cos_q[i], t.X_tree_packed[s],
+                     data.hot.Xup[s]);
+  }
+}
+
 }  // namespace eldyn::detail

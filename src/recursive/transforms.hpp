@@ -11,4 +11,7 @@ namespace eldyn::detail {
 /// (data.sin_q, data.cos_q).
 void joint_transforms(const Model& model, Data& data, const VectorRef& q);
 
+/// data.hot.Xup[i] = XJ(q_i) Xtree_i for every joint, packed (and data.sin_q, data.cos_q).
+void packed_joint_transforms(const Model& model, Data& data, const VectorRef& q);
+
 }  // namespace eldyn::detail

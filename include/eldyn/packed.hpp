@@ -1,0 +1,125 @@
+// Packed spatial algebra for the hot loops of RNEA, CRBA and ABA: the same quantities as
+// spatial.hpp, each 3-vector held in one 4-lane SIMD register [x, y, z, 0] (GCC/Clang vector
+// extensions: AVX on x86-64-v3 and later, two SSE2 halves on plain x86-64). A 3x3 product is
+// then three broadcasts and three multiply-adds, a cross product three shuffles and two
+// multiplies, instead of nine and six scalar operations with their loads.
+//
+// The lane 3 of every vector is 0 and stays 0 under every operation below.
+// Featherstone's symbols as in spatial.hpp: motion [w; v], force [n; f], BXA = plx(E, r).
+#pragma once
+
+#include <Eigen/Core>
+#include <eldyn/spatial.hpp>
+
+// Every function is always inlined, so that no out-of-line copy with a 32-byte vector in its
+// signature exists: code compiled with and without AVX can then be mixed (-Wpsabi, which
+// warns of such copies, is off for eldyn's targets for this reason).
+#define ELDYN_PACKED inline __attribute__((always_inline))
+
+namespace eldyn::packed {
+
+/// A 3-vector [x, y, z, 0] in one register.
+using Vec = double __attribute__((vector_size(32)));
+
+ELDYN_PACKED Vec load(const Eigen::Vector3d& x) { return Vec{x.x(), x.y(), x.z(), 0.0}; }
+ELDYN_PACKED Eigen::Vector3d to_eigen(const Vec& x) { return {x[0], x[1], x[2]}; }
+
+/// [y, z, x, 0]
+ELDYN_PACKED Vec yzx(const Vec& a) { return __builtin_shufflevector(a, a, 1, 2, 0, 3); }
+/// [a_k, a_k, a_k, a_k]
+template <int k>
+ELDYN_PACKED Vec broadcast(const Vec& a) { return __builtin_shufflevector(a, a, k, k, k, k); }
+
+/// a x b = yzx(a * yzx(b) - yzx(a) * b).
+ELDYN_PACKED Vec cross(const Vec& a, const Vec& b) { return yzx(a * yzx(b) - yzx(a) * b); }
+/// a . b
+ELDYN_PACKED double dot(const Vec& a, const Vec& b) {
+  const Vec p = a * b;
+  return p[0] + p[1] + p[2];
+}
+/// A x for A given by its columns c.
+ELDYN_PACKED Vec mul(const Vec c[3], const Vec& x) {
+  return c[0] * broadcast<0>(x) + c[1] * broadcast<1>(x) + c[2] * broadcast<2>(x);
+}
+
+/// Spatial motion vector [w; v].
+struct Motion {
+  Vec w{}, v{};
+  __attribute__((always_inline)) Motion operator+(const Motion& o) const { return {w + o.w, v + o.v}; }
+  __attribute__((always_inline)) Motion& operator+=(const Motion& o) { w += o.w; v += o.v; return *this; }
+};
+
+/// Spatial force vector [n; f].
+struct Force {
+  Vec n{}, f{};
+  __attribute__((always_inline)) Force operator+(const Force& o) const { return {n + o.n, f + o.f}; }
+  __attribute__((always_inline)) Force operator-(const Force& o) const { return {n - o.n, f - o.f}; }
+  __attribute__((always_inline)) Force operator*(double s) const { return {n * s, f * s}; }
+  __attribute__((always_inline)) Force& operator+=(const Force& o) { n += o.n; f += o.f; return *this; }
+  __attribute__((always_inline)) Force& operator-=(const Force& o) { n -= o.n; f -= o.f; return *this; }
+};
+
+ELDYN_PACKED Motion load(const spatial::Motion& m) { return {load(m.w), load(m.v)}; }
+ELDYN_PACKED Force load(const spatial::Force& f) { return {load(f.n), load(f.f)}; }
+ELDYN_PACKED spatial::Force to_spatial(const Force& f) { return {to_eigen(f.n), to_eigen(f.f)}; }
+
+/// m x* f (crf): [w x n + v x f; w x f].
+ELDYN_PACKED Force cross(const Motion& m, const Force& f) {
+  return {cross(m.w, f.n) + cross(m.v, f.f), cross(m.w, f.f)};
+}
+/// m1 x m2 (crm): [w1 x w2; w1 x v2 + v1 x w2].
+ELDYN_PACKED Motion cross(const Motion& a, const Motion& b) {
+  return {cross(a.w, b.w), cross(a.w, b.v) + cross(a.v, b.w)};
+}
+/// m . f
+ELDYN_PACKED double dot(const Motion& m, const Force& f) { return dot(m.w, f.n) + dot(m.v, f.f); }
+
+/// Plucker transform BXA = plx(E, r), E held by columns (for E x) and by rows (for E^T x).
+struct Transform {
+  Vec col[3]{};  ///< columns of E
+  Vec row[3]{};  ///< rows of E = columns of E^T
+  Vec r{};       ///< origin of B in A coordinates
+
+  __attribute__((always_inline)) static Transform from(const spatial::Transform& X) {
+    Transform P;
+    for (int k = 0; k < 3; ++k) {
+      P.col[k] = load(Eigen::Vector3d(X.E.col(k)));
+      P.row[k] = load(Eigen::Vector3d(X.E.row(k).transpose()));
+    }
+    P.r = load(X.r);
+    return P;
+  }
+  /// E x
+  __attribute__((always_inline)) Vec rotate(const Vec& x) const { return mul(col, x); }
+  /// E^T x
+  __attribute__((always_inline)) Vec rotate_back(const Vec& x) const { return mul(row, x); }
+  /// BXA m: [E w; E (v - r x w)].
+  __attribute__((always_inline)) Motion apply(const Motion& m) const { return {rotate(m.w), rotate(m.v - cross(r, m.w))}; }
+  /// BXA^T f = AX*B f: [E^T n + r x E^T f; E^T f].
+  __attribute__((always_inline)) Force apply_transpose(const Force& f) const {
+    const Vec fa = rotate_back(f.f);
+    return {rotate_back(f.n) + cross(r, fa), fa};
+  }
+};
+
+/// Rigid-body spatial inertia about the frame origin: m, h = m c, Ibar (symmetric: its
+/// columns are its rows).
+struct Inertia {
+  Vec Ibar[3]{};
+  Vec h{};
+  double m = 0;
+
+  __attribute__((always_inline)) static Inertia from(const spatial::Inertia& I) {
+    Inertia P;
+    for (int k = 0; k < 3; ++k) P.Ibar[k] = load(Eigen::Vector3d(I.Ibar.col(k)));
+    P.h = load(I.h);
+    P.m = I.m;
+    return P;
+  }
+  /// I x = [Ibar w + h x v; m v - h x w].
+  __attribute__((always_inline)) Force operator*(const Motion& x) const {
+    return {mul(Ibar, x.w) + cross(h, x.v), m * x.v - cross(h, x.w)};
+  }
+};
+
+}  // namespace eldyn::packed
