@@ -69,6 +69,7 @@ struct Data {
     std::vector<packed::Motion> v;       ///< body spatial velocities (n)
     std::vector<packed::Motion> a;       ///< body spatial accelerations, gravity included (n)
     std::vector<packed::Force> f;        ///< body forces of RNEA (n)
+    std::vector<packed::Inertia> IC;     ///< composite rigid-body inertias of CRBA (n)
   } hot;
 
   // --- M^-1 (minv.hpp) and the link Jacobians (jacobians.hpp) ---

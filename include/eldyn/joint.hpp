@@ -117,4 +117,11 @@ ELDYN_PACKED packed::Motion cross_S(JointType type, const packed::Motion& m, dou
   return {packed::Vec{}, wz};
 }
 
+/// I S, packed: [Ibar e_z; -h x e_z] (revolute), [h x e_z; m e_z] (prismatic).
+ELDYN_PACKED packed::Force I_S(JointType type, const packed::Inertia& I) {
+  const packed::Vec hz = packed::Vec{1.0, -1.0, 0.0, 0.0} * __builtin_shufflevector(I.h, I.h, 1, 0, 3, 3);
+  if (type == JointType::revolute) return {I.Ibar[2], -hz};
+  return {hz, packed::Vec{0.0, 0.0, I.m, 0.0}};
+}
+
 }  // namespace eldyn::joint

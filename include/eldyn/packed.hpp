@@ -122,4 +122,29 @@ struct Inertia {
   }
 };
 
+/// X^T I X: the inertia I, expressed in B, expressed in A (RBDA eq. 2.66). With a = E^T h:
+/// h_A = a + m r and Ibar_A = E^T Ibar E - [r][a] - [h_A][r]
+///                          = E^T Ibar E + (2 r.a + m r.r) 1 - a r^T - r h_A^T.
+ELDYN_PACKED Inertia transformed_back(const Inertia& I, const Transform& X) {
+  Inertia out;
+  const Vec a = X.rotate_back(I.h);
+  out.h = a + I.m * X.r;
+  out.m = I.m;
+  const double alpha = 2 * dot(X.r, a) + I.m * dot(X.r, X.r);
+  for (int k = 0; k < 3; ++k) {
+    // column k: E^T Ibar E e_k + alpha e_k - a r_k - r h_A,k
+    Vec col = X.rotate_back(mul(I.Ibar, X.col[k])) - a * X.r[k] - X.r * out.h[k];
+    col[k] += alpha;
+    out.Ibar[k] = col;
+  }
+  return out;
+}
+
+ELDYN_PACKED Inertia& operator+=(Inertia& a, const Inertia& b) {
+  for (int k = 0; k < 3; ++k) a.Ibar[k] += b.Ibar[k];
+  a.h += b.h;
+  a.m += b.m;
+  return a;
+}
+
 }  // namespace eldyn::packed
