@@ -126,6 +126,7 @@ Tree aligned_tree(const std::vector<Body>& bodies) {
     t.R_align.push_back(Rc);
     t.X_tree_packed.push_back(packed::Transform::from(t.X_tree.back()));
     t.I_packed.push_back(packed::Inertia::from(t.I.back()));
+    t.I_articulated.push_back(packed::ArticulatedInertia::from(t.I_packed.back()));
   }
   // depth-first order: a subtree is contiguous, and ends where its last descendant does
   t.subtree_end.resize(bodies.size());

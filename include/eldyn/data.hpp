@@ -70,6 +70,9 @@ struct Data {
     std::vector<packed::Motion> a;       ///< body spatial accelerations, gravity included (n)
     std::vector<packed::Force> f;        ///< body forces of RNEA (n)
     std::vector<packed::Inertia> IC;     ///< composite rigid-body inertias of CRBA (n)
+    std::vector<packed::Motion> c;       ///< velocity-product accelerations v x S qd of ABA (n)
+    std::vector<packed::ArticulatedInertia> IA;  ///< articulated-body inertias of ABA (n)
+    std::vector<packed::Force> pA;       ///< articulated bias forces of ABA (n)
   } hot;
 
   // --- M^-1 (minv.hpp) and the link Jacobians (jacobians.hpp) ---

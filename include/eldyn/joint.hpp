@@ -124,4 +124,9 @@ ELDYN_PACKED packed::Force I_S(JointType type, const packed::Inertia& I) {
   return {hz, packed::Vec{0.0, 0.0, I.m, 0.0}};
 }
 
+/// IA S, packed: column 2 (revolute) or 5 (prismatic) of the 6x6 matrix.
+ELDYN_PACKED const packed::Force& I_S(JointType type, const packed::ArticulatedInertia& IA) {
+  return IA.col[type == JointType::revolute ? 2 : 5];
+}
+
 }  // namespace eldyn::joint

@@ -106,6 +106,7 @@ struct Tree {
   std::vector<Eigen::Matrix3d> R_align;      ///< aligned frame in body frame: R_align e_z = axis
   std::vector<packed::Transform> X_tree_packed;  ///< X_tree, packed (packed.hpp) for the hot loops
   std::vector<packed::Inertia> I_packed;         ///< I, packed
+  std::vector<packed::ArticulatedInertia> I_articulated;  ///< I as a 6x6 matrix, packed
 };
 
 /// An immutable kinematic tree. Build it with ModelBuilder or a loader (io/urdf.hpp, io/dh.hpp).

@@ -147,4 +147,57 @@ ELDYN_PACKED Inertia& operator+=(Inertia& a, const Inertia& b) {
   return a;
 }
 
+/// A symmetric 6x6 spatial inertia (articulated-body inertia) by its six columns: column k is
+/// the force IA e_k for the unit motion e_k (k < 3: angular, k >= 3: linear).
+struct ArticulatedInertia {
+  Force col[6]{};
+
+  /// A rigid-body inertia as a 6x6 matrix: columns I [e_k; 0] and I [0; e_k].
+  static ArticulatedInertia from(const Inertia& I) {
+    ArticulatedInertia out;
+    for (int k = 0; k < 3; ++k) {
+      Vec e{};
+      e[k] = 1.0;
+      out.col[k] = I * Motion{e, Vec{}};
+      out.col[k + 3] = I * Motion{Vec{}, e};
+    }
+    return out;
+  }
+  /// IA x = sum_k column k times x_k.
+  __attribute__((always_inline)) Force operator*(const Motion& x) const {
+    Force f = col[0] * x.w[0];
+    f += col[1] * x.w[1];
+    f += col[2] * x.w[2];
+    f += col[3] * x.v[0];
+    f += col[4] * x.v[1];
+    f += col[5] * x.v[2];
+    return f;
+  }
+  /// IA - U U^T / d for a spatial force U.
+  __attribute__((always_inline)) void subtract_outer(const Force& U, double inv_d) {
+    const Force Ud = U * inv_d;
+    for (int k = 0; k < 3; ++k) {
+      col[k] -= Ud * U.n[k];
+      col[k + 3] -= Ud * U.f[k];
+    }
+  }
+  __attribute__((always_inline)) ArticulatedInertia& operator+=(const ArticulatedInertia& o) {
+    for (int k = 0; k < 6; ++k) col[k] += o.col[k];
+    return *this;
+  }
+};
+
+/// X^T IA X: column k is X^T (IA (X e_k)), with X e_k = [E e_k; -E (r x e_k)] (k < 3) and
+/// [0; E e_k] (k >= 3).
+ELDYN_PACKED ArticulatedInertia transformed_back(const ArticulatedInertia& IA, const Transform& X) {
+  ArticulatedInertia out;
+  for (int k = 0; k < 3; ++k) {
+    Vec e{};
+    e[k] = 1.0;
+    out.col[k] = X.apply_transpose(IA * Motion{X.col[k], -X.rotate(cross(X.r, e))});
+    out.col[k + 3] = X.apply_transpose(IA * Motion{Vec{}, X.col[k]});
+  }
+  return out;
+}
+
 }  // namespace eldyn::packed
