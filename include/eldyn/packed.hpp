@@ -21,6 +21,10 @@ namespace eldyn::packed {
 /// A 3-vector [x, y, z, 0] in one register.
 using Vec = double __attribute__((vector_size(32)));
 
+/// The unit vectors e_0, e_1, e_2 (constants: writing one lane of a vector in memory and
+/// reading the vector back stalls the store-to-load forwarding).
+inline constexpr Vec kUnit[3] = {{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}};
+
 ELDYN_PACKED Vec load(const Eigen::Vector3d& x) { return Vec{x.x(), x.y(), x.z(), 0.0}; }
 ELDYN_PACKED Eigen::Vector3d to_eigen(const Vec& x) { return {x[0], x[1], x[2]}; }
 
@@ -131,17 +135,19 @@ ELDYN_PACKED Inertia transformed_back(const Inertia& I, const Transform& X) {
   out.h = a + I.m * X.r;
   out.m = I.m;
   const double alpha = 2 * dot(X.r, a) + I.m * dot(X.r, X.r);
+#pragma GCC unroll 3
   for (int k = 0; k < 3; ++k) {
     // column k: E^T Ibar E e_k + alpha e_k - a r_k - r h_A,k
-    Vec col = X.rotate_back(mul(I.Ibar, X.col[k])) - a * X.r[k] - X.r * out.h[k];
-    col[k] += alpha;
-    out.Ibar[k] = col;
+    out.Ibar[k] = X.rotate_back(mul(I.Ibar, X.col[k])) + alpha * kUnit[k] - a * X.r[k] -
+                  X.r * out.h[k];
   }
   return out;
 }
 
 ELDYN_PACKED Inertia& operator+=(Inertia& a, const Inertia& b) {
-  for (int k = 0; k < 3; ++k) a.Ibar[k] += b.Ibar[k];
+  a.Ibar[0] += b.Ibar[0];
+  a.Ibar[1] += b.Ibar[1];
+  a.Ibar[2] += b.Ibar[2];
   a.h += b.h;
   a.m += b.m;
   return a;
@@ -156,10 +162,8 @@ struct ArticulatedInertia {
   static ArticulatedInertia from(const Inertia& I) {
     ArticulatedInertia out;
     for (int k = 0; k < 3; ++k) {
-      Vec e{};
-      e[k] = 1.0;
-      out.col[k] = I * Motion{e, Vec{}};
-      out.col[k + 3] = I * Motion{Vec{}, e};
+      out.col[k] = I * Motion{kUnit[k], Vec{}};
+      out.col[k + 3] = I * Motion{Vec{}, kUnit[k]};
     }
     return out;
   }
@@ -176,28 +180,43 @@ struct ArticulatedInertia {
   /// IA - U U^T / d for a spatial force U.
   __attribute__((always_inline)) void subtract_outer(const Force& U, double inv_d) {
     const Force Ud = U * inv_d;
+#pragma GCC unroll 3
     for (int k = 0; k < 3; ++k) {
       col[k] -= Ud * U.n[k];
       col[k + 3] -= Ud * U.f[k];
     }
   }
   __attribute__((always_inline)) ArticulatedInertia& operator+=(const ArticulatedInertia& o) {
+#pragma GCC unroll 6
     for (int k = 0; k < 6; ++k) col[k] += o.col[k];
     return *this;
   }
 };
 
-/// X^T IA X: column k is X^T (IA (X e_k)), with X e_k = [E e_k; -E (r x e_k)] (k < 3) and
-/// [0; E e_k] (k >= 3).
+/// X^T IA X. With X = plx(E, r) = R T, R = diag(E, E), T = [1 0; -[r] 1]: first rotate,
+/// M = R^T IA R, then shift, T^T M T (RBDA Sec. 2.13): the angular columns j of M T are
+/// M e_j - sum_k (r x e_j)_k M e_(k+3), and T^T [n; f] = [n + r x f; f].
 ELDYN_PACKED ArticulatedInertia transformed_back(const ArticulatedInertia& IA, const Transform& X) {
-  ArticulatedInertia out;
-  for (int k = 0; k < 3; ++k) {
-    Vec e{};
-    e[k] = 1.0;
-    out.col[k] = X.apply_transpose(IA * Motion{X.col[k], -X.rotate(cross(X.r, e))});
-    out.col[k + 3] = X.apply_transpose(IA * Motion{Vec{}, X.col[k]});
+  // IA R: column j (and j + 3) = sum_k E_kj IA e_k (and IA e_(k+3))
+  ArticulatedInertia M;
+#pragma GCC unroll 3
+  for (int j = 0; j < 3; ++j) {
+    const Vec& Ej = X.col[j];
+    M.col[j] = IA.col[0] * Ej[0] + IA.col[1] * Ej[1] + IA.col[2] * Ej[2];
+    M.col[j + 3] = IA.col[3] * Ej[0] + IA.col[4] * Ej[1] + IA.col[5] * Ej[2];
   }
-  return out;
+  // R^T (IA R): both halves of every column rotated back
+#pragma GCC unroll 6
+  for (int k = 0; k < 6; ++k) M.col[k] = {X.rotate_back(M.col[k].n), X.rotate_back(M.col[k].f)};
+  // M T: r x e_0 = [0, r_z, -r_y], r x e_1 = [-r_z, 0, r_x], r x e_2 = [r_y, -r_x, 0]
+  const Vec& r = X.r;
+  M.col[0] += M.col[5] * r[1] - M.col[4] * r[2];
+  M.col[1] += M.col[3] * r[2] - M.col[5] * r[0];
+  M.col[2] += M.col[4] * r[0] - M.col[3] * r[1];
+  // T^T (M T)
+#pragma GCC unroll 6
+  for (int k = 0; k < 6; ++k) M.col[k].n += cross(r, M.col[k].f);
+  return M;
 }
 
 }  // namespace eldyn::packed
