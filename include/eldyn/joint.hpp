@@ -117,6 +117,13 @@ ELDYN_PACKED packed::Motion cross_S(JointType type, const packed::Motion& m, dou
   return {packed::Vec{}, wz};
 }
 
+/// AXB S for X = BXA, packed: [z; r x z] (revolute), [0; z] (prismatic), z = E^T e_z.
+ELDYN_PACKED packed::Motion S_transformed_back(JointType type, const packed::Transform& X) {
+  const packed::Vec& z = X.row[2];
+  if (type == JointType::revolute) return {z, packed::cross(X.r, z)};
+  return {packed::Vec{}, z};
+}
+
 /// I S, packed: [Ibar e_z; -h x e_z] (revolute), [h x e_z; m e_z] (prismatic).
 ELDYN_PACKED packed::Force I_S(JointType type, const packed::Inertia& I) {
   const packed::Vec hz = packed::Vec{1.0, -1.0, 0.0, 0.0} * __builtin_shufflevector(I.h, I.h, 1, 0, 3, 3);

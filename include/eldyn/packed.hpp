@@ -99,6 +99,22 @@ struct Transform {
   __attribute__((always_inline)) Vec rotate_back(const Vec& x) const { return mul(row, x); }
   /// BXA m: [E w; E (v - r x w)].
   __attribute__((always_inline)) Motion apply(const Motion& m) const { return {rotate(m.w), rotate(m.v - cross(r, m.w))}; }
+  /// AXB m: motion in B back to A: [E^T w; E^T v + r x E^T w].
+  __attribute__((always_inline)) Motion apply_inverse(const Motion& m) const {
+    const Vec wa = rotate_back(m.w);
+    return {wa, rotate_back(m.v) + cross(r, wa)};
+  }
+  /// CXA = (CXB)(BXA) for this = BXA, left = CXB: E = E_left E, r = r + E^T r_left.
+  __attribute__((always_inline)) Transform then(const Transform& left) const {
+    Transform out;
+#pragma GCC unroll 3
+    for (int k = 0; k < 3; ++k) {
+      out.col[k] = left.rotate(col[k]);         // E_left (E e_k)
+      out.row[k] = rotate_back(left.row[k]);    // (E_left E)^T e_k = E^T (E_left^T e_k)
+    }
+    out.r = r + rotate_back(left.r);
+    return out;
+  }
   /// BXA^T f = AX*B f: [E^T n + r x E^T f; E^T f].
   __attribute__((always_inline)) Force apply_transpose(const Force& f) const {
     const Vec fa = rotate_back(f.f);

@@ -10,15 +10,15 @@ namespace eldyn {
 void jacobians(const Model& model, Data& data, const VectorRef& q) {
   check_vector("q", q, model.n());
   const Tree& t = model.tree();
-  detail::joint_transforms(model, data, q);
+  Data::Hot& h = data.hot;
+  detail::packed_joint_transforms(model, data, q);
   for (int i = 0; i < model.n(); ++i) {
     const size_t s = static_cast<size_t>(i);
     const int p = t.parent[s];
-    // iX_0 = Xup_i pX_0
-    data.X0[s] = p < 0 ? data.Xup[s] : data.X0[static_cast<size_t>(p)].then(data.Xup[s]);
-    // J_i = 0X_i S_i
-    const spatial::Motion S = data.X0[s].apply_inverse(joint::S_times(t.type[s], 1.0));
-    data.J.col(i) << S.w, S.v;
+    // iX_0 = Xup_i pX_0;  J_i = 0X_i S_i
+    h.X0[s] = p < 0 ? h.Xup[s] : h.X0[static_cast<size_t>(p)].then(h.Xup[s]);
+    const packed::Motion S = joint::S_transformed_back(t.type[s], h.X0[s]);
+    data.J.col(i) << S.w[0], S.w[1], S.w[2], S.v[0], S.v[1], S.v[2];
   }
 }
 
