@@ -44,26 +44,24 @@ struct Data {
   Eigen::VectorXd qdd;               ///< forward dynamics result (n)
   Eigen::LLT<Eigen::MatrixXd> llt;   ///< Cholesky factor of M (forward dynamics)
 
-  // --- the recursive algorithms (rnea.hpp, crba.hpp, aba.hpp); spatial quantities are in the
-  //     aligned joint frames of Model::tree() ---
+  // --- the recursive algorithms; spatial quantities are in the aligned joint frames of
+  //     Model::tree(). RNEA, g, C qd, CRBA, ABA and the Jacobians work on the packed copies in
+  //     `hot`; M^-1, the Coriolis matrix, the Christoffel symbols and external wrenches on
+  //     the spatial.hpp types here. ---
   Eigen::VectorXd sin_q, cos_q;         ///< sin q_i, cos q_i of the last joint transforms (n)
   std::vector<spatial::Transform> Xup;  ///< iX_parent(i) (n)
-  std::vector<spatial::Transform> X0;   ///< iX_0, only when external wrenches are given (n)
+  std::vector<spatial::Transform> X0;   ///< iX_0 (n)
   std::vector<spatial::Force> f_ext;    ///< external wrenches in body coordinates (n x 6)
-  std::vector<spatial::Motion> v;       ///< body spatial velocities (n x 6)
-  std::vector<spatial::Motion> a;       ///< body spatial accelerations, gravity included (n x 6)
-  std::vector<spatial::Motion> c;       ///< velocity-product accelerations v x S qd (n x 6)
-  std::vector<spatial::Force> f;        ///< body forces of RNEA (n x 6)
-  std::vector<spatial::Inertia> IC;     ///< composite rigid-body inertias of CRBA (n)
-  std::vector<spatial::ArticulatedInertia> IA;  ///< articulated-body inertias of ABA (n)
-  std::vector<spatial::Force> pA;       ///< articulated bias forces of ABA (n x 6)
-  std::vector<spatial::Force> U;        ///< IA S of ABA (n x 6)
-  Eigen::VectorXd d;                    ///< S^T IA S + rotor inertia of ABA (n)
-  Eigen::VectorXd u;                    ///< tau - S^T pA of ABA (n)
+  std::vector<spatial::Motion> v;       ///< body spatial velocities, C^T qd (n x 6)
+  std::vector<spatial::ArticulatedInertia> IA;  ///< articulated-body inertias of M^-1 (n)
+  std::vector<spatial::Force> U;        ///< IA S of M^-1 (n x 6)
+  Eigen::VectorXd d;                    ///< S^T IA S + rotor inertia of ABA and M^-1 (n)
+  Eigen::VectorXd u;                    ///< tau - tau_f - S^T pA of ABA (n)
   Eigen::VectorXd Cqd;                  ///< coriolis_forces: C(q, qd) qd (n)
   Eigen::VectorXd b;                    ///< bias_forces: C(q, qd) qd + g(q) (n)
 
-  /// The same quantities packed (packed.hpp), for the hot loops of RNEA, CRBA and ABA.
+  /// Packed quantities (packed.hpp) of RNEA, g, C qd, CRBA, ABA and the Jacobians, in the
+  /// aligned joint frames unless said otherwise.
   struct Hot {
     std::vector<packed::Transform> Xup;  ///< iX_parent(i) (n)
     std::vector<packed::Motion> v;       ///< body spatial velocities (n)

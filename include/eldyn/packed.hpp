@@ -76,7 +76,10 @@ ELDYN_PACKED Motion cross(const Motion& a, const Motion& b) {
   return {cross(a.w, b.w), cross(a.w, b.v) + cross(a.v, b.w)};
 }
 /// m . f
-ELDYN_PACKED double dot(const Motion& m, const Force& f) { return dot(m.w, f.n) + dot(m.v, f.f); }
+ELDYN_PACKED double dot(const Motion& m, const Force& f) {
+  const Vec p = m.w * f.n + m.v * f.f;
+  return p[0] + p[1] + p[2];
+}
 
 /// Plucker transform BXA = plx(E, r), E held by columns (for E x) and by rows (for E^T x).
 struct Transform {
