@@ -24,6 +24,10 @@ OPS = ["rnea", "crba", "gravity", "coriolis_forces", "coriolis_matrix", "christo
        "minv", "jacobians"]
 SCALING = {"chains": [("chain10", 10), ("chain20", 20), ("chain40", 40)],
            "ops": ["rnea", "aba", "crba", "coriolis_matrix", "christoffel"]}
+# The order each op should grow with on a chain, and the chains whose instruction counts are
+# fitted by a polynomial of that degree (so that the leading term's share can be shown).
+ORDER = {"rnea": 1, "aba": 1, "crba": 2, "coriolis_matrix": 2, "christoffel": 3}
+FIT_CHAINS = [("chain10", 10), ("chain20", 20), ("chain30", 30), ("chain40", 40)]
 UNIT = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
 
@@ -107,6 +111,24 @@ def fit_exponent(points):
     return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx
 
 
+def fit_polynomial(points, degree):
+    """Least-squares coefficients c_0..c_degree of sum c_k n^k (normal equations, pure Python)."""
+    m = degree + 1
+    A = [[sum(float(n) ** (i + j) for n, _ in points) for j in range(m)] for i in range(m)]
+    b = [sum(y * float(n) ** i for n, y in points) for i in range(m)]
+    for c in range(m):  # Gaussian elimination with partial pivoting
+        piv = max(range(c, m), key=lambda r: abs(A[r][c]))
+        A[c], A[piv], b[c], b[piv] = A[piv], A[c], b[piv], b[c]
+        for r in range(c + 1, m):
+            f = A[r][c] / A[c][c]
+            A[r] = [a - f * ac for a, ac in zip(A[r], A[c])]
+            b[r] -= f * b[c]
+    x = [0.0] * m
+    for r in reversed(range(m)):
+        x[r] = (b[r] - sum(A[r][k] * x[k] for k in range(r + 1, m))) / A[r][r]
+    return x
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", required=True, help="results directory")
@@ -148,14 +170,25 @@ def main():
     print("## Scaling (eldyn, chains)")
     print()
     ns = [n for _, n in SCALING["chains"]]
-    print("| op | " + " | ".join(f"n = {n} ns" for n in ns) + " | fitted exponent |")
-    print("|---|" + "---|" * (len(ns) + 1))
+    print("| op | " + " | ".join(f"n = {n} ns" for n in ns) +
+          " | fitted exponent | expected order | instructions fitted on n = 10, 20, 30, 40 "
+          "| leading term's share at n = 40 |")
+    print("|---|" + "---|" * (len(ns) + 4))
     for op in SCALING["ops"]:
         pts = [(n, times.get((robot, op, "eldyn"))) for robot, n in SCALING["chains"]]
         vals = " | ".join(fmt_ns(t) for _, t in pts)
         good = [(n, t) for n, t in pts if t]
         exp = f"{fit_exponent(good):.2f}" if len(good) >= 2 else "—"
-        print(f"| {op} | {vals} | {exp} |")
+        k = ORDER[op]
+        cg = [(n, ipc.get((robot, op, "eldyn"))) for robot, n in FIT_CHAINS]
+        cg = [(n, c) for n, c in cg if c]
+        fit, share = "—", "—"
+        if len(cg) > k:
+            c = fit_polynomial(cg, k)
+            fit = " + ".join(f"{c[d]:.3g} n^{d}" if d else f"{c[d]:.3g}" for d in range(k + 1))
+            total = sum(c[d] * 40.0 ** d for d in range(k + 1))
+            share = f"{100 * c[k] * 40.0 ** k / total:.0f} %"
+        print(f"| {op} | {vals} | {exp} | n^{k} | {fit} | {share} |")
 
     print()
     print("## Sanity checks at state 0 (max relative difference to eldyn; eldyn: to the textbook path)")
