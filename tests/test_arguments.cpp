@@ -46,7 +46,8 @@ TEST(Arguments, BadVectorsAreNamed) {
       {"bias_forces", [&](const Eigen::VectorXd& q) { bias_forces(model, data, q, ok); }},
       {"crba", [&](const Eigen::VectorXd& q) { crba(model, data, q); }},
       {"aba", [&](const Eigen::VectorXd& q) { aba(model, data, q, ok, ok); }},
-      {"mass_matrix_inverse", [&](const Eigen::VectorXd& q) { mass_matrix_inverse(model, data, q); }},
+      {"mass_matrix_inverse",
+       [&](const Eigen::VectorXd& q) { mass_matrix_inverse(model, data, q); }},
       {"jacobians", [&](const Eigen::VectorXd& q) { jacobians(model, data, q); }},
       {"coriolis_matrix", [&](const Eigen::VectorXd& q) { coriolis_matrix(model, data, q, ok); }},
       {"christoffel", [&](const Eigen::VectorXd& q) { christoffel(model, data, q); }},
@@ -60,9 +61,12 @@ TEST(Arguments, BadVectorsAreNamed) {
     EXPECT_EQ(message_of([&] { call(huge); }), "(no exception)") << name;
   }
   // the other arguments are named too
-  EXPECT_EQ(message_of([&] { rnea(model, data, ok, ok, nan); }), "qdd[4] is not a finite number (nan)");
-  EXPECT_EQ(message_of([&] { aba(model, data, ok, inf, ok); }), "qd[1] is not a finite number (-inf)");
-  EXPECT_EQ(message_of([&] { aba(model, data, ok, ok, nan); }), "tau[4] is not a finite number (nan)");
+  EXPECT_EQ(message_of([&] { rnea(model, data, ok, ok, nan); }),
+            "qdd[4] is not a finite number (nan)");
+  EXPECT_EQ(message_of([&] { aba(model, data, ok, inf, ok); }),
+            "qd[1] is not a finite number (-inf)");
+  EXPECT_EQ(message_of([&] { aba(model, data, ok, ok, nan); }),
+            "tau[4] is not a finite number (nan)");
 }
 
 }  // namespace

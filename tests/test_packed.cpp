@@ -50,8 +50,12 @@ Eigen::Matrix<double, 6, 6> six(const packed::ArticulatedInertia& I) {
   return M;
 }
 // lane 3 of every packed vector stays 0
-bool lane3_zero(const packed::Force& f) { return f.n[3] == 0 && f.f[3] == 0; }
-bool lane3_zero(const packed::Motion& m) { return m.w[3] == 0 && m.v[3] == 0; }
+bool lane3_zero(const packed::Force& f) {
+  return f.n[3] == 0 && f.f[3] == 0;
+}
+bool lane3_zero(const packed::Motion& m) {
+  return m.w[3] == 0 && m.v[3] == 0;
+}
 
 struct Sample {
   spatial::Transform X;
@@ -86,8 +90,9 @@ TEST(Packed, TransformsAndProductsMatchSpatial) {
     const Sample s2 = draw(rng);
     const packed::Transform XC = X.then(packed::Transform::from(s2.X));
     EXPECT_LT((six(XC.apply(m)) - six(s2.X.apply(s.X.apply(s.m)))).norm(), kTol);
-    EXPECT_LT((six(XC.apply_transpose(f)) - six(s.X.apply_transpose(s2.X.apply_transpose(s.f)))).norm(),
-              kTol);
+    EXPECT_LT(
+        (six(XC.apply_transpose(f)) - six(s.X.apply_transpose(s2.X.apply_transpose(s.f)))).norm(),
+        kTol);
     // cross products and the dot product
     const packed::Motion m2 = packed::load(s2.m);
     EXPECT_LT((six(packed::cross(m, f)) - six(spatial::cross(s.m, s.f))).norm(), kTol);
@@ -108,7 +113,8 @@ TEST(Packed, TransformsAndProductsMatchSpatial) {
     A.subtract_outer(f, 0.25);
     EXPECT_LT((six(A) - six(A_ref)).norm(), kTol);
     EXPECT_LT((six(A * m) - six(A_ref * s.m)).norm(), kTol);
-    EXPECT_LT((six(packed::transformed_back(A, X)) - six(A_ref.transformed_back(s.X))).norm(), 1e-12);
+    EXPECT_LT((six(packed::transformed_back(A, X)) - six(A_ref.transformed_back(s.X))).norm(),
+              1e-12);
   }
 }
 
@@ -125,7 +131,8 @@ TEST(Packed, JointOperationsMatchSpatial) {
     joint::transform(type, q, std::sin(q), std::cos(q), packed::Transform::from(s.X), X);
     const packed::Motion m = packed::load(s.m);
     EXPECT_LT((six(X.apply(m)) - six(X_ref.apply(s.m))).norm(), kTol);
-    EXPECT_LT((six(X.apply_transpose(packed::load(s.f))) - six(X_ref.apply_transpose(s.f))).norm(), kTol);
+    EXPECT_LT((six(X.apply_transpose(packed::load(s.f))) - six(X_ref.apply_transpose(s.f))).norm(),
+              kTol);
     // S x added, S^T f, m x (S x), I S, IA S, 0X_i S
     packed::Motion mS = m;
     joint::add_S_times(type, x, mS);
@@ -136,10 +143,14 @@ TEST(Packed, JointOperationsMatchSpatial) {
     const packed::Inertia I = packed::Inertia::from(s.I);
     EXPECT_LT((six(joint::I_S(type, I)) - six(joint::I_S(type, s.I))).norm(), kTol);
     const spatial::ArticulatedInertia A_ref = spatial::ArticulatedInertia::from(s.I);
-    EXPECT_LT((six(joint::I_S(type, packed::ArticulatedInertia::from(I))) - six(joint::I_S(type, A_ref))).norm(),
-              kTol);
-    EXPECT_LT((six(joint::S_transformed_back(type, X)) - six(joint::S_transformed_back(type, X_ref))).norm(),
-              kTol);
+    EXPECT_LT(
+        (six(joint::I_S(type, packed::ArticulatedInertia::from(I))) - six(joint::I_S(type, A_ref)))
+            .norm(),
+        kTol);
+    EXPECT_LT(
+        (six(joint::S_transformed_back(type, X)) - six(joint::S_transformed_back(type, X_ref)))
+            .norm(),
+        kTol);
   }
 }
 

@@ -38,8 +38,8 @@ TEST(Sincos, MatchesLibmOnEachRange) {
 
 TEST(Sincos, SpecialAngles) {
   const double pi = 3.14159265358979323846;
-  std::vector<double> x = {0.0, -0.0, pi / 6, pi / 4, pi / 2, 3 * pi / 4, pi, -pi / 2,
-                           -pi, 2 * pi, 1e5, -1e5, 1e5 + 1, 1e6, -3e8, 1e300};
+  std::vector<double> x = {0.0, -0.0,   pi / 6, pi / 4, pi / 2,  3 * pi / 4, pi,   -pi / 2,
+                           -pi, 2 * pi, 1e5,    -1e5,   1e5 + 1, 1e6,        -3e8, 1e300};
   std::vector<double> s(x.size()), c(x.size());
   eldyn::math::sincos(x.data(), s.data(), c.data(), static_cast<int>(x.size()));
   for (size_t i = 0; i < x.size(); ++i) {

@@ -26,7 +26,8 @@ namespace detail {
 inline bool all_finite(const double* x, Eigen::Index n) {
   constexpr std::uint64_t kExponent = 0x7ff0000000000000ull, kCarry = 1ull << 52;
   std::uint64_t any = 0;
-  for (Eigen::Index i = 0; i < n; ++i) any |= (std::bit_cast<std::uint64_t>(x[i]) & kExponent) + kCarry;
+  for (Eigen::Index i = 0; i < n; ++i)
+    any |= (std::bit_cast<std::uint64_t>(x[i]) & kExponent) + kCarry;
   return (any >> 63) == 0;
 }
 /// Throws the std::invalid_argument that check_vector describes.
@@ -38,7 +39,8 @@ inline bool all_finite(const double* x, Eigen::Index n) {
 /// `name` is the argument's name as the user knows it ("q", "qd", "tau").
 inline void check_vector(const char* name, const Eigen::Ref<const Eigen::VectorXd>& v,
                          Eigen::Index expected) {
-  if (v.size() == expected && detail::all_finite(v.data(), v.size())) [[likely]] return;
+  if (v.size() == expected && detail::all_finite(v.data(), v.size())) [[likely]]
+    return;
   detail::throw_bad_vector(name, v, expected);
 }
 

@@ -19,8 +19,8 @@ using spatial::Transform;
 
 /// Xup = XJ(q) Xtree, with sin q and cos q given (revolute). Revolute: XJ = rot_z(q), so
 /// E = Rz(q)^T E_tree; prismatic: XJ = xlt(q e_z), so r = r_tree + q E_tree^T e_z.
-inline void transform(JointType type, double q, double sin_q, double cos_q,
-                      const Transform& X_tree, Transform& Xup) {
+inline void transform(JointType type, double q, double sin_q, double cos_q, const Transform& X_tree,
+                      Transform& Xup) {
   if (type == JointType::revolute) {
     const Eigen::Matrix3d& E = X_tree.E;
     Xup.E.row(0) = cos_q * E.row(0) + sin_q * E.row(1);
@@ -68,7 +68,9 @@ inline Force I_S(JointType type, const ArticulatedInertia& I) {
 }
 
 /// S: the joint's unit motion, [e_z; 0] (revolute) or [0; e_z] (prismatic).
-inline Motion S(JointType type) { return S_times(type, 1.0); }
+inline Motion S(JointType type) {
+  return S_times(type, 1.0);
+}
 
 /// AXB S for X = BXA (B the joint frame): the joint's unit motion expressed in frame A, e.g. in
 /// the root frame with X = iX_0. With z = E^T e_z: revolute [z; r x z], prismatic [0; z].
@@ -83,14 +85,15 @@ inline Motion S_transformed_back(JointType type, const Transform& X) {
 /// Xup = XJ(q) Xtree, packed. Revolute: the rows of E = Rz(q)^T E_tree are [c r0 + s r1;
 /// c r1 - s r0; r2], and each column [x, y, z] of E_tree becomes [c x + s y, c y - s x, z].
 ELDYN_PACKED void transform(JointType type, double q, double sin_q, double cos_q,
-                      const packed::Transform& X_tree, packed::Transform& Xup) {
+                            const packed::Transform& X_tree, packed::Transform& Xup) {
   if (type == JointType::revolute) {
     Xup.row[0] = cos_q * X_tree.row[0] + sin_q * X_tree.row[1];
     Xup.row[1] = cos_q * X_tree.row[1] - sin_q * X_tree.row[0];
     Xup.row[2] = X_tree.row[2];
     const packed::Vec c{cos_q, cos_q, 1.0, 0.0}, s{sin_q, -sin_q, 0.0, 0.0};
     for (int k = 0; k < 3; ++k)
-      Xup.col[k] = c * X_tree.col[k] + s * __builtin_shufflevector(X_tree.col[k], X_tree.col[k], 1, 0, 2, 3);
+      Xup.col[k] =
+          c * X_tree.col[k] + s * __builtin_shufflevector(X_tree.col[k], X_tree.col[k], 1, 0, 2, 3);
     Xup.r = X_tree.r;
   } else {
     Xup = X_tree;
@@ -126,7 +129,8 @@ ELDYN_PACKED packed::Motion S_transformed_back(JointType type, const packed::Tra
 
 /// I S, packed: [Ibar e_z; -h x e_z] (revolute), [h x e_z; m e_z] (prismatic).
 ELDYN_PACKED packed::Force I_S(JointType type, const packed::Inertia& I) {
-  const packed::Vec hz = packed::Vec{1.0, -1.0, 0.0, 0.0} * __builtin_shufflevector(I.h, I.h, 1, 0, 3, 3);
+  const packed::Vec hz =
+      packed::Vec{1.0, -1.0, 0.0, 0.0} * __builtin_shufflevector(I.h, I.h, 1, 0, 3, 3);
   if (type == JointType::revolute) return {I.Ibar[2], -hz};
   return {hz, packed::Vec{0.0, 0.0, I.m, 0.0}};
 }

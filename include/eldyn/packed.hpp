@@ -25,17 +25,27 @@ using Vec = double __attribute__((vector_size(32)));
 /// reading the vector back stalls the store-to-load forwarding).
 inline constexpr Vec kUnit[3] = {{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}};
 
-ELDYN_PACKED Vec load(const Eigen::Vector3d& x) { return Vec{x.x(), x.y(), x.z(), 0.0}; }
-ELDYN_PACKED Eigen::Vector3d to_eigen(const Vec& x) { return {x[0], x[1], x[2]}; }
+ELDYN_PACKED Vec load(const Eigen::Vector3d& x) {
+  return Vec{x.x(), x.y(), x.z(), 0.0};
+}
+ELDYN_PACKED Eigen::Vector3d to_eigen(const Vec& x) {
+  return {x[0], x[1], x[2]};
+}
 
 /// [y, z, x, 0]
-ELDYN_PACKED Vec yzx(const Vec& a) { return __builtin_shufflevector(a, a, 1, 2, 0, 3); }
+ELDYN_PACKED Vec yzx(const Vec& a) {
+  return __builtin_shufflevector(a, a, 1, 2, 0, 3);
+}
 /// [a_k, a_k, a_k, a_k]
 template <int k>
-ELDYN_PACKED Vec broadcast(const Vec& a) { return __builtin_shufflevector(a, a, k, k, k, k); }
+ELDYN_PACKED Vec broadcast(const Vec& a) {
+  return __builtin_shufflevector(a, a, k, k, k, k);
+}
 
 /// a x b = yzx(a * yzx(b) - yzx(a) * b).
-ELDYN_PACKED Vec cross(const Vec& a, const Vec& b) { return yzx(a * yzx(b) - yzx(a) * b); }
+ELDYN_PACKED Vec cross(const Vec& a, const Vec& b) {
+  return yzx(a * yzx(b) - yzx(a) * b);
+}
 /// a . b
 ELDYN_PACKED double dot(const Vec& a, const Vec& b) {
   const Vec p = a * b;
@@ -49,23 +59,47 @@ ELDYN_PACKED Vec mul(const Vec c[3], const Vec& x) {
 /// Spatial motion vector [w; v].
 struct Motion {
   Vec w{}, v{};
-  __attribute__((always_inline)) Motion operator+(const Motion& o) const { return {w + o.w, v + o.v}; }
-  __attribute__((always_inline)) Motion& operator+=(const Motion& o) { w += o.w; v += o.v; return *this; }
+  __attribute__((always_inline)) Motion operator+(const Motion& o) const {
+    return {w + o.w, v + o.v};
+  }
+  __attribute__((always_inline)) Motion& operator+=(const Motion& o) {
+    w += o.w;
+    v += o.v;
+    return *this;
+  }
 };
 
 /// Spatial force vector [n; f].
 struct Force {
   Vec n{}, f{};
-  __attribute__((always_inline)) Force operator+(const Force& o) const { return {n + o.n, f + o.f}; }
-  __attribute__((always_inline)) Force operator-(const Force& o) const { return {n - o.n, f - o.f}; }
+  __attribute__((always_inline)) Force operator+(const Force& o) const {
+    return {n + o.n, f + o.f};
+  }
+  __attribute__((always_inline)) Force operator-(const Force& o) const {
+    return {n - o.n, f - o.f};
+  }
   __attribute__((always_inline)) Force operator*(double s) const { return {n * s, f * s}; }
-  __attribute__((always_inline)) Force& operator+=(const Force& o) { n += o.n; f += o.f; return *this; }
-  __attribute__((always_inline)) Force& operator-=(const Force& o) { n -= o.n; f -= o.f; return *this; }
+  __attribute__((always_inline)) Force& operator+=(const Force& o) {
+    n += o.n;
+    f += o.f;
+    return *this;
+  }
+  __attribute__((always_inline)) Force& operator-=(const Force& o) {
+    n -= o.n;
+    f -= o.f;
+    return *this;
+  }
 };
 
-ELDYN_PACKED Motion load(const spatial::Motion& m) { return {load(m.w), load(m.v)}; }
-ELDYN_PACKED Force load(const spatial::Force& f) { return {load(f.n), load(f.f)}; }
-ELDYN_PACKED spatial::Force to_spatial(const Force& f) { return {to_eigen(f.n), to_eigen(f.f)}; }
+ELDYN_PACKED Motion load(const spatial::Motion& m) {
+  return {load(m.w), load(m.v)};
+}
+ELDYN_PACKED Force load(const spatial::Force& f) {
+  return {load(f.n), load(f.f)};
+}
+ELDYN_PACKED spatial::Force to_spatial(const Force& f) {
+  return {to_eigen(f.n), to_eigen(f.f)};
+}
 
 /// m x* f (crf): [w x n + v x f; w x f].
 ELDYN_PACKED Force cross(const Motion& m, const Force& f) {
@@ -101,7 +135,9 @@ struct Transform {
   /// E^T x
   __attribute__((always_inline)) Vec rotate_back(const Vec& x) const { return mul(row, x); }
   /// BXA m: [E w; E (v - r x w)].
-  __attribute__((always_inline)) Motion apply(const Motion& m) const { return {rotate(m.w), rotate(m.v - cross(r, m.w))}; }
+  __attribute__((always_inline)) Motion apply(const Motion& m) const {
+    return {rotate(m.w), rotate(m.v - cross(r, m.w))};
+  }
   /// AXB m: motion in B back to A: [E^T w; E^T v + r x E^T w].
   __attribute__((always_inline)) Motion apply_inverse(const Motion& m) const {
     const Vec wa = rotate_back(m.w);
@@ -112,8 +148,8 @@ struct Transform {
     Transform out;
 #pragma GCC unroll 3
     for (int k = 0; k < 3; ++k) {
-      out.col[k] = left.rotate(col[k]);         // E_left (E e_k)
-      out.row[k] = rotate_back(left.row[k]);    // (E_left E)^T e_k = E^T (E_left^T e_k)
+      out.col[k] = left.rotate(col[k]);       // E_left (E e_k)
+      out.row[k] = rotate_back(left.row[k]);  // (E_left E)^T e_k = E^T (E_left^T e_k)
     }
     out.r = r + rotate_back(left.r);
     return out;
@@ -157,8 +193,8 @@ ELDYN_PACKED Inertia transformed_back(const Inertia& I, const Transform& X) {
 #pragma GCC unroll 3
   for (int k = 0; k < 3; ++k) {
     // column k: E^T Ibar E e_k + alpha e_k - a r_k - r h_A,k
-    out.Ibar[k] = X.rotate_back(mul(I.Ibar, X.col[k])) + alpha * kUnit[k] - a * X.r[k] -
-                  X.r * out.h[k];
+    out.Ibar[k] =
+        X.rotate_back(mul(I.Ibar, X.col[k])) + alpha * kUnit[k] - a * X.r[k] - X.r * out.h[k];
   }
   return out;
 }

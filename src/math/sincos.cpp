@@ -1,5 +1,6 @@
 // Vectorizable sin / cos (see sincos.hpp). x = j pi/2 + r with j = round(x 2/pi), |r| <= pi/4;
 // sin x and cos x are +-sin r or +-cos r by the quadrant j mod 4.
+#include <array>
 #include <cmath>
 #include <eldyn/sincos.hpp>
 
@@ -15,20 +16,30 @@ constexpr double k2OverPi = 6.36619772367581382433e-01;
 constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52
 constexpr double kMaxReduced = 1e5;
 
+// c[0] + z (c[1] + z (c[2] + ...)) by Horner's rule.
+template <size_t N>
+inline double horner(const std::array<double, N>& c, double z) {
+  double p = c[N - 1];
+  for (size_t k = N - 1; k > 0; --k) p = c[k - 1] + z * p;
+  return p;
+}
+
+// Taylor coefficients (-1)^k / (2k + 1)! for k >= 1 and (-1)^k / (2k)! for k >= 2.
+constexpr std::array<double, 8> kSin = {
+    -1.0 / 6,        1.0 / 120,        -1.0 / 5040,          1.0 / 362880,
+    -1.0 / 39916800, 1.0 / 6227020800, -1.0 / 1307674368000, 1.0 / 355687428096000};
+constexpr std::array<double, 8> kCos = {
+    1.0 / 24,        -1.0 / 720,         1.0 / 40320,          -1.0 / 3628800,
+    1.0 / 479001600, -1.0 / 87178291200, 1.0 / 20922789888000, -1.0 / 6402373705728000};
+
 // sin r = r + r z (-1/3! + z (1/5! - ...)), z = r^2: truncation below 1e-19 on |r| <= pi/4.
 inline double sin_taylor(double r, double z) {
-  const double p =
-      -1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
-      z * (1.0 / 6227020800 + z * (-1.0 / 1307674368000 + z * (1.0 / 355687428096000)))))));
-  return r + r * z * p;
+  return r + r * z * horner(kSin, z);
 }
 
 // cos r = 1 - z / 2 + z^2 (1/4! - z (1/6! - ...)): truncation below 1e-20 on |r| <= pi/4.
 inline double cos_taylor(double z) {
-  const double p =
-      1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 + z * (1.0 / 479001600 +
-      z * (-1.0 / 87178291200 + z * (1.0 / 20922789888000 + z * (-1.0 / 6402373705728000)))))));
-  return 1.0 - 0.5 * z + z * z * p;
+  return 1.0 - 0.5 * z + z * z * horner(kCos, z);
 }
 
 }  // namespace
