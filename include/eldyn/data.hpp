@@ -46,21 +46,19 @@ struct Data {
 
   // --- the recursive algorithms; spatial quantities are in the aligned joint frames of
   //     Model::tree(). RNEA, g, C qd, CRBA, ABA and the Jacobians work on the packed copies in
-  //     `hot`; M^-1, the Coriolis matrix, the Christoffel symbols and external wrenches on
-  //     the spatial.hpp types here. ---
+  //     `hot`, and so does M^-1; the Coriolis matrix, the Christoffel symbols and external
+  //     wrenches use the spatial.hpp types here. ---
   Eigen::VectorXd sin_q, cos_q;         ///< sin q_i, cos q_i of the last joint transforms (n)
   std::vector<spatial::Transform> Xup;  ///< iX_parent(i) (n)
   std::vector<spatial::Transform> X0;   ///< iX_0 (n)
   std::vector<spatial::Force> f_ext;    ///< external wrenches in body coordinates (n x 6)
   std::vector<spatial::Motion> v;       ///< body spatial velocities, C^T qd (n x 6)
-  std::vector<spatial::ArticulatedInertia> IA;  ///< articulated-body inertias of M^-1 (n)
-  std::vector<spatial::Force> U;        ///< IA S of M^-1 (n x 6)
   Eigen::VectorXd d;                    ///< S^T IA S + rotor inertia of ABA and M^-1 (n)
   Eigen::VectorXd u;                    ///< tau - tau_f - S^T pA of ABA (n)
   Eigen::VectorXd Cqd;                  ///< coriolis_forces: C(q, qd) qd (n)
   Eigen::VectorXd b;                    ///< bias_forces: C(q, qd) qd + g(q) (n)
 
-  /// Packed quantities (packed.hpp) of RNEA, g, C qd, CRBA, ABA and the Jacobians, in the
+  /// Packed quantities (packed.hpp) of RNEA, g, C qd, CRBA, ABA, M^-1 and the Jacobians, in the
   /// aligned joint frames unless said otherwise.
   struct Hot {
     std::vector<packed::Transform> Xup;  ///< iX_parent(i) (n)
@@ -73,12 +71,14 @@ struct Data {
     std::vector<packed::Motion> c;       ///< velocity-product accelerations v x S qd of ABA (n)
     std::vector<packed::ArticulatedInertia> IA;  ///< articulated-body inertias of ABA (n)
     std::vector<packed::Force> pA;       ///< articulated bias forces of ABA (n)
+    /// M^-1: articulated forces of body i per unit torque at joint j, F[i n + j] (n x n)
+    std::vector<packed::Force> F;
+    /// M^-1: accelerations of body i per unit torque at joint j, P[i n + j] (n x n)
+    std::vector<packed::Motion> P;
   } hot;
 
   // --- M^-1 (minv.hpp) and the link Jacobians (jacobians.hpp) ---
   Eigen::MatrixXd Minv;         ///< M(q)^-1, rotor inertia included (n x n)
-  std::vector<Matrix6X> F;      ///< articulated forces per unit joint torque, rows [n; f] (n x 6 x n)
-  std::vector<Matrix6X> P;      ///< body accelerations per unit joint torque, rows [w; v] (n x 6 x n)
   Matrix6X J;                   ///< joint motion axes in the root frame, column j = S_j as [w; v]
                                 ///< at the root origin; link i's spatial Jacobian is the columns
                                 ///< of the joints that support it (6 x n)
