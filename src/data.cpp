@@ -34,7 +34,7 @@ Data::Data(const Model& model)
           std::vector<packed::Motion>(static_cast<size_t>(n)),
           std::vector<packed::Motion>(static_cast<size_t>(n)),
           std::vector<packed::Force>(static_cast<size_t>(n)),
-          std::vector<packed::Transform>(static_cast<size_t>(n)),
+          std::vector<packed::BackTransform>(static_cast<size_t>(n)),
           std::vector<packed::Motion>(static_cast<size_t>(n)),
           std::vector<packed::Inertia>(static_cast<size_t>(n)),
           std::vector<packed::Motion>(static_cast<size_t>(n)),

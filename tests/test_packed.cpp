@@ -93,6 +93,13 @@ TEST(Packed, TransformsAndProductsMatchSpatial) {
     EXPECT_LT(
         (six(XC.apply_transpose(f)) - six(s.X.apply_transpose(s2.X.apply_transpose(s.f)))).norm(),
         kTol);
+    // the back part of the composition, composed on its own
+    const packed::BackTransform BC = packed::back(X).then(packed::Transform::from(s2.X));
+    EXPECT_LT(
+        (six(BC.apply_transpose(f)) - six(s.X.apply_transpose(s2.X.apply_transpose(s.f)))).norm(),
+        kTol);
+    EXPECT_LT((six(BC.apply_inverse(m)) - six(s.X.apply_inverse(s2.X.apply_inverse(s.m)))).norm(),
+              kTol);
     // cross products and the dot product
     const packed::Motion m2 = packed::load(s2.m);
     EXPECT_LT((six(packed::cross(m, f)) - six(spatial::cross(s.m, s.f))).norm(), kTol);
@@ -147,10 +154,10 @@ TEST(Packed, JointOperationsMatchSpatial) {
         (six(joint::I_S(type, packed::ArticulatedInertia::from(I))) - six(joint::I_S(type, A_ref)))
             .norm(),
         kTol);
-    EXPECT_LT(
-        (six(joint::S_transformed_back(type, X)) - six(joint::S_transformed_back(type, X_ref)))
-            .norm(),
-        kTol);
+    EXPECT_LT((six(joint::S_transformed_back(type, packed::back(X))) -
+               six(joint::S_transformed_back(type, X_ref)))
+                  .norm(),
+              kTol);
   }
 }
 

@@ -65,7 +65,7 @@ struct Data {
     std::vector<packed::Motion> v;       ///< body spatial velocities (n)
     std::vector<packed::Motion> a;       ///< body spatial accelerations, gravity included (n)
     std::vector<packed::Force> f;        ///< body forces of RNEA (n)
-    std::vector<packed::Transform> X0;   ///< iX_0 (n)
+    std::vector<packed::BackTransform> X0;  ///< iX_0, its back part (n)
     std::vector<packed::Motion> S0;      ///< joint motion axes 0X_i S_i in the root frame (n)
     std::vector<packed::Inertia> IC;     ///< composite rigid-body inertias of CRBA (n)
     std::vector<packed::Motion> c;       ///< velocity-product accelerations v x S qd of ABA (n)

@@ -121,7 +121,7 @@ ELDYN_PACKED packed::Motion cross_S(JointType type, const packed::Motion& m, dou
 }
 
 /// AXB S for X = BXA, packed: [z; r x z] (revolute), [0; z] (prismatic), z = E^T e_z.
-ELDYN_PACKED packed::Motion S_transformed_back(JointType type, const packed::Transform& X) {
+ELDYN_PACKED packed::Motion S_transformed_back(JointType type, const packed::BackTransform& X) {
   const packed::Vec& z = X.row[2];
   if (type == JointType::revolute) return {z, packed::cross(X.r, z)};
   return {packed::Vec{}, z};

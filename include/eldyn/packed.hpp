@@ -161,6 +161,38 @@ struct Transform {
   }
 };
 
+/// The part of BXA = plx(E, r) that maps back from B to A: E by rows (= E^T by columns) and
+/// r. Enough for B's forces and motions expressed in A, at half the cost of composing a full
+/// Transform; used for iX_0 (B = body i, A = the root).
+struct BackTransform {
+  Vec row[3]{};  ///< rows of E
+  Vec r{};       ///< origin of B in A coordinates
+
+  /// E^T x
+  __attribute__((always_inline)) Vec rotate_back(const Vec& x) const { return mul(row, x); }
+  /// The back part of (CXB)(BXA) for this = BXA, left = CXB: rows of E_left E are
+  /// E^T (rows of E_left), and r = r + E^T r_left.
+  __attribute__((always_inline)) BackTransform then(const Transform& left) const {
+    return {{rotate_back(left.row[0]), rotate_back(left.row[1]), rotate_back(left.row[2])},
+            r + rotate_back(left.r)};
+  }
+  /// BXA^T f = AX*B f: [E^T n + r x E^T f; E^T f].
+  __attribute__((always_inline)) Force apply_transpose(const Force& f) const {
+    const Vec fa = rotate_back(f.f);
+    return {rotate_back(f.n) + cross(r, fa), fa};
+  }
+  /// AXB m: [E^T w; E^T v + r x E^T w].
+  __attribute__((always_inline)) Motion apply_inverse(const Motion& m) const {
+    const Vec wa = rotate_back(m.w);
+    return {wa, rotate_back(m.v) + cross(r, wa)};
+  }
+};
+
+/// The back part of a transform.
+ELDYN_PACKED BackTransform back(const Transform& X) {
+  return {{X.row[0], X.row[1], X.row[2]}, X.r};
+}
+
 /// Rigid-body spatial inertia about the frame origin: m, h = m c, Ibar (symmetric: its
 /// columns are its rows).
 struct Inertia {

@@ -20,7 +20,7 @@ void crba(const Model& model, Data& data, const VectorRef& q) {
   for (int i = 0; i < n; ++i) {
     const size_t s = static_cast<size_t>(i);
     const int p = t.parent[s];
-    h.X0[s] = p < 0 ? h.Xup[s] : h.X0[static_cast<size_t>(p)].then(h.Xup[s]);
+    h.X0[s] = p < 0 ? packed::back(h.Xup[s]) : h.X0[static_cast<size_t>(p)].then(h.Xup[s]);
     h.S0[s] = joint::S_transformed_back(t.type[s], h.X0[s]);
     h.IC[s] = t.I_packed[s];
   }

@@ -16,7 +16,7 @@ void jacobians(const Model& model, Data& data, const VectorRef& q) {
     const size_t s = static_cast<size_t>(i);
     const int p = t.parent[s];
     // iX_0 = Xup_i pX_0;  J_i = 0X_i S_i
-    h.X0[s] = p < 0 ? h.Xup[s] : h.X0[static_cast<size_t>(p)].then(h.Xup[s]);
+    h.X0[s] = p < 0 ? packed::back(h.Xup[s]) : h.X0[static_cast<size_t>(p)].then(h.Xup[s]);
     const packed::Motion S = joint::S_transformed_back(t.type[s], h.X0[s]);
     data.J.col(i) << S.w[0], S.w[1], S.w[2], S.v[0], S.v[1], S.v[2];
   }
