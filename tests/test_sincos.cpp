@@ -50,6 +50,19 @@ TEST(Sincos, SpecialAngles) {
   EXPECT_EQ(c[0], 1.0);
 }
 
+TEST(Sincos, EveryLengthAndBlockRemainder) {
+  // blocks of four with an overlapping last block, and the padded path for n < 4
+  for (int n = 0; n <= 9; ++n) {
+    std::vector<double> x(static_cast<size_t>(n)), s(x.size(), 7.0), c(x.size(), 7.0);
+    for (int i = 0; i < n; ++i) x[static_cast<size_t>(i)] = 0.7 * i - 2.0;
+    eldyn::math::sincos(x.data(), s.data(), c.data(), n);
+    for (size_t i = 0; i < x.size(); ++i) {
+      EXPECT_NEAR(s[i], std::sin(x[i]), 2.3e-16) << "n = " << n << ", i = " << i;
+      EXPECT_NEAR(c[i], std::cos(x[i]), 2.3e-16) << "n = " << n << ", i = " << i;
+    }
+  }
+}
+
 TEST(Sincos, NonFiniteGiveNaN) {
   std::vector<double> x = {std::numeric_limits<double>::infinity(),
                            -std::numeric_limits<double>::infinity(),

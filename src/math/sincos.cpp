@@ -1,5 +1,5 @@
-// Vectorizable sin / cos (see sincos.hpp). x = j pi/2 + r with j = round(x 2/pi), |r| <= pi/4;
-// sin x and cos x are +-sin r or +-cos r by the quadrant j mod 4.
+// sin / cos four angles at a time (see sincos.hpp). x = j pi/2 + r with j = round(x 2/pi), |r| <=
+// pi/4; sin x and cos x are +-sin r or +-cos r by the quadrant j mod 4.
 #include <array>
 #include <cmath>
 #include <eldyn/sincos.hpp>
@@ -16,10 +16,14 @@ constexpr double k2OverPi = 6.36619772367581382433e-01;
 constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52
 constexpr double kMaxReduced = 1e5;
 
+// Four lanes at a time: GCC/Clang vector extensions (AVX, or two SSE2 halves).
+using V = double __attribute__((vector_size(32)));
+using Mask = long long __attribute__((vector_size(32)));  // lanes all ones (true) or zero
+
 // c[0] + z (c[1] + z (c[2] + ...)) by Horner's rule.
 template <size_t N>
-inline double horner(const std::array<double, N>& c, double z) {
-  double p = c[N - 1];
+inline V horner(const std::array<double, N>& c, V z) {
+  V p = V{} + c[N - 1];
   for (size_t k = N - 1; k > 0; --k) p = c[k - 1] + z * p;
   return p;
 }
@@ -32,32 +36,53 @@ constexpr std::array<double, 8> kCos = {
     1.0 / 24,        -1.0 / 720,         1.0 / 40320,          -1.0 / 3628800,
     1.0 / 479001600, -1.0 / 87178291200, 1.0 / 20922789888000, -1.0 / 6402373705728000};
 
-// sin r = r + r z (-1/3! + z (1/5! - ...)), z = r^2: truncation below 1e-19 on |r| <= pi/4.
-inline double sin_taylor(double r, double z) {
-  return r + r * z * horner(kSin, z);
-}
-
-// cos r = 1 - z / 2 + z^2 (1/4! - z (1/6! - ...)): truncation below 1e-20 on |r| <= pi/4.
-inline double cos_taylor(double z) {
-  return 1.0 - 0.5 * z + z * z * horner(kCos, z);
+// sin and cos of four angles; `outside` marks the lanes beyond the reduction's range.
+inline void sincos4(V x, V& s, V& c, Mask& outside) {
+  // j = round(x 2/pi), r = x - j pi/2, quadrant m = j mod 4 = j - 4 floor(j / 4)
+  const V j = (x * k2OverPi + kRound) - kRound;
+  const V r = (x - j * kPio2Hi) - j * kPio2Lo;
+  const V m = j - 4.0 * (((0.25 * j - 0.375) + kRound) - kRound);
+  // sin r = r + r z (-1/3! + z (1/5! - ...)), cos r = 1 - z / 2 + z^2 (1/4! - ...), z = r^2:
+  // truncation below 1e-19 on |r| <= pi/4
+  const V z = r * r;
+  const V sr = r + r * z * horner(kSin, z);
+  const V cr = 1.0 - 0.5 * z + z * z * horner(kCos, z);
+  // m = 0: (sin r, cos r); 1: (cos r, -sin r); 2: (-sin r, -cos r); 3: (-cos r, sin r)
+  const Mask odd = (m == 1.0) | (m == 3.0);
+  const V sv = odd ? cr : sr, cv = odd ? sr : cr;
+  s = m >= 2.0 ? -sv : sv;
+  c = ((m == 1.0) | (m == 2.0)) ? -cv : cv;
+  outside |= ~((x <= kMaxReduced) & (x >= -kMaxReduced));  // NaN compares false
 }
 
 }  // namespace
 
 void sincos(const double* x, double* s, double* c, int n) {
-  for (int i = 0; i < n; ++i) {
-    // j = round(x 2/pi), r = x - j pi/2, quadrant m = j mod 4 = j - 4 floor(j / 4)
-    const double j = (x[i] * k2OverPi + kRound) - kRound;
-    const double r = (x[i] - j * kPio2Hi) - j * kPio2Lo;
-    const double m = j - 4.0 * (((0.25 * j - 0.375) + kRound) - kRound);
-    const double z = r * r;
-    const double sr = sin_taylor(r, z), cr = cos_taylor(z);
-    // m = 0: (sin r, cos r); 1: (cos r, -sin r); 2: (-sin r, -cos r); 3: (-cos r, sin r)
-    const bool odd = m == 1.0 || m == 3.0;
-    const double sv = odd ? cr : sr, cv = odd ? sr : cr;
-    s[i] = m >= 2.0 ? -sv : sv;
-    c[i] = (m == 1.0 || m == 2.0) ? -cv : cv;
+  Mask outside{};
+  V xv, sv, cv;
+  if (n >= 4) {
+    // blocks of four; the last block is x[n - 4, n), overlapping the one before
+    for (int i = 0;; i += 4) {
+      if (i > n - 4) i = n - 4;
+      __builtin_memcpy(&xv, x + i, sizeof(V));
+      sincos4(xv, sv, cv, outside);
+      __builtin_memcpy(s + i, &sv, sizeof(V));
+      __builtin_memcpy(c + i, &cv, sizeof(V));
+      if (i == n - 4) break;
+    }
+  } else if (n > 0) {
+    double in[4] = {}, out_s[4], out_c[4];
+    for (int i = 0; i < n; ++i) in[i] = x[i];
+    __builtin_memcpy(&xv, in, sizeof(V));
+    sincos4(xv, sv, cv, outside);
+    __builtin_memcpy(out_s, &sv, sizeof(V));
+    __builtin_memcpy(out_c, &cv, sizeof(V));
+    for (int i = 0; i < n; ++i) {
+      s[i] = out_s[i];
+      c[i] = out_c[i];
+    }
   }
+  if (!(outside[0] | outside[1] | outside[2] | outside[3])) return;
   // outside the reduction's range (rare: joint angles are small)
   for (int i = 0; i < n; ++i) {
     if (!(std::abs(x[i]) <= kMaxReduced)) {
