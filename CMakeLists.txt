@@ -29,6 +29,12 @@ target_compile_options(eldyn PRIVATE -Wall -Wextra)
 # packed.hpp's always-inlined 32-byte vector functions: GCC's note that their ABI differs
 # with and without AVX concerns out-of-line copies, of which there are none
 target_compile_options(eldyn PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
+# Eigen aligns member data to 16 bytes on plain x86-64 and to 32 with AVX: code built with
+# -mavx against this library would lay out its structs differently. Capping the alignment for
+# every user of the target keeps the layouts equal (EIGEN_MAX_ALIGN_BYTES); Eigen's heap
+# buffers are made and freed only inside the library (Data's special members are out of line,
+# data.cpp), since Eigen 3.4 frees 32-byte-aligned buffers differently whatever the cap.
+target_compile_definitions(eldyn PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
 
 # --- the command-line tool ---
 if(ELDYN_BUILD_APPS)

@@ -58,4 +58,10 @@ Data::Data(const Model& model)
       J6(Matrix6X::Zero(6, n)),
       tmp_n(Eigen::VectorXd::Zero(n)) {}
 
+Data::~Data() = default;
+Data::Data(const Data&) = default;
+Data::Data(Data&&) noexcept = default;
+Data& Data::operator=(const Data&) = default;
+Data& Data::operator=(Data&&) noexcept = default;
+
 }  // namespace eldyn

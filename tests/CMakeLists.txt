@@ -20,3 +20,21 @@ endif()
 target_link_libraries(eldyn_tests PRIVATE yaml-cpp)
 gtest_discover_tests(eldyn_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(kdl)  # eldyn_kdl_tests: cross-check against Orocos KDL, when it is found (ELDYN_TEST_KDL)
+
+# a consumer compiled with AVX2 against the plain x86-64 library (tests/simd/consumer.cpp),
+# where the compiler and this machine can run AVX2
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+check_cxx_source_runs("
+  #include <immintrin.h>
+  int main() { __m256d a = _mm256_set1_pd(1.0); a = _mm256_fmadd_pd(a, a, a);
+               return __builtin_cpu_supports(\"avx2\") && _mm256_cvtsd_f64(a) == 2.0 ? 0 : 1; }"
+  ELDYN_CAN_RUN_AVX2)
+unset(CMAKE_REQUIRED_FLAGS)
+if(ELDYN_CAN_RUN_AVX2 AND NOT CMAKE_CXX_FLAGS MATCHES "-march")
+  add_executable(eldyn_simd_consumer simd/consumer.cpp)
+  target_link_libraries(eldyn_simd_consumer PRIVATE eldyn)
+  target_compile_options(eldyn_simd_consumer PRIVATE -Wall -Wextra -mavx2 -mfma)
+  target_compile_definitions(eldyn_simd_consumer PRIVATE ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  add_test(NAME SimdConsumer.Avx2AgainstPlainLibrary COMMAND eldyn_simd_consumer)
+endif()

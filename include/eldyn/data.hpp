@@ -19,6 +19,13 @@ using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 struct Data {
   explicit Data(const Model& model);
+  // Out of line (data.cpp), so that the buffers are allocated and freed by the library's own
+  // Eigen even when the caller is compiled with other SIMD flags (see CMakeLists.txt).
+  ~Data();
+  Data(const Data&);
+  Data(Data&&) noexcept;
+  Data& operator=(const Data&);
+  Data& operator=(Data&&) noexcept;
 
   int n;  ///< number of joints
 
