@@ -59,11 +59,13 @@ int main(int argc, char** argv) {
       dof->setDampingCoefficient(0);
       dof->setSpringStiffness(0);
       dof->setCoulombFriction(0);
-      if (dof->getJoint()->getNumDofs() != 1) throw std::runtime_error(spec.name + ": multi-DoF joint");
+      if (dof->getJoint()->getNumDofs() != 1)
+        throw std::runtime_error(spec.name + ": multi-DoF joint");
       names.push_back(dof->getJoint()->getName());
       c->dofs.push_back(dof);
     }
-    for (size_t b = 0; b < c->skel->getNumBodyNodes(); ++b) c->bodies.push_back(c->skel->getBodyNode(b));
+    for (size_t b = 0; b < c->skel->getNumBodyNodes(); ++b)
+      c->bodies.push_back(c->skel->getBodyNode(b));
     const bench::Reference ref = bench::read_reference(opt.out, spec.name);
     c->perm = bench::joint_permutation(ref, names);
     for (const bench::State& s : ref.states)
@@ -75,7 +77,8 @@ int main(int argc, char** argv) {
 
   using Fn = void (*)(Ctx*, int);
   const std::vector<std::pair<std::string, Fn>> fns = {
-      {"rnea", [](Ctx* c, int i) {
+      {"rnea",
+       [](Ctx* c, int i) {
          const bench::State& s = c->states[static_cast<size_t>(i)];
          c->skel->setPositions(s.q);
          c->skel->setVelocities(s.qd);
@@ -83,35 +86,43 @@ int main(int argc, char** argv) {
          c->skel->computeInverseDynamics(false, false, false);
          for (int k = 0; k < c->n; ++k) c->out[k] = c->dofs[static_cast<size_t>(k)]->getForce();
        }},
-      {"crba", [](Ctx* c, int i) {
+      {"crba",
+       [](Ctx* c, int i) {
          c->skel->setPositions(c->states[static_cast<size_t>(i)].q);
          benchmark::DoNotOptimize(c->skel->getMassMatrix().data());
        }},
-      {"gravity", [](Ctx* c, int i) {
+      {"gravity",
+       [](Ctx* c, int i) {
          c->skel->setPositions(c->states[static_cast<size_t>(i)].q);
          benchmark::DoNotOptimize(c->skel->getGravityForces().data());
        }},
-      {"coriolis_forces", [](Ctx* c, int i) {
+      {"coriolis_forces",
+       [](Ctx* c, int i) {
          const bench::State& s = c->states[static_cast<size_t>(i)];
          c->skel->setPositions(s.q);
          c->skel->setVelocities(s.qd);
          benchmark::DoNotOptimize(c->skel->getCoriolisForces().data());
        }},
-      {"aba", [](Ctx* c, int i) {
+      {"aba",
+       [](Ctx* c, int i) {
          const bench::State& s = c->states[static_cast<size_t>(i)];
          c->skel->setPositions(s.q);
          c->skel->setVelocities(s.qd);
          c->skel->setForces(s.tau);
          c->skel->computeForwardDynamics();
-         for (int k = 0; k < c->n; ++k) c->out[k] = c->dofs[static_cast<size_t>(k)]->getAcceleration();
+         for (int k = 0; k < c->n; ++k)
+           c->out[k] = c->dofs[static_cast<size_t>(k)]->getAcceleration();
        }},
-      {"minv", [](Ctx* c, int i) {
+      {"minv",
+       [](Ctx* c, int i) {
          c->skel->setPositions(c->states[static_cast<size_t>(i)].q);
          benchmark::DoNotOptimize(c->skel->getInvMassMatrix().data());
        }},
-      {"jacobians", [](Ctx* c, int i) {
+      {"jacobians",
+       [](Ctx* c, int i) {
          c->skel->setPositions(c->states[static_cast<size_t>(i)].q);
-         for (dart::dynamics::BodyNode* bn : c->bodies) benchmark::DoNotOptimize(bn->getWorldJacobian().data());
+         for (dart::dynamics::BodyNode* bn : c->bodies)
+           benchmark::DoNotOptimize(bn->getWorldJacobian().data());
        }},
   };
 
@@ -125,13 +136,17 @@ int main(int argc, char** argv) {
         check.add(r, op, bench::from_peer(c->out, c->perm), ref.values.at(op),
                   op == "rnea" ? "computeInverseDynamics" : "computeForwardDynamics");
       } else if (op == "crba") {
-        check.add(r, op, bench::from_peer(Eigen::MatrixXd(c->skel->getMassMatrix()), c->perm), ref.values.at(op), "getMassMatrix");
+        check.add(r, op, bench::from_peer(Eigen::MatrixXd(c->skel->getMassMatrix()), c->perm),
+                  ref.values.at(op), "getMassMatrix");
       } else if (op == "minv") {
-        check.add(r, op, bench::from_peer(Eigen::MatrixXd(c->skel->getInvMassMatrix()), c->perm), ref.values.at(op), "getInvMassMatrix");
+        check.add(r, op, bench::from_peer(Eigen::MatrixXd(c->skel->getInvMassMatrix()), c->perm),
+                  ref.values.at(op), "getInvMassMatrix");
       } else if (op == "gravity") {
-        check.add(r, op, bench::from_peer(Eigen::VectorXd(c->skel->getGravityForces()), c->perm), ref.values.at(op), "getGravityForces");
+        check.add(r, op, bench::from_peer(Eigen::VectorXd(c->skel->getGravityForces()), c->perm),
+                  ref.values.at(op), "getGravityForces");
       } else if (op == "coriolis_forces") {
-        check.add(r, op, bench::from_peer(Eigen::VectorXd(c->skel->getCoriolisForces()), c->perm), ref.values.at(op), "getCoriolisForces");
+        check.add(r, op, bench::from_peer(Eigen::VectorXd(c->skel->getCoriolisForces()), c->perm),
+                  ref.values.at(op), "getCoriolisForces");
       } else if (op == "jacobians") {
         double worst = 0, scale = 1e-12;
         int matched = 0;
@@ -142,13 +157,15 @@ int main(int argc, char** argv) {
           Eigen::MatrixXd J6(6, c->n);
           J6.topRows(3) = Jw.bottomRows(3);
           J6.bottomRows(3) = Jw.topRows(3);
-          worst = std::max(worst, (bench::cols_from_peer(J6, c->perm) - it->second).cwiseAbs().maxCoeff());
+          worst = std::max(worst,
+                           (bench::cols_from_peer(J6, c->perm) - it->second).cwiseAbs().maxCoeff());
           scale = std::max(scale, it->second.cwiseAbs().maxCoeff());
           ++matched;
         }
         check.add_rel(r, op, worst / scale,
                       "BodyNode::getWorldJacobian, " + std::to_string(matched) + " of " +
-                          std::to_string(c->bodies.size()) + " bodies matched by name (max abs diff / max |J|)");
+                          std::to_string(c->bodies.size()) +
+                          " bodies matched by name (max abs diff / max |J|)");
       }
     }
   }

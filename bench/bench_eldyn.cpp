@@ -59,8 +59,7 @@ std::vector<bench::State> make_states(const eldyn::Model& model, const std::stri
   const int n = model.n();
   std::vector<bench::State> states;
   for (int s = 0; s < bench::kStates; ++s) {
-    bench::State st{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n),
-                    Eigen::VectorXd(n)};
+    bench::State st{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
     for (int i = 0; i < n; ++i) {
       const eldyn::JointLimits& L = model.body(i).limits;
       const bool limited = L.has_position && std::isfinite(L.lower) && std::isfinite(L.upper);
@@ -136,7 +135,8 @@ int main(int argc, char** argv) {
     check.add(spec.name, "aba", data.qdd, lag.qdd, "vs lagrange::forward_dynamics");
     eldyn::mass_matrix_inverse(model, data, s.q);
     ref.values["minv"] = data.Minv;
-    check.add(spec.name, "minv", data.Minv, Eigen::MatrixXd(lag.M.inverse()), "vs inverse of lagrange M");
+    check.add(spec.name, "minv", data.Minv, Eigen::MatrixXd(lag.M.inverse()),
+              "vs inverse of lagrange M");
     // Link Jacobians [v; w] at each body origin (root axes) from data.J, and the tip frame's.
     eldyn::jacobians(model, data, s.q);
     eldyn::forward_kinematics(model, data, s.q);
@@ -165,19 +165,26 @@ int main(int argc, char** argv) {
     Ctx* c = up.get();
     const std::string& r = c->spec.name;
     const auto& S = c->ref.states;
-    ops.push_back({r, "rnea", [c, &S](int i) { eldyn::rnea(c->model, c->data, S[i].q, S[i].qd, S[i].qdd); }});
+    ops.push_back(
+        {r, "rnea", [c, &S](int i) { eldyn::rnea(c->model, c->data, S[i].q, S[i].qd, S[i].qdd); }});
     ops.push_back({r, "crba", [c, &S](int i) { eldyn::crba(c->model, c->data, S[i].q); }});
     ops.push_back({r, "gravity", [c, &S](int i) { eldyn::gravity(c->model, c->data, S[i].q); }});
-    ops.push_back({r, "coriolis_forces", [c, &S](int i) { eldyn::coriolis_forces(c->model, c->data, S[i].q, S[i].qd); }});
+    ops.push_back({r, "coriolis_forces",
+                   [c, &S](int i) { eldyn::coriolis_forces(c->model, c->data, S[i].q, S[i].qd); }});
 #if ELDYN_BENCH_HAVE_CORIOLIS
-    ops.push_back({r, "coriolis_matrix", [c, &S](int i) { eldyn::coriolis_matrix(c->model, c->data, S[i].q, S[i].qd); }});
+    ops.push_back({r, "coriolis_matrix",
+                   [c, &S](int i) { eldyn::coriolis_matrix(c->model, c->data, S[i].q, S[i].qd); }});
 #endif
 #if ELDYN_BENCH_HAVE_CHRISTOFFEL
-    ops.push_back({r, "christoffel", [c, &S](int i) { eldyn::christoffel(c->model, c->data, S[i].q); }});
+    ops.push_back(
+        {r, "christoffel", [c, &S](int i) { eldyn::christoffel(c->model, c->data, S[i].q); }});
 #endif
-    ops.push_back({r, "aba", [c, &S](int i) { eldyn::aba(c->model, c->data, S[i].q, S[i].qd, S[i].tau); }});
-    ops.push_back({r, "minv", [c, &S](int i) { eldyn::mass_matrix_inverse(c->model, c->data, S[i].q); }});
-    ops.push_back({r, "jacobians", [c, &S](int i) { eldyn::jacobians(c->model, c->data, S[i].q); }});
+    ops.push_back(
+        {r, "aba", [c, &S](int i) { eldyn::aba(c->model, c->data, S[i].q, S[i].qd, S[i].tau); }});
+    ops.push_back(
+        {r, "minv", [c, &S](int i) { eldyn::mass_matrix_inverse(c->model, c->data, S[i].q); }});
+    ops.push_back(
+        {r, "jacobians", [c, &S](int i) { eldyn::jacobians(c->model, c->data, S[i].q); }});
   }
   return bench::run(argc, argv, opt, "eldyn", ops);
 }

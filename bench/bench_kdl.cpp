@@ -67,16 +67,17 @@ int main(int argc, char** argv) {
     const bench::Reference ref = bench::read_reference(opt.out, spec.name);
     c->perm = bench::joint_permutation(ref, c->km.joint_names);
     for (const bench::State& s : ref.states)
-      c->states.push_back({to_jnt(bench::to_peer(s.q, c->perm)), to_jnt(bench::to_peer(s.qd, c->perm)),
-                           to_jnt(bench::to_peer(s.qdd, c->perm)), to_jnt(bench::to_peer(s.tau, c->perm))});
+      c->states.push_back(
+          {to_jnt(bench::to_peer(s.q, c->perm)), to_jnt(bench::to_peer(s.qd, c->perm)),
+           to_jnt(bench::to_peer(s.qdd, c->perm)), to_jnt(bench::to_peer(s.tau, c->perm))});
     const unsigned n = static_cast<unsigned>(ref.joints.size());
     c->out = KDL::JntArray(n);
     const KState& s0 = c->states[0];
     if (spec.tip.empty()) {
       c->tree_id = std::make_unique<KDL::TreeIdSolver_RNE>(c->km.tree, grav);
       c->tree_id->CartToJnt(s0.q, s0.qd, s0.qdd, c->f_ext_tree, c->out);
-      check.add(spec.name, "rnea", bench::from_peer(Eigen::VectorXd(c->out.data), c->perm), ref.values.at("rnea"),
-                "TreeIdSolver_RNE");
+      check.add(spec.name, "rnea", bench::from_peer(Eigen::VectorXd(c->out.data), c->perm),
+                ref.values.at("rnea"), "TreeIdSolver_RNE");
       check.note(spec.name, "others", "KDL has only inverse dynamics for trees: not timed");
     } else {
       const KDL::Chain& chain = c->km.chain;
@@ -91,11 +92,13 @@ int main(int argc, char** argv) {
       c->id->CartToJnt(s0.q, s0.qd, s0.qdd, c->f_ext, c->out);
       check.add(spec.name, "rnea", v(), ref.values.at("rnea"), "ChainIdSolver_RNE");
       c->dyn->JntToMass(s0.q, c->M);
-      check.add(spec.name, "crba", Eigen::MatrixXd(c->M.data), ref.values.at("crba"), "ChainDynParam::JntToMass");
+      check.add(spec.name, "crba", Eigen::MatrixXd(c->M.data), ref.values.at("crba"),
+                "ChainDynParam::JntToMass");
       c->dyn->JntToGravity(s0.q, c->out);
       check.add(spec.name, "gravity", v(), ref.values.at("gravity"), "ChainDynParam::JntToGravity");
       c->dyn->JntToCoriolis(s0.q, s0.qd, c->out);
-      check.add(spec.name, "coriolis_forces", v(), ref.values.at("coriolis_forces"), "ChainDynParam::JntToCoriolis");
+      check.add(spec.name, "coriolis_forces", v(), ref.values.at("coriolis_forces"),
+                "ChainDynParam::JntToCoriolis");
       c->fd->CartToJnt(s0.q, s0.qd, s0.tau, c->f_ext, c->out);
       check.add(spec.name, "aba", v(), ref.values.at("aba"), "ChainFdSolver_RNE");
       c->jac->JntToJac(s0.q, c->J);
@@ -112,14 +115,21 @@ int main(int argc, char** argv) {
     const std::string& r = c->spec.name;
     const auto& S = c->states;
     if (c->tree_id) {
-      ops.push_back({r, "rnea", [c, &S](int i) { c->tree_id->CartToJnt(S[i].q, S[i].qd, S[i].qdd, c->f_ext_tree, c->out); }});
+      ops.push_back({r, "rnea", [c, &S](int i) {
+                       c->tree_id->CartToJnt(S[i].q, S[i].qd, S[i].qdd, c->f_ext_tree, c->out);
+                     }});
       continue;
     }
-    ops.push_back({r, "rnea", [c, &S](int i) { c->id->CartToJnt(S[i].q, S[i].qd, S[i].qdd, c->f_ext, c->out); }});
+    ops.push_back({r, "rnea", [c, &S](int i) {
+                     c->id->CartToJnt(S[i].q, S[i].qd, S[i].qdd, c->f_ext, c->out);
+                   }});
     ops.push_back({r, "crba", [c, &S](int i) { c->dyn->JntToMass(S[i].q, c->M); }});
     ops.push_back({r, "gravity", [c, &S](int i) { c->dyn->JntToGravity(S[i].q, c->out); }});
-    ops.push_back({r, "coriolis_forces", [c, &S](int i) { c->dyn->JntToCoriolis(S[i].q, S[i].qd, c->out); }});
-    ops.push_back({r, "aba", [c, &S](int i) { c->fd->CartToJnt(S[i].q, S[i].qd, S[i].tau, c->f_ext, c->out); }});
+    ops.push_back(
+        {r, "coriolis_forces", [c, &S](int i) { c->dyn->JntToCoriolis(S[i].q, S[i].qd, c->out); }});
+    ops.push_back({r, "aba", [c, &S](int i) {
+                     c->fd->CartToJnt(S[i].q, S[i].qd, S[i].tau, c->f_ext, c->out);
+                   }});
     ops.push_back({r, "jacobians", [c, &S](int i) { c->jac->JntToJac(S[i].q, c->J); }});
   }
   return bench::run(argc, argv, opt, "kdl", ops);

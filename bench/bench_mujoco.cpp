@@ -43,16 +43,19 @@ struct Ctx {
 
 using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-std::vector<double> to_std(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+std::vector<double> to_std(const Eigen::VectorXd& v) {
+  return {v.data(), v.data() + v.size()};
+}
 
 void zero_passive(mjModel* m) {
   m->opt.gravity[0] = 0;
   m->opt.gravity[1] = 0;
   m->opt.gravity[2] = -9.81;
-  for (int i = 0; i < m->nv; ++i) m->dof_damping[i] = m->dof_armature[i] = m->dof_frictionloss[i] = 0;
+  for (int i = 0; i < m->nv; ++i)
+    m->dof_damping[i] = m->dof_armature[i] = m->dof_frictionloss[i] = 0;
   for (int j = 0; j < m->njnt; ++j) m->jnt_stiffness[j] = 0;
-  m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_CONSTRAINT | mjDSBL_LIMIT | mjDSBL_PASSIVE |
-                         mjDSBL_FRICTIONLOSS;
+  m->opt.disableflags |=
+      mjDSBL_CONTACT | mjDSBL_CONSTRAINT | mjDSBL_LIMIT | mjDSBL_PASSIVE | mjDSBL_FRICTIONLOSS;
 }
 
 }  // namespace
@@ -74,7 +77,8 @@ int main(int argc, char** argv) {
     c->d0 = mj_makeData(c->m0);
     const mjModel* m = c->m;
     const int nv = c->nv = m->nv;
-    if (m->nq != nv || m->njnt != nv) throw std::runtime_error(spec.name + ": not all joints are 1-DoF");
+    if (m->nq != nv || m->njnt != nv)
+      throw std::runtime_error(spec.name + ": not all joints are 1-DoF");
     std::vector<std::string> names(static_cast<size_t>(nv));
     for (int j = 0; j < m->njnt; ++j) {
       if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)
@@ -102,7 +106,8 @@ int main(int argc, char** argv) {
   // The ops, as functions of (context, state index).
   using Fn = void (*)(Ctx*, int);
   const std::vector<std::pair<std::string, Fn>> fns = {
-      {"rnea", [](Ctx* c, int i) {
+      {"rnea",
+       [](Ctx* c, int i) {
          mjData* d = c->d;
          mju_copy(d->qpos, c->q[i].data(), c->nv);
          mju_copy(d->qvel, c->qd[i].data(), c->nv);
@@ -112,14 +117,16 @@ int main(int argc, char** argv) {
          mj_comVel(c->m, d);
          mj_rne(c->m, d, 1, c->res.data());
        }},
-      {"crba", [](Ctx* c, int i) {
+      {"crba",
+       [](Ctx* c, int i) {
          mjData* d = c->d;
          mju_copy(d->qpos, c->q[i].data(), c->nv);
          mj_kinematics(c->m, d);
          mj_comPos(c->m, d);
          mj_crb(c->m, d);
        }},
-      {"gravity", [](Ctx* c, int i) {
+      {"gravity",
+       [](Ctx* c, int i) {
          mjData* d = c->d;
          mju_copy(d->qpos, c->q[i].data(), c->nv);
          mju_zero(d->qvel, c->nv);
@@ -129,7 +136,8 @@ int main(int argc, char** argv) {
          mju_zero(d->cdof_dot, 6 * c->nv);
          mj_rne(c->m, d, 0, c->res.data());
        }},
-      {"coriolis_forces", [](Ctx* c, int i) {
+      {"coriolis_forces",
+       [](Ctx* c, int i) {
          mjData* d = c->d0;
          mju_copy(d->qpos, c->q[i].data(), c->nv);
          mju_copy(d->qvel, c->qd[i].data(), c->nv);
@@ -138,7 +146,8 @@ int main(int argc, char** argv) {
          mj_comVel(c->m0, d);
          mj_rne(c->m0, d, 0, c->res.data());
        }},
-      {"aba", [](Ctx* c, int i) {
+      {"aba",
+       [](Ctx* c, int i) {
          mjData* d = c->d;
          mju_copy(d->qpos, c->q[i].data(), c->nv);
          mju_copy(d->qvel, c->qd[i].data(), c->nv);
@@ -151,7 +160,8 @@ int main(int argc, char** argv) {
          mju_sub(c->tmp.data(), c->tau[i].data(), d->qfrc_bias, c->nv);
          mj_solveM(c->m, d, d->qacc, c->tmp.data(), 1);
        }},
-      {"minv", [](Ctx* c, int i) {
+      {"minv",
+       [](Ctx* c, int i) {
          mjData* d = c->d;
          mju_copy(d->qpos, c->q[i].data(), c->nv);
          mj_kinematics(c->m, d);
@@ -160,7 +170,8 @@ int main(int argc, char** argv) {
          mj_factorM(c->m, d);
          mj_solveM(c->m, d, c->Minv.data(), c->eye.data(), c->nv);
        }},
-      {"jacobians", [](Ctx* c, int i) {
+      {"jacobians",
+       [](Ctx* c, int i) {
          mjData* d = c->d;
          mju_copy(d->qpos, c->q[i].data(), c->nv);
          mj_kinematics(c->m, d);
@@ -176,8 +187,12 @@ int main(int argc, char** argv) {
     const std::string& r = c->spec.name;
     const bench::Reference ref = bench::read_reference(opt.out, r);
     const int nv = c->nv;
-    auto vec = [&](const double* p) { return bench::from_peer(Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(p, nv)), c->perm); };
-    auto mat = [&](const double* p) { return bench::from_peer(Eigen::MatrixXd(Eigen::Map<const RowMat>(p, nv, nv)), c->perm); };
+    auto vec = [&](const double* p) {
+      return bench::from_peer(Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(p, nv)), c->perm);
+    };
+    auto mat = [&](const double* p) {
+      return bench::from_peer(Eigen::MatrixXd(Eigen::Map<const RowMat>(p, nv, nv)), c->perm);
+    };
     for (const auto& [op, fn] : fns) {
       fn(c, 0);
       if (op == "rnea" || op == "gravity" || op == "coriolis_forces") {
@@ -187,7 +202,8 @@ int main(int argc, char** argv) {
         mj_fullM(c->m, full.data(), c->d->qM);
         check.add(r, op, mat(full.data()), ref.values.at(op), "mj_crb (qM via mj_fullM)");
       } else if (op == "aba") {
-        check.add(r, op, vec(c->d->qacc), ref.values.at(op), "mj_crb + mj_factorM + mj_rne + mj_solveM");
+        check.add(r, op, vec(c->d->qacc), ref.values.at(op),
+                  "mj_crb + mj_factorM + mj_rne + mj_solveM");
       } else if (op == "minv") {
         check.add(r, op, mat(c->Minv.data()), ref.values.at(op), "mj_solveM on I");
       } else if (op == "jacobians") {
@@ -197,15 +213,19 @@ int main(int argc, char** argv) {
           auto it = ref.jac.find(mj_id2name(c->m, mjOBJ_BODY, b));
           if (it == ref.jac.end()) continue;
           Eigen::MatrixXd J6(6, nv);
-          J6.topRows(3) = Eigen::Map<const RowMat>(&c->jacp[static_cast<size_t>(b * 3 * nv)], 3, nv);
-          J6.bottomRows(3) = Eigen::Map<const RowMat>(&c->jacr[static_cast<size_t>(b * 3 * nv)], 3, nv);
-          worst = std::max(worst, (bench::cols_from_peer(J6, c->perm) - it->second).cwiseAbs().maxCoeff());
+          J6.topRows(3) =
+              Eigen::Map<const RowMat>(&c->jacp[static_cast<size_t>(b * 3 * nv)], 3, nv);
+          J6.bottomRows(3) =
+              Eigen::Map<const RowMat>(&c->jacr[static_cast<size_t>(b * 3 * nv)], 3, nv);
+          worst = std::max(worst,
+                           (bench::cols_from_peer(J6, c->perm) - it->second).cwiseAbs().maxCoeff());
           scale = std::max(scale, it->second.cwiseAbs().maxCoeff());
           ++matched;
         }
         check.add_rel(r, op, worst / scale,
-                  "mj_jacBody, " + std::to_string(matched) + " of " + std::to_string(c->m->nbody - 1) +
-                      " bodies matched by name (max abs diff / max |J|)");
+                      "mj_jacBody, " + std::to_string(matched) + " of " +
+                          std::to_string(c->m->nbody - 1) +
+                          " bodies matched by name (max abs diff / max |J|)");
       }
     }
   }

@@ -74,7 +74,7 @@ struct State {
 
 struct Reference {
   std::string robot;
-  std::vector<std::string> joints;   // eldyn's order = the order of q in the states
+  std::vector<std::string> joints;  // eldyn's order = the order of q in the states
   std::vector<State> states;
   std::map<std::string, Eigen::MatrixXd> values;  // op -> eldyn's result at state 0
   std::map<std::string, Eigen::MatrixXd> jac;     // frame name -> 6 x n [v; w] at its origin
@@ -122,8 +122,10 @@ inline void write_reference(const std::string& out, const Reference& ref) {
   j["joints"] = ref.joints;
   j["states"] = json::array();
   for (const State& s : ref.states)
-    j["states"].push_back({{"q", to_json_vec(s.q)}, {"qd", to_json_vec(s.qd)},
-                           {"qdd", to_json_vec(s.qdd)}, {"tau", to_json_vec(s.tau)}});
+    j["states"].push_back({{"q", to_json_vec(s.q)},
+                           {"qd", to_json_vec(s.qd)},
+                           {"qdd", to_json_vec(s.qdd)},
+                           {"tau", to_json_vec(s.tau)}});
   for (const auto& [op, m] : ref.values) j["values"][op] = to_json(m);
   for (const auto& [frame, m] : ref.jac) j["jac"][frame] = to_json(m);
   std::ofstream f(reference_path(out, ref.robot));
@@ -134,7 +136,8 @@ inline void write_reference(const std::string& out, const Reference& ref) {
 inline Reference read_reference(const std::string& out, const std::string& robot) {
   const std::string path = reference_path(out, robot);
   std::ifstream f(path);
-  if (!f) throw std::runtime_error(path + ": missing (run bench_eldyn first: it writes the states)");
+  if (!f)
+    throw std::runtime_error(path + ": missing (run bench_eldyn first: it writes the states)");
   const json j = json::parse(f);
   Reference ref;
   ref.robot = robot;
@@ -206,18 +209,24 @@ class Checker {
   void add_rel(const std::string& robot, const std::string& op, double rel,
                const std::string& what = "") {
     const bool ok = rel < 1e-6;
-    std::printf("check %-7s %-8s %-16s max rel diff %.2e %s%s%s\n", library_.c_str(),
-                robot.c_str(), op.c_str(), rel, ok ? "ok" : "MISMATCH",
-                what.empty() ? "" : "  ", what.c_str());
-    records_.push_back({{"library", library_}, {"robot", robot}, {"op", op},
+    std::printf("check %-7s %-8s %-16s max rel diff %.2e %s%s%s\n", library_.c_str(), robot.c_str(),
+                op.c_str(), rel, ok ? "ok" : "MISMATCH", what.empty() ? "" : "  ", what.c_str());
+    records_.push_back({{"library", library_},
+                        {"robot", robot},
+                        {"op", op},
                         {"max_rel_diff", std::isfinite(rel) ? json(rel) : json(nullptr)},
-                        {"ok", ok}, {"what", what}});
+                        {"ok", ok},
+                        {"what", what}});
   }
   void note(const std::string& robot, const std::string& op, const std::string& what) {
     std::printf("check %-7s %-8s %-16s %s\n", library_.c_str(), robot.c_str(), op.c_str(),
                 what.c_str());
-    records_.push_back({{"library", library_}, {"robot", robot}, {"op", op},
-                        {"max_rel_diff", nullptr}, {"ok", nullptr}, {"what", what}});
+    records_.push_back({{"library", library_},
+                        {"robot", robot},
+                        {"op", op},
+                        {"max_rel_diff", nullptr},
+                        {"ok", nullptr},
+                        {"what", what}});
   }
   void write(const std::string& out) const {
     std::filesystem::create_directories(out);
@@ -279,15 +288,14 @@ inline int run(int argc, char** argv, const Options& o, const std::string& libra
   }
   for (const Op& op : ops) {
     const std::function<void(int)>* call = &op.call;
-    benchmark::RegisterBenchmark((op.robot + "/" + op.op).c_str(),
-                                 [call](benchmark::State& st) {
-                                   int i = 0;
-                                   for (auto _ : st) {
-                                     (*call)(i);
-                                     benchmark::ClobberMemory();
-                                     if (++i == kStates) i = 0;
-                                   }
-                                 });
+    benchmark::RegisterBenchmark((op.robot + "/" + op.op).c_str(), [call](benchmark::State& st) {
+      int i = 0;
+      for (auto _ : st) {
+        (*call)(i);
+        benchmark::ClobberMemory();
+        if (++i == kStates) i = 0;
+      }
+    });
   }
   benchmark::Initialize(&argc, argv);
   benchmark::AddCustomContext("library", library);

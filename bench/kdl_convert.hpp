@@ -8,6 +8,8 @@
 // the whole tree is kept as it is.
 #pragma once
 
+#include <urdf_parser/urdf_parser.h>
+
 #include <functional>
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>
@@ -18,7 +20,6 @@
 #include <set>
 #include <stdexcept>
 #include <string>
-#include <urdf_parser/urdf_parser.h>
 #include <vector>
 
 #include "../tests/kdl/urdf_to_kdl.hpp"
@@ -34,7 +35,8 @@ struct KdlModel {
   std::vector<std::string> joint_names;  // movable joints: chain order, or tree q_nr order
 };
 
-inline KdlModel build_kdl(const std::string& path, const std::string& root, const std::string& tip) {
+inline KdlModel build_kdl(const std::string& path, const std::string& root,
+                          const std::string& tip) {
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(path);
   if (!urdf) throw std::runtime_error(path + ": urdfdom could not parse it");
   std::set<std::string> on_path;
@@ -78,7 +80,8 @@ inline KdlModel build_kdl(const std::string& path, const std::string& root, cons
     if (!out.tree.getChain(root, tip, out.chain))
       throw std::runtime_error(path + ": KDL::Tree::getChain(" + root + ", " + tip + ") failed");
     for (const KDL::Segment& seg : out.chain.segments)
-      if (seg.getJoint().getType() != KDL::Joint::None) out.joint_names.push_back(seg.getJoint().getName());
+      if (seg.getJoint().getType() != KDL::Joint::None)
+        out.joint_names.push_back(seg.getJoint().getName());
   } else {
     out.joint_names.assign(out.tree.getNrOfJoints(), "");
     for (const auto& [name, element] : out.tree.getSegments()) {

@@ -21,14 +21,15 @@ Eigen::Vector3d angular_column(const Model& model, const Data& data, int k) {
 
 }  // namespace
 
-void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+void forward_kinematics(const Model& model, Data& data,
+                        const Eigen::Ref<const Eigen::VectorXd>& q) {
   check_vector("q", q, model.n());
   for (int i = 0; i < model.n(); ++i) {
     const Body& b = model.body(i);
     const size_t s = static_cast<size_t>(i);
     // X_0i = X_0,parent * X_tree,i * X_J(q_i)
-    Eigen::Isometry3d X = b.parent < 0 ? b.placement
-                                       : data.X_world[static_cast<size_t>(b.parent)] * b.placement;
+    Eigen::Isometry3d X =
+        b.parent < 0 ? b.placement : data.X_world[static_cast<size_t>(b.parent)] * b.placement;
     if (b.joint_type == JointType::revolute)
       X.linear() = X.linear() * Eigen::AngleAxisd(q[i], b.axis).toRotationMatrix();
     else

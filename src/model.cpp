@@ -21,8 +21,8 @@ RigidInertia RigidInertia::lumped_with(const RigidInertia& other) const {
                          : Eigen::Vector3d::Zero();
   auto shifted = [&](const RigidInertia& b) {
     const Eigen::Vector3d d = b.com - sum.com;
-    return Eigen::Matrix3d(b.inertia +
-                           b.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+    return Eigen::Matrix3d(
+        b.inertia + b.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
   };
   sum.inertia = shifted(*this) + shifted(other);
   return sum;

@@ -24,9 +24,13 @@ std::string element_of(const LinkSpec& link) {
   return link.element.empty() ? "link '" + link.name + "'" : link.element;
 }
 
-std::string joint_element(const LinkSpec& link) { return "joint '" + link.joint.name + "'"; }
+std::string joint_element(const LinkSpec& link) {
+  return "joint '" + link.joint.name + "'";
+}
 
-bool finite(const Eigen::Isometry3d& X) { return X.matrix().allFinite(); }
+bool finite(const Eigen::Isometry3d& X) {
+  return X.matrix().allFinite();
+}
 
 // Throws on non-finite numbers and impossible values; returns a description of a
 // non-physical inertia (empty when physical).
@@ -38,13 +42,13 @@ std::string check_inertia(const std::string& where, const RigidInertia& I) {
   if ((I.inertia - I.inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale)
     throw ModelError(where + ": inertia tensor is not symmetric");
   // principal moments l0 <= l1 <= l2
-  const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
-                                I.inertia, Eigen::EigenvaluesOnly)
-                                .eigenvalues();
+  const Eigen::Vector3d l =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I.inertia, Eigen::EigenvaluesOnly)
+          .eigenvalues();
   const double tol = 1e-9 * l.cwiseAbs().sum() + 1e-18;
   if (l[0] < -tol)
-    return "inertia tensor is not positive semi-definite (principal moments " + fmt(l[0]) +
-           ", " + fmt(l[1]) + ", " + fmt(l[2]) + ")";
+    return "inertia tensor is not positive semi-definite (principal moments " + fmt(l[0]) + ", " +
+           fmt(l[1]) + ", " + fmt(l[2]) + ")";
   if (l[0] + l[1] < l[2] - tol)
     return "inertia tensor violates the triangle inequality (principal moments " + fmt(l[0]) +
            " + " + fmt(l[1]) + " < " + fmt(l[2]) + ")";
@@ -64,13 +68,13 @@ void check_joint(const std::string& where, const JointSpec& j) {
     throw ModelError(where + ": rotor inertia must be a finite number >= 0, got " +
                      fmt(j.rotor_inertia));
   const Friction& f = j.friction;
-  if (!std::isfinite(f.viscous) || !std::isfinite(f.coulomb_pos) ||
-      !std::isfinite(f.coulomb_neg) || !std::isfinite(f.offset))
+  if (!std::isfinite(f.viscous) || !std::isfinite(f.coulomb_pos) || !std::isfinite(f.coulomb_neg) ||
+      !std::isfinite(f.offset))
     throw ModelError(where + ": friction contains a non-finite number");
-  if (f.viscous < 0) throw ModelError(where + ": viscous friction is negative (" + fmt(f.viscous) + ")");
+  if (f.viscous < 0)
+    throw ModelError(where + ": viscous friction is negative (" + fmt(f.viscous) + ")");
   const JointLimits& L = j.limits;
-  if (std::isnan(L.lower) || std::isnan(L.upper) || std::isnan(L.velocity) ||
-      std::isnan(L.effort))
+  if (std::isnan(L.lower) || std::isnan(L.upper) || std::isnan(L.velocity) || std::isnan(L.effort))
     throw ModelError(where + ": limits contain NaN");
   if (L.has_position && L.lower > L.upper)
     throw ModelError(where + ": lower limit " + fmt(L.lower) + " exceeds upper limit " +
@@ -187,7 +191,8 @@ Model ModelBuilder::build(const BuildOptions& options) const {
   try {
     const std::string problem = check_inertia(src + "root link '" + root_ + "'", root_inertia_);
     if (!problem.empty())
-      model.warnings_.push_back(src + "root link '" + root_ + "': " + problem + " (ignored: the root is fixed)");
+      model.warnings_.push_back(src + "root link '" + root_ + "': " + problem +
+                                " (ignored: the root is fixed)");
   } catch (const ModelError& e) {
     model.warnings_.push_back(std::string(e.what()) + " (ignored: the root is fixed)");
   }
@@ -224,7 +229,8 @@ Model ModelBuilder::build(const BuildOptions& options) const {
     if (!problem.empty()) {
       const std::string msg = src + element_of(link) + ": " + problem;
       if (!(options.allow_nonphysical_inertia || link.allow_nonphysical_inertia))
-        throw ModelError(msg + " (to accept it knowingly: --allow-nonphysical, or allow_nonphysical_inertia)");
+        throw ModelError(
+            msg + " (to accept it knowingly: --allow-nonphysical, or allow_nonphysical_inertia)");
       model.warnings_.push_back(msg + "; accepted as published");
     }
   }
@@ -254,8 +260,8 @@ Model ModelBuilder::build(const BuildOptions& options) const {
         b.name = link.name;
         b.joint_name = link.joint.name;
         b.parent = up.body;
-        b.joint_type = link.joint.type == JointKind::revolute ? JointType::revolute
-                                                              : JointType::prismatic;
+        b.joint_type =
+            link.joint.type == JointKind::revolute ? JointType::revolute : JointType::prismatic;
         b.placement = X;
         b.axis = link.joint.axis.normalized();
         b.inertia = link.inertia;
@@ -273,8 +279,8 @@ Model ModelBuilder::build(const BuildOptions& options) const {
   visit(root_slot);
   for (size_t l = 0; l < links_.size(); ++l)
     if (!visited[l])
-      throw ModelError(src + element_of(links_[l]) +
-                       ": not connected to the root '" + root_ + "' (a loop or a second root)");
+      throw ModelError(src + element_of(links_[l]) + ": not connected to the root '" + root_ +
+                       "' (a loop or a second root)");
   if (model.n() == 0) throw ModelError(src + "the model has no moving joint");
 
   model.tree_ = aligned_tree(model.bodies_);
@@ -290,7 +296,8 @@ Model ModelBuilder::build(const BuildOptions& options) const {
   Eigen::VectorXd q(n);
   for (int i = 0; i < n; ++i) {
     const JointLimits& L = model.bodies_[static_cast<size_t>(i)].limits;
-    q[i] = std::clamp(0.3 + 0.17 * i, L.has_position ? L.lower : -1e9, L.has_position ? L.upper : 1e9);
+    q[i] =
+        std::clamp(0.3 + 0.17 * i, L.has_position ? L.lower : -1e9, L.has_position ? L.upper : 1e9);
   }
   lagrange::mass_matrix(model, data, q);
   const int j = singular_joint(data.M);

@@ -72,7 +72,8 @@ inline Model random_robot(std::mt19937_64& rng, const RandomRobotOptions& opt = 
     link.name = numbered("l", i);
     link.parent = parent;
     link.joint.name = numbered("j", i);
-    link.joint.type = U(rng) < opt.prismatic_probability ? JointKind::prismatic : JointKind::revolute;
+    link.joint.type =
+        U(rng) < opt.prismatic_probability ? JointKind::prismatic : JointKind::revolute;
     link.joint.placement = random_pose(rng);
     link.joint.axis = random_vector(rng, 1).normalized();
     if (opt.rotor_and_friction) {

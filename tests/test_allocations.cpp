@@ -10,10 +10,10 @@
 #include <eldyn/crba.hpp>
 #include <eldyn/friction.hpp>
 #include <eldyn/jacobians.hpp>
-#include <eldyn/minv.hpp>
-#include <eldyn/rnea.hpp>
 #include <eldyn/kinematics.hpp>
 #include <eldyn/lagrange.hpp>
+#include <eldyn/minv.hpp>
+#include <eldyn/rnea.hpp>
 #include <new>
 
 #include "random_robot.hpp"
@@ -28,22 +28,42 @@ void* operator new(std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new[](std::size_t size) {
+  return operator new(size);
+}
 void* operator new(std::size_t size, std::align_val_t align) {
   if (g_counting) ++g_allocations;
   const std::size_t a = static_cast<std::size_t>(align);
   if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
   throw std::bad_alloc();
 }
-void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void* operator new[](std::size_t size, std::align_val_t align) {
+  return operator new(size, align);
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
 
 namespace {
 
@@ -74,7 +94,8 @@ TEST(Allocations, NoAlgorithmAllocatesAfterDataIsBuilt) {
     EXPECT_EQ(allocations_in([&] { eldyn::com_jacobians(model, data); }), 0);
     EXPECT_EQ(allocations_in([&] { eldyn::frame_jacobian(model, data, model.n() - 1, J); }), 0);
     EXPECT_EQ(allocations_in([&] {
-                eldyn::point_jacobian_dot(model, data, model.n() - 1, data.com_world.back(), x.qd, J);
+                eldyn::point_jacobian_dot(model, data, model.n() - 1, data.com_world.back(), x.qd,
+                                          J);
               }),
               0);
     EXPECT_EQ(allocations_in([&] { eldyn::friction_torque(model, x.qd, out); }), 0);
@@ -110,7 +131,11 @@ TEST(Allocations, NoAlgorithmAllocatesAfterDataIsBuilt) {
 }
 
 TEST(Allocations, TheCounterSeesAnAllocation) {
-  EXPECT_GT(allocations_in([] { std::vector<double> v(100); (void)v; }), 0);
+  EXPECT_GT(allocations_in([] {
+              std::vector<double> v(100);
+              (void)v;
+            }),
+            0);
 }
 
 }  // namespace

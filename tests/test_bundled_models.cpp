@@ -36,20 +36,23 @@ TEST_P(BundledModel, IdentitiesHoldAndBothPathsAgreeAt1000States) {
     const Eigen::MatrixXd N = ref.Mdot - 2 * ref.C;
     skew = std::max(skew, (N + N.transpose()).norm() / scale);
     mdot = std::max(mdot, (ref.Mdot - ref.C - ref.C.transpose()).norm() / scale);
-    for (const auto& G : ref.christoffel) sym = std::max(sym, (G - G.transpose()).norm() / ref.M.norm());
+    for (const auto& G : ref.christoffel)
+      sym = std::max(sym, (G - G.transpose()).norm() / ref.M.norm());
     // recursive path: the same numbers
     eldyn::rnea(model, data, x.q, x.qd, x.qdd);
     paths = std::max(paths, relative_error(data.tau, ref.tau, scale));
     eldyn::crba(model, data, x.q);
     paths = std::max(paths, relative_error(data.M, ref.M));
     eldyn::mass_matrix_dot(model, data, x.q, x.qd);
-    paths = std::max({paths, relative_error(data.C, ref.C, scale), relative_error(data.Mdot, ref.Mdot, scale)});
+    paths = std::max(
+        {paths, relative_error(data.C, ref.C, scale), relative_error(data.Mdot, ref.Mdot, scale)});
     const Eigen::MatrixXd Nr = data.Mdot - 2 * data.C;
     skew = std::max(skew, (Nr + Nr.transpose()).norm() / scale);
     eldyn::christoffel(model, data, x.q);
     for (int k = 0; k < n; ++k)
-      paths = std::max(paths, relative_error(data.christoffel[static_cast<size_t>(k)],
-                                             ref.christoffel[static_cast<size_t>(k)], ref.M.norm()));
+      paths =
+          std::max(paths, relative_error(data.christoffel[static_cast<size_t>(k)],
+                                         ref.christoffel[static_cast<size_t>(k)], ref.M.norm()));
     eldyn::aba(model, data, x.q, x.qd, ref.tau);
     paths = std::max(paths, relative_error(data.qdd, x.qdd));
     // C(q, 0) = 0 on both paths

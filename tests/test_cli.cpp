@@ -71,7 +71,9 @@ Outcome run(const std::vector<std::string>& args) {
 }
 
 // a bundled model
-std::string model(const std::string& file) { return std::string(ELDYN_MODELS_DIR) + "/" + file; }
+std::string model(const std::string& file) {
+  return std::string(ELDYN_MODELS_DIR) + "/" + file;
+}
 
 // writes `text` to a scratch file and returns its path
 std::string scratch_file(const std::string& name, const std::string& text) {
@@ -81,7 +83,9 @@ std::string scratch_file(const std::string& name, const std::string& text) {
 }
 
 // number of lines of s
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+int lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
 
 class Cli : public ::testing::Test {
  protected:
@@ -90,13 +94,14 @@ class Cli : public ::testing::Test {
   }
 };
 
-const std::vector<std::string> kS2{"--q", "0.7853981633974483,1.0471975511965976", "--qd", "1,-0.5",
-                                   "--qdd", "0.5,2"};
+const std::vector<std::string> kS2{
+    "--q", "0.7853981633974483,1.0471975511965976", "--qd", "1,-0.5", "--qdd", "0.5,2"};
 
 // a vector of a JSON document against expected values
 void expect_near(const nlohmann::json& j, const std::vector<double>& expected, double tol) {
   ASSERT_EQ(j.size(), expected.size());
-  for (size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(j[i].get<double>(), expected[i], tol) << i;
+  for (size_t i = 0; i < expected.size(); ++i)
+    EXPECT_NEAR(j[i].get<double>(), expected[i], tol) << i;
 }
 
 TEST_F(Cli, EvalJsonMatchesTwoLinkClosedFormAtS2) {
@@ -125,18 +130,21 @@ TEST_F(Cli, EvalJsonMatchesTwoLinkClosedFormAtS2) {
 }
 
 TEST_F(Cli, EvalRecursiveAndLagrangeGiveTheSameNumbers) {
-  std::vector<std::string> args{"eval", model("panda.urdf"), "--json", "--christoffel",
-                                "--q", "0.1,-0.4,0.2,-2,0.3,1.6,0.5", "--qd", "0.5,-0.3,0.2,0.4,-0.6,0.1,0.8",
-                                "--qdd", "1,0.5,-0.5,0.2,0,-1,0.3"};
+  std::vector<std::string> args{
+      "eval",  model("panda.urdf"),           "--json", "--christoffel",
+      "--q",   "0.1,-0.4,0.2,-2,0.3,1.6,0.5", "--qd",   "0.5,-0.3,0.2,0.4,-0.6,0.1,0.8",
+      "--qdd", "1,0.5,-0.5,0.2,0,-1,0.3"};
   const Outcome rec = run(args);
   args.insert(args.end(), {"--method", "lagrange"});
   const Outcome lag = run(args);
   ASSERT_EQ(rec.code, 0) << rec.err;
   ASSERT_EQ(lag.code, 0) << lag.err;
   const auto a = nlohmann::json::parse(rec.out), b = nlohmann::json::parse(lag.out);
-  for (const char* key : {"tau", "g"}) expect_near(a[key], b[key].get<std::vector<double>>(), 1e-10);
+  for (const char* key : {"tau", "g"})
+    expect_near(a[key], b[key].get<std::vector<double>>(), 1e-10);
   for (const char* key : {"M", "C", "Mdot"})
-    for (size_t i = 0; i < 7; ++i) expect_near(a[key][i], b[key][i].get<std::vector<double>>(), 1e-10);
+    for (size_t i = 0; i < 7; ++i)
+      expect_near(a[key][i], b[key][i].get<std::vector<double>>(), 1e-10);
   for (size_t i = 0; i < 7; ++i)
     for (size_t j = 0; j < 7; ++j)
       expect_near(a["christoffel"][i][j], b["christoffel"][i][j].get<std::vector<double>>(), 1e-10);
@@ -144,7 +152,8 @@ TEST_F(Cli, EvalRecursiveAndLagrangeGiveTheSameNumbers) {
 }
 
 TEST_F(Cli, EvalChristoffelIsIndexedIJK) {
-  std::vector<std::string> args{"eval", model("two_link.urdf"), "--json", "--christoffel", "--friction"};
+  std::vector<std::string> args{"eval", model("two_link.urdf"), "--json", "--christoffel",
+                                "--friction"};
   args.insert(args.end(), kS2.begin(), kS2.end());
   const Outcome r = run(args);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -163,8 +172,8 @@ TEST_F(Cli, EvalChristoffelIsIndexedIJK) {
 TEST_F(Cli, EvalTextLabelsRowsWithJointNames) {
   const Outcome r = run({"eval", model("panda.urdf"), "--q", "0,-0.5,0,-2,0,1.5,0.7"});
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* s : {"M(q)", "C(q, qd)", "g(q)", "tau", "Mdot", "kinetic energy", "potential energy",
-                        "panda_joint1", "panda_joint7"})
+  for (const char* s : {"M(q)", "C(q, qd)", "g(q)", "tau", "Mdot", "kinetic energy",
+                        "potential energy", "panda_joint1", "panda_joint7"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
   EXPECT_EQ(r.out.find("nan"), std::string::npos);
 }
@@ -197,7 +206,8 @@ TEST_F(Cli, CheckPassesOnBundledModels) {
     const Outcome r = run({"check", model(m), "--samples", "10", "--seed", "7"});
     EXPECT_EQ(r.code, 0) << m << "\n" << r.out << r.err;
     EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << m << "\n" << r.out;
-    EXPECT_EQ(lines(r.out.substr(r.out.find("property"))) , 8 + 1 + 2) << r.out;  // header, 8, blank, summary
+    EXPECT_EQ(lines(r.out.substr(r.out.find("property"))), 8 + 1 + 2)
+        << r.out;  // header, 8, blank, summary
     // the textbook path passes the same checks
     const Outcome l = run({"check", model(m), "--samples", "5", "--method", "lagrange"});
     EXPECT_EQ(l.code, 0) << m << "\n" << l.out << l.err;
@@ -205,7 +215,8 @@ TEST_F(Cli, CheckPassesOnBundledModels) {
 }
 
 TEST_F(Cli, HelpExitsZero) {
-  for (const auto& args : std::vector<std::vector<std::string>>{{"--help"}, {"eval", "--help"}, {"check", "-h"}}) {
+  for (const auto& args :
+       std::vector<std::vector<std::string>>{{"--help"}, {"eval", "--help"}, {"check", "-h"}}) {
     const Outcome r = run(args);
     EXPECT_EQ(r.code, 0) << args[0];
     EXPECT_NE(r.out.find("Usage"), std::string::npos);
@@ -213,7 +224,8 @@ TEST_F(Cli, HelpExitsZero) {
 }
 
 TEST_F(Cli, NonFiniteResultIsAnErrorNotANaN) {
-  const Outcome r = run({"eval", model("two_link.urdf"), "--q", "1e308,1e308", "--qd", "1e200,1e200"});
+  const Outcome r =
+      run({"eval", model("two_link.urdf"), "--q", "1e308,1e308", "--qd", "1e200,1e200"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("not finite"), std::string::npos) << r.err;
@@ -228,11 +240,13 @@ struct BadInput {
 
 TEST_F(Cli, EveryBadInputGivesOneLineAndExitCode2) {
   const std::string two = model("two_link.urdf");
-  const std::string link = R"(<link name="b"><inertial><mass value="1"/>)"
-                           R"(<inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>)";
+  const std::string link =
+      R"(<link name="b"><inertial><mass value="1"/>)"
+      R"(<inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>)";
   const std::string weird = scratch_file(
-      "weird.urdf", R"(<robot name="x"><link name="a"/>)" + link +
-                        R"(<joint name="j1" type="weird"><parent link="a"/><child link="b"/></joint></robot>)");
+      "weird.urdf",
+      R"(<robot name="x"><link name="a"/>)" + link +
+          R"(<joint name="j1" type="weird"><parent link="a"/><child link="b"/></joint></robot>)");
   const std::string broken = scratch_file("broken.urdf", "<robot name=\"x\"><link name=\"a\"/");
   const std::string bad_yaml = scratch_file("broken.yaml", "links: [1, 2\n");
   const std::string nonphys = scratch_file(
@@ -275,7 +289,8 @@ TEST_F(Cli, EveryBadInputGivesOneLineAndExitCode2) {
     EXPECT_EQ(lines(r.err), 1) << cmd << "\n" << r.err;
     EXPECT_TRUE(r.out.empty()) << cmd << "\n" << r.out;
     EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << cmd << "\n" << r.err;
-    for (const std::string& w : c.words) EXPECT_NE(r.err.find(w), std::string::npos) << cmd << ": " << w << "\n" << r.err;
+    for (const std::string& w : c.words)
+      EXPECT_NE(r.err.find(w), std::string::npos) << cmd << ": " << w << "\n" << r.err;
   }
 }
 
@@ -292,7 +307,8 @@ TEST_F(Cli, AllowNonphysicalWarnsOnStderr) {
 }
 
 TEST_F(Cli, NumbersInScientificAndNegativeFormAreAccepted) {
-  const Outcome r = run({"eval", model("two_link.urdf"), "--json", "--q", "-0.5,1e-3", "--qd=+2,-1E+0"});
+  const Outcome r =
+      run({"eval", model("two_link.urdf"), "--json", "--q", "-0.5,1e-3", "--qd=+2,-1E+0"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   expect_near(j["q"], {-0.5, 1e-3}, 0);

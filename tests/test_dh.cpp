@@ -24,10 +24,18 @@ using Eigen::VectorXd;
 const std::string models_dir = ELDYN_MODELS_DIR;
 const std::string data_dir = ELDYN_TEST_DATA_DIR;
 
-Isometry3d Rx(double a) { return Isometry3d(Eigen::AngleAxisd(a, Vector3d::UnitX())); }
-Isometry3d Rz(double a) { return Isometry3d(Eigen::AngleAxisd(a, Vector3d::UnitZ())); }
-Isometry3d Tx(double a) { return Isometry3d(Eigen::Translation3d(a, 0, 0)); }
-Isometry3d Tz(double d) { return Isometry3d(Eigen::Translation3d(0, 0, d)); }
+Isometry3d Rx(double a) {
+  return Isometry3d(Eigen::AngleAxisd(a, Vector3d::UnitX()));
+}
+Isometry3d Rz(double a) {
+  return Isometry3d(Eigen::AngleAxisd(a, Vector3d::UnitZ()));
+}
+Isometry3d Tx(double a) {
+  return Isometry3d(Eigen::Translation3d(a, 0, 0));
+}
+Isometry3d Tz(double d) {
+  return Isometry3d(Eigen::Translation3d(0, 0, d));
+}
 
 double pose_error(const Isometry3d& A, const Isometry3d& B) {
   return (A.matrix() - B.matrix()).cwiseAbs().maxCoeff();
@@ -69,10 +77,9 @@ TEST(DhFrames, StandardDhFramesAreRzTzTxRx) {
   EXPECT_EQ(model.root_name(), "base");
   eldyn::Data data(model);
   const VectorXd q = (VectorXd(3) << 0.3, 0.2, -0.8).finished();
-  const Isometry3d base = Eigen::Translation3d(0.1, -0.2, 0.3) *
-                          Eigen::AngleAxisd(0.4, Vector3d::UnitZ()) *
-                          Eigen::AngleAxisd(-0.3, Vector3d::UnitY()) *
-                          Eigen::AngleAxisd(0.2, Vector3d::UnitX());
+  const Isometry3d base =
+      Eigen::Translation3d(0.1, -0.2, 0.3) * Eigen::AngleAxisd(0.4, Vector3d::UnitZ()) *
+      Eigen::AngleAxisd(-0.3, Vector3d::UnitY()) * Eigen::AngleAxisd(0.2, Vector3d::UnitX());
   // T_{i-1,i} = Rz(theta) Tz(d) Tx(a) Rx(alpha) with theta = q + offset (revolute), d = q + offset
   const Isometry3d T1 = base * Rz(q[0] + 0.4) * Tz(0.2) * Tx(0.3) * Rx(0.7);
   const Isometry3d T2 = T1 * Rz(0.6) * Tz(q[1] + 0.15) * Tx(0.25) * Rx(-1.1);
@@ -81,10 +88,10 @@ TEST(DhFrames, StandardDhFramesAreRzTzTxRx) {
   EXPECT_LT(pose_error(pose_of(model, data, q, "link1"), T1), 1e-14);
   EXPECT_LT(pose_error(pose_of(model, data, q, "link2"), T2), 1e-14);
   EXPECT_LT(pose_error(pose_of(model, data, q, "link3"), T3), 1e-14);
-  EXPECT_LT(pose_error(pose_of(model, data, q, "tool"),
-                       T3 * Eigen::Translation3d(0, 0.05, 0.1) *
-                           Eigen::AngleAxisd(0.5, Vector3d::UnitY())),
-            1e-14);
+  EXPECT_LT(
+      pose_error(pose_of(model, data, q, "tool"), T3 * Eigen::Translation3d(0, 0.05, 0.1) *
+                                                      Eigen::AngleAxisd(0.5, Vector3d::UnitY())),
+      1e-14);
   // body i is DH frame i-1 turned by the joint: Rz(theta) (revolute), Rz(theta) Tz(d) (prismatic)
   EXPECT_EQ(model.body(1).name, "link2_joint");
   EXPECT_EQ(model.body(1).joint_type, eldyn::JointType::prismatic);
@@ -170,8 +177,8 @@ TEST(DhModels, OnlyTheFlaggedLinksNeedAllowNonphysical) {
     const char* file;
     std::vector<int> flagged;
   };
-  for (const Case& c : {Case{"puma560.yaml", {1, 3}}, Case{"puma560_akb.yaml", {1}},
-                        Case{"stanford.yaml", {5}}}) {
+  for (const Case& c :
+       {Case{"puma560.yaml", {1, 3}}, Case{"puma560_akb.yaml", {1}}, Case{"stanford.yaml", {5}}}) {
     SCOPED_TRACE(c.file);
     const YAML::Node doc = YAML::LoadFile(models_dir + "/" + c.file);
     std::vector<int> flagged;
@@ -400,18 +407,21 @@ TEST(DhBadInput, TheGoodTableLoads) {
 
 TEST(DhBadInput, MissingConvention) {
   const std::string e = error_of_text(with(table(), "convention: standard_dh\n", ""));
-  EXPECT_MESSAGE(e, "bad.yaml: line 1: missing required key 'convention' (standard_dh or modified_dh)");
+  EXPECT_MESSAGE(
+      e, "bad.yaml: line 1: missing required key 'convention' (standard_dh or modified_dh)");
 }
 
 TEST(DhBadInput, UnknownConvention) {
   const std::string e = error_of_text(with(table(), "standard_dh", "dh"));
-  EXPECT_MESSAGE(e, "bad.yaml: line 1: convention 'dh' is not allowed; expected standard_dh or "
-                    "modified_dh");
+  EXPECT_MESSAGE(e,
+                 "bad.yaml: line 1: convention 'dh' is not allowed; expected standard_dh or "
+                 "modified_dh");
 }
 
 TEST(DhBadInput, UnknownKeyNamesTheKeyAndTheLink) {
   const std::string e = error_of_text(in_link2(table(), "    mass:", "    mas:"));
-  EXPECT_MESSAGE(e, "bad.yaml: line 16: link 2 ('link2'): unknown key 'mas' in the link (allowed: ");
+  EXPECT_MESSAGE(e,
+                 "bad.yaml: line 16: link 2 ('link2'): unknown key 'mas' in the link (allowed: ");
 }
 
 TEST(DhBadInput, JointVariableIsNotAKey) {
@@ -426,16 +436,17 @@ TEST(DhBadInput, StringInsteadOfNumber) {
 }
 
 TEST(DhBadInput, NaNAndInfinity) {
-  EXPECT_MESSAGE(error_of_text(table(".nan")),
-                 "bad.yaml: line 16: link 2 ('link2'): 'mass' is .nan; only finite numbers are allowed");
+  EXPECT_MESSAGE(
+      error_of_text(table(".nan")),
+      "bad.yaml: line 16: link 2 ('link2'): 'mass' is .nan; only finite numbers are allowed");
   EXPECT_MESSAGE(error_of_text(table("1.0", "{xx: 0.01, yy: .inf, zz: 0.1}")),
                  "link 2 ('link2'): 'inertia.yy' is .inf; only finite numbers are allowed");
   EXPECT_MESSAGE(error_of_text(table("nan")), "'mass' is nan; only finite numbers are allowed");
 }
 
 TEST(DhBadInput, MissingRequiredField) {
-  const std::string e = error_of_text(with(table(), "    alpha: 0.0\n    d: 0.0\n    mass: 1.0\n",
-                                           "    d: 0.0\n    mass: 1.0\n"));
+  const std::string e = error_of_text(
+      with(table(), "    alpha: 0.0\n    d: 0.0\n    mass: 1.0\n", "    d: 0.0\n    mass: 1.0\n"));
   EXPECT_MESSAGE(e, "bad.yaml: line 4: link 1 ('upper'): missing required key 'alpha'");
 }
 
@@ -464,17 +475,17 @@ TEST(DhBadInput, TriangleInequalityIsAnErrorUnlessAllowed) {
   const std::string tensor = "{xx: 0.01, yy: 0.01, zz: 0.1}";
   const std::string e = error_of_text(table("1.0", tensor));
   EXPECT_MESSAGE(e, "bad.yaml: link 2 ('link2'): inertia tensor violates the triangle inequality");
-  const std::string allowed =
-      table("1.0", tensor + "\n    allow_nonphysical_inertia: true");
+  const std::string allowed = table("1.0", tensor + "\n    allow_nonphysical_inertia: true");
   const eldyn::Model model = eldyn::load_dh_yaml_string(allowed, {}, "bad.yaml");
   ASSERT_EQ(model.warnings().size(), 1u);
   EXPECT_MESSAGE(model.warnings()[0], "link 2 ('link2'): inertia tensor violates the triangle");
 }
 
 TEST(DhBadInput, FrictionGivenTwice) {
-  const std::string e = error_of_text(
-      table("1.0", "{xx: 0.01, yy: 0.1, zz: 0.1}\n    motor: {G: 10, B: 0.1}\n"
-                   "    friction: {viscous: 1.0}"));
+  const std::string e =
+      error_of_text(table("1.0",
+                          "{xx: 0.01, yy: 0.1, zz: 0.1}\n    motor: {G: 10, B: 0.1}\n"
+                          "    friction: {viscous: 1.0}"));
   EXPECT_MESSAGE(e, "link 2 ('link2'): give friction either joint side ('friction') or motor side");
 }
 

@@ -77,8 +77,8 @@ TEST_F(RandomRobots, MassMatrixDerivativesMatchFiniteDifferences) {
             return Eigen::MatrixXd(fd.M);
           },
           kFd);
-      worst = std::max(worst, (data.dM[static_cast<size_t>(k)] - dM_fd).norm() /
-                                  std::max(data.M.norm(), 1e-12));
+      worst = std::max(
+          worst, (data.dM[static_cast<size_t>(k)] - dM_fd).norm() / std::max(data.M.norm(), 1e-12));
     }
   }
   EXPECT_LT(worst, 1e-8);
@@ -261,7 +261,8 @@ TEST_F(RandomRobots, ExternalWrenchGeneralizedForceIsVirtualWork) {
           },
           kFd);
       const Eigen::Matrix3d W = d.rightCols<3>() * R.transpose();
-      const double work = w.force.dot(d.col(0)) + w.moment.dot(Eigen::Vector3d(W(2, 1), W(0, 2), W(1, 0)));
+      const double work =
+          w.force.dot(d.col(0)) + w.moment.dot(Eigen::Vector3d(W(2, 1), W(0, 2), W(1, 0)));
       EXPECT_NEAR(tau[k], work, 1e-8 * (1 + std::abs(work)));
     }
   }

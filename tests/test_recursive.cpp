@@ -6,8 +6,8 @@
 #include <eldyn/crba.hpp>
 #include <eldyn/jacobians.hpp>
 #include <eldyn/kinematics.hpp>
-#include <eldyn/minv.hpp>
 #include <eldyn/lagrange.hpp>
+#include <eldyn/minv.hpp>
 #include <eldyn/rnea.hpp>
 
 #include "random_robot.hpp"
@@ -66,8 +66,8 @@ TEST(Recursive, MassMatrixInverseAndJacobians) {
     const auto x = eldyn::testing::random_state(model, rng);
     eldyn::lagrange::mass_matrix(model, ref, x.q);
     eldyn::mass_matrix_inverse(model, data, x.q);
-    worst_minv = std::max(worst_minv, relative_error(data.Minv * ref.M,
-                                                     Eigen::MatrixXd::Identity(n, n)));
+    worst_minv =
+        std::max(worst_minv, relative_error(data.Minv * ref.M, Eigen::MatrixXd::Identity(n, n)));
     // every link's point Jacobian from the root-frame joint axes
     eldyn::jacobians(model, data, x.q);
     eldyn::forward_kinematics(model, ref, x.q);

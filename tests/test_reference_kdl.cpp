@@ -78,11 +78,14 @@ eldyn::UrdfOptions options_for(const std::string& file, const json& entry) {
 
 class ReferenceKdlChain : public ::testing::TestWithParam<std::string> {};
 
-TEST(ReferenceKdlData, CoversTheChainRobots) { EXPECT_EQ(model_files().size(), 11u); }
+TEST(ReferenceKdlData, CoversTheChainRobots) {
+  EXPECT_EQ(model_files().size(), 11u);
+}
 
 TEST_P(ReferenceKdlChain, JointNamesInOrder) {
   const json& entry = reference()["models"][GetParam()];
-  const eldyn::Model model = eldyn::load_urdf(urdf_path(GetParam()), options_for(GetParam(), entry));
+  const eldyn::Model model =
+      eldyn::load_urdf(urdf_path(GetParam()), options_for(GetParam(), entry));
   EXPECT_EQ(model.joint_names(), entry["joints"].get<std::vector<std::string>>());
   EXPECT_EQ(model.root_name(), entry["root"].get<std::string>());
 }
@@ -101,7 +104,8 @@ TEST_P(ReferenceKdlChain, NonPhysicalInertiaOnlyWhereKnown) {
 
 TEST_P(ReferenceKdlChain, MatchesMCqdGTau) {
   const json& entry = reference()["models"][GetParam()];
-  const eldyn::Model model = eldyn::load_urdf(urdf_path(GetParam()), options_for(GetParam(), entry));
+  const eldyn::Model model =
+      eldyn::load_urdf(urdf_path(GetParam()), options_for(GetParam(), entry));
   eldyn::Data data(model);
   for (const auto& [name, s] : entry["states"].items()) {
     SCOPED_TRACE("state " + name);
@@ -118,6 +122,8 @@ TEST_P(ReferenceKdlChain, MatchesMCqdGTau) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ReferenceKdl, ReferenceKdlChain, ::testing::ValuesIn(model_files()),
-                         [](const auto& info) { return info.param.substr(0, info.param.find('.')); });
+                         [](const auto& info) {
+                           return info.param.substr(0, info.param.find('.'));
+                         });
 
 }  // namespace

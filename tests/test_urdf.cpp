@@ -58,7 +58,9 @@ std::string joint(const std::string& name, const std::string& type, const std::s
          "\"/><child link=\"" + child + "\"/>" + extra + "</joint>";
 }
 
-std::string robot(const std::string& body) { return "<robot name=\"r\">" + body + "</robot>"; }
+std::string robot(const std::string& body) {
+  return "<robot name=\"r\">" + body + "</robot>";
+}
 
 // a -j(continuous)-> b with b given
 std::string one_joint(const std::string& b_body, const std::string& extra = "<axis xyz=\"0 0 1\"/>",
@@ -199,9 +201,9 @@ TEST(UrdfTips, FixedLinksBelowTheTipAreLumpedIntoIt) {
 
 TEST(UrdfOrder, ChildrenInFileOrderNotAlphabetical) {
   // urdfdom sorts joints by name; q follows the file: zeta before alpha
-  const eldyn::Model model = load(robot(link("a", "") + joint("zeta", "continuous", "a", "z") +
-                                        link("z") + joint("alpha", "continuous", "a", "b") +
-                                        link("b")));
+  const eldyn::Model model =
+      load(robot(link("a", "") + joint("zeta", "continuous", "a", "z") + link("z") +
+                 joint("alpha", "continuous", "a", "b") + link("b")));
   EXPECT_EQ(model.joint_names(), (std::vector<std::string>{"zeta", "alpha"}));
 }
 
@@ -228,7 +230,8 @@ TEST(UrdfLumping, FixedChildEqualsPreLumpedLink) {
     <link name="c"><inertial><origin xyz="0.05 0 0" rpy="0.3 0 0"/><mass value="1"/>
       <inertia ixx="0.004" ixy="0" ixz="0" iyy="0.005" iyz="0" izz="0.006"/></inertial></link>
     <joint name="j2" type="continuous"><parent link="c"/><child link="d"/>
-      <origin xyz="0.2 0 0"/><axis xyz="0 1 0"/></joint>)" + tail;
+      <origin xyz="0.2 0 0"/><axis xyz="0 1 0"/></joint>)" +
+                                 tail;
   // composite of b and c, by hand (parallel-axis theorem, 17 digits)
   const std::string lumped = head + R"(
     <link name="b"><inertial><origin xyz="0.16666666666666666 0.016666666666666666 0"/>
@@ -236,7 +239,8 @@ TEST(UrdfLumping, FixedChildEqualsPreLumpedLink) {
       ixz="0.00028232123669751758" iyy="0.06066666666666666" iyz="0"
       izz="0.074246001140788165"/></inertial></link>
     <joint name="j2" type="continuous"><parent link="b"/><child link="d"/>
-      <origin xyz="0.3 0.2 0" rpy="0 0 1.5707963267948966"/><axis xyz="0 1 0"/></joint>)" + tail;
+      <origin xyz="0.3 0.2 0" rpy="0 0 1.5707963267948966"/><axis xyz="0 1 0"/></joint>)" +
+                             tail;
   const eldyn::Model m1 = load(with_fixed), m2 = load(lumped);
   ASSERT_EQ(m1.n(), 2);
   ASSERT_EQ(m2.n(), 2);
@@ -269,8 +273,9 @@ TEST(UrdfErrors, EmptyRobot) {
 }
 
 TEST(UrdfErrors, NoMovableJoint) {
-  expect_contains(error_of([] { load(robot(link("a") + joint("j", "fixed", "a", "b") + link("b"))); }),
-                  {"test.urdf: ", "no moving joint"});
+  expect_contains(
+      error_of([] { load(robot(link("a") + joint("j", "fixed", "a", "b") + link("b"))); }),
+      {"test.urdf: ", "no moving joint"});
 }
 
 TEST(UrdfErrors, UnknownJointType) {
@@ -316,7 +321,9 @@ TEST(UrdfErrors, NonFiniteInertialIsNotSilentlyDropped) {
   expect_contains(error_of([] { load(one_joint(inertial("nan", unit_tensor))); }),
                   {"test.urdf: not a valid URDF: ", "mass [nan]", "Link [b]"});
   expect_contains(
-      error_of([] { load(one_joint(inertial("1", R"(ixx="inf" ixy="0" ixz="0" iyy="1" iyz="0" izz="1")"))); }),
+      error_of([] {
+        load(one_joint(inertial("1", R"(ixx="inf" ixy="0" ixz="0" iyy="1" iyz="0" izz="1")")));
+      }),
       {"test.urdf: not a valid URDF: ", "Link [b]"});
 }
 
@@ -327,8 +334,8 @@ TEST(UrdfErrors, NonPositiveSemiDefiniteInertia) {
 }
 
 TEST(UrdfErrors, TriangleInequalityUnlessAllowed) {
-  const std::string xml = one_joint(
-      inertial("1", R"(ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.03")"));
+  const std::string xml =
+      one_joint(inertial("1", R"(ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.03")"));
   expect_contains(error_of([&] { load(xml); }),
                   {"test.urdf: link 'b': inertia tensor violates the triangle inequality"});
   eldyn::UrdfOptions opt;
@@ -339,8 +346,9 @@ TEST(UrdfErrors, TriangleInequalityUnlessAllowed) {
 }
 
 TEST(UrdfErrors, ZeroAxis) {
-  expect_contains(error_of([] { load(one_joint(inertial("1", unit_tensor), "<axis xyz=\"0 0 0\"/>")); }),
-                  {"test.urdf: joint 'j': axis is the zero vector"});
+  expect_contains(
+      error_of([] { load(one_joint(inertial("1", unit_tensor), "<axis xyz=\"0 0 0\"/>")); }),
+      {"test.urdf: joint 'j': axis is the zero vector"});
 }
 
 TEST(UrdfErrors, TwoRoots) {
@@ -355,7 +363,8 @@ TEST(UrdfErrors, UnknownNamesInOptions) {
   root.root = "base";
   locked.locked_joints = {{"finger", 0.0}};
   expect_contains(error_of([&] { load(xml, tip); }), {"test.urdf: tip link 'hand' does not exist"});
-  expect_contains(error_of([&] { load(xml, root); }), {"test.urdf: root link 'base' does not exist"});
+  expect_contains(error_of([&] { load(xml, root); }),
+                  {"test.urdf: root link 'base' does not exist"});
   expect_contains(error_of([&] { load(xml, locked); }),
                   {"test.urdf: locked joint 'finger' does not exist"});
 }
@@ -384,7 +393,10 @@ TEST(UrdfErrors, NonFiniteLockedValue) {
 
 TEST(UrdfErrors, JointThatMovesNoMass) {
   // a point mass on the joint axis: nothing to turn, M is singular
-  expect_contains(error_of([] { load(one_joint(inertial("1", R"(ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0")", "0 0 0.2"))); }),
+  expect_contains(error_of([] {
+                    load(one_joint(inertial(
+                        "1", R"(ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0")", "0 0 0.2")));
+                  }),
                   {"test.urdf: joint 'j': moves no mass or inertia", "singular"});
 }
 

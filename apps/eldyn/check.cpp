@@ -1,5 +1,7 @@
 // eldyn check MODEL [--samples N] [--seed S]: verifies the identities of check.hpp at N random
 // states and prints one line per property with the worst error found; exit 1 if one fails.
+#include "check.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -9,7 +11,6 @@
 #include <random>
 #include <sstream>
 
-#include "check.hpp"
 #include "common.hpp"
 
 namespace eldyn::cli {
@@ -88,7 +89,7 @@ std::string report(const Model& model, const CheckOptions& o, const std::vector<
   for (size_t p = 0; p < props.size(); ++p) {
     const bool ok = passes(props[p], worst[p]);
     failed += ok ? 0 : 1;
-    const std::string value = !worst[p].finite ? "not finite"
+    const std::string value = !worst[p].finite             ? "not finite"
                               : std::isinf(worst[p].value) ? "Cholesky failed"
                                                            : fmt(worst[p].value, 3);
     t.add_row({props[p].name, value, std::to_string(worst[p].sample),
@@ -118,7 +119,9 @@ void add_check(CLI::App& app, int& status) {
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "seed of the std::mt19937_64 generator")
       ->check(CLI::Validator(
-          [](std::string& v) { return v.find('-') == std::string::npos ? "" : "must be >= 0, got " + v; },
+          [](std::string& v) {
+            return v.find('-') == std::string::npos ? "" : "must be >= 0, got " + v;
+          },
           "UINT"))
       ->capture_default_str();
   sub->add_option("--method", o->method,

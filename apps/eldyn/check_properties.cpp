@@ -34,7 +34,9 @@ double relative(double err, double scale) {
 }
 
 // max |entry|, 0 for an empty matrix
-double max_abs(const MatrixXd& m) { return m.size() ? m.cwiseAbs().maxCoeff() : 0.0; }
+double max_abs(const MatrixXd& m) {
+  return m.size() ? m.cwiseAbs().maxCoeff() : 0.0;
+}
 
 // 4th-order central difference (f(-2h) - 8 f(-h) + 8 f(h) - f(2h)) / (12 h) of f at 0
 template <class F>
@@ -44,7 +46,8 @@ std::invoke_result_t<F, double> five_point(F f, double h) {
 
 // smallest eigenvalue of M, -inf when the Cholesky factorization fails
 double smallest_eigenvalue(const MatrixXd& M) {
-  if (Eigen::LLT<MatrixXd>(M).info() != Eigen::Success) return -std::numeric_limits<double>::infinity();
+  if (Eigen::LLT<MatrixXd>(M).info() != Eigen::Success)
+    return -std::numeric_limits<double>::infinity();
   return Eigen::SelfAdjointEigenSolver<MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues()(0);
 }
 
@@ -58,8 +61,10 @@ const MatrixXd& mass(const Model& model, Data& data, const VectorXd& q, bool rec
 }
 
 // E = 1/2 qd^T M qd + P
-double energy(const Model& model, Data& data, const VectorXd& q, const VectorXd& qd, bool recursive) {
-  return 0.5 * qd.dot(mass(model, data, q, recursive) * qd) + lagrange::potential_energy(model, data, q);
+double energy(const Model& model, Data& data, const VectorXd& q, const VectorXd& qd,
+              bool recursive) {
+  return 0.5 * qd.dot(mass(model, data, q, recursive) * qd) +
+         lagrange::potential_energy(model, data, q);
 }
 
 // dM/dt along qd by finite differences of M, against C + C^T and the analytic Mdot
@@ -67,8 +72,7 @@ double mdot_error(const Model& model, Data& data, const State& s, const MatrixXd
                   const MatrixXd& Mdot, double scale, bool recursive) {
   const double h = kStepM / std::max(1.0, s.qd.lpNorm<Eigen::Infinity>());
   const MatrixXd fd = five_point(
-      [&](double t) -> MatrixXd { return mass(model, data, s.q + t * s.qd, recursive); },
-      h);
+      [&](double t) -> MatrixXd { return mass(model, data, s.q + t * s.qd, recursive); }, h);
   const double err = std::max(max_abs(fd - C - C.transpose()), max_abs(fd - Mdot));
   return relative(err, scale);
 }
@@ -76,7 +80,8 @@ double mdot_error(const Model& model, Data& data, const State& s, const MatrixXd
 // dE/dt along q(t) = q + qd t + qdd t^2/2 by finite differences, against qd^T (tau - tau_f)
 double energy_error(const Model& model, Data& data, const State& s, const VectorXd& tau,
                     const VectorXd& tau_f, double power_scale, bool recursive) {
-  const double h = kStepE / std::max({1.0, s.qd.lpNorm<Eigen::Infinity>(), s.qdd.lpNorm<Eigen::Infinity>()});
+  const double h =
+      kStepE / std::max({1.0, s.qd.lpNorm<Eigen::Infinity>(), s.qdd.lpNorm<Eigen::Infinity>()});
   const double dE = five_point(
       [&](double t) {
         const VectorXd q = s.q + s.qd * t + s.qdd * (t * t / 2), qd = s.qd + s.qdd * t;
@@ -130,17 +135,21 @@ const std::vector<Property>& properties() {
   static const std::vector<Property> p{
       {"M symmetric", "max|M - M^T| / max|M|", 1e-12},
       {"M positive definite", "smallest eigenvalue of M (Cholesky must succeed)", 0, true},
-      {"N = Mdot - 2C skew-symmetric", "max|N + N^T| / S, S = max|Mdot| + max|C| + max|M| max|qd|", 1e-10},
+      {"N = Mdot - 2C skew-symmetric", "max|N + N^T| / S, S = max|Mdot| + max|C| + max|M| max|qd|",
+       1e-10},
       {"Mdot = C + C^T = dM/dt (5-point FD)", "max(|FD - (C + C^T)|, |FD - Mdot|) / S", 1e-7},
       {"C(q, 0) = 0", "max|C(q, 0)| / max|c_ijk|", 1e-14},
       {"c_ijk = c_jik", "max|c_ijk - c_jik| / max|c_ijk|", 1e-12},
-      {"dE/dt = qd^T (tau - tau_f) (5-point FD)", "|dE/dt - qd^T (tau - tau_f)| / sum|qd_i| (|M qdd| + |C qd| + |g|)_i", 1e-7},
-      {"recursive = textbook path (tau, M, C, Mdot, g, c_ijk, ABA qdd)", "max ||recursive - textbook|| / (||M|| (1 + |qd|^2) + ||g||)", 1e-10},
+      {"dE/dt = qd^T (tau - tau_f) (5-point FD)",
+       "|dE/dt - qd^T (tau - tau_f)| / sum|qd_i| (|M qdd| + |C qd| + |g|)_i", 1e-7},
+      {"recursive = textbook path (tau, M, C, Mdot, g, c_ijk, ABA qdd)",
+       "max ||recursive - textbook|| / (||M|| (1 + |qd|^2) + ||g||)", 1e-10},
   };
   return p;
 }
 
-std::vector<double> property_errors(const Model& model, Data& data, const State& s, bool recursive) {
+std::vector<double> property_errors(const Model& model, Data& data, const State& s,
+                                    bool recursive) {
   // tau by inverse dynamics, with M, C, Mdot, christoffel, g, tau_f at (q, qd)
   if (recursive) {
     rnea(model, data, s.q, s.qd, s.qdd);
@@ -155,13 +164,14 @@ std::vector<double> property_errors(const Model& model, Data& data, const State&
   const MatrixXd M = data.M, C = data.C, Mdot = data.Mdot;
   const std::vector<MatrixXd> c = data.christoffel;
   const VectorXd tau = data.tau, tau_f = data.tau_f;
-  const double power_scale = s.qd.cwiseAbs().dot(
-      (M * s.qdd).cwiseAbs() + (C * s.qd).cwiseAbs() + data.g.cwiseAbs());
+  const double power_scale =
+      s.qd.cwiseAbs().dot((M * s.qdd).cwiseAbs() + (C * s.qd).cwiseAbs() + data.g.cwiseAbs());
   std::vector<double> e;
   e.push_back(relative(max_abs(M - M.transpose()), max_abs(M)));
   e.push_back(smallest_eigenvalue(M));
   // the size of Mdot-like matrices; max|M| |qd| keeps it away from 0 when C and Mdot vanish
-  const double mdot_scale = max_abs(Mdot) + max_abs(C) + max_abs(M) * s.qd.lpNorm<Eigen::Infinity>();
+  const double mdot_scale =
+      max_abs(Mdot) + max_abs(C) + max_abs(M) * s.qd.lpNorm<Eigen::Infinity>();
   const MatrixXd N = Mdot - 2 * C;
   e.push_back(relative(max_abs(N + N.transpose()), mdot_scale));
   e.push_back(mdot_error(model, data, s, C, Mdot, mdot_scale, recursive));

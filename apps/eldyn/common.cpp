@@ -85,10 +85,12 @@ void add_model_options(CLI::App& sub, ModelOptions& opts) {
   sub.add_option("MODEL", opts.path, "model file: .urdf/.xml (URDF) or .yaml/.yml (DH table)")
       ->required();
   sub.add_option("--root", opts.root, "root link of the model (URDF only)");
-  sub.add_option("--tip", opts.tips, "keep only the joints from the root to LINK (URDF only, repeatable)")
+  sub.add_option("--tip", opts.tips,
+                 "keep only the joints from the root to LINK (URDF only, repeatable)")
       ->type_name("LINK")
       ->allow_extra_args(false);
-  sub.add_option("--lock", opts.locks, "hold JOINT at VALUE (rad or m) as a fixed joint (URDF only, repeatable)")
+  sub.add_option("--lock", opts.locks,
+                 "hold JOINT at VALUE (rad or m) as a fixed joint (URDF only, repeatable)")
       ->type_name("JOINT=VALUE")
       ->allow_extra_args(false);
   sub.add_option("--gravity", opts.gravity, "gravity gx,gy,gz in the root frame, m/s^2")
@@ -131,7 +133,9 @@ Table::Table(std::vector<std::string> header, std::vector<bool> right_aligned)
   rows_.push_back(std::move(header));
 }
 
-void Table::add_row(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+void Table::add_row(std::vector<std::string> row) {
+  rows_.push_back(std::move(row));
+}
 
 std::string Table::str(const std::string& indent) const {
   // width of each column

@@ -27,12 +27,12 @@ struct NumericalError : std::runtime_error {
 
 /// The model file and the options that shape the model, as given on the command line.
 struct ModelOptions {
-  std::string path;                  ///< MODEL
-  std::string root;                  ///< --root LINK
-  std::vector<std::string> tips;     ///< --tip LINK (repeatable)
-  std::vector<std::string> locks;    ///< --lock JOINT=VALUE (repeatable)
-  std::string gravity;               ///< --gravity gx,gy,gz (empty: the model's)
-  bool allow_nonphysical = false;    ///< --allow-nonphysical
+  std::string path;                ///< MODEL
+  std::string root;                ///< --root LINK
+  std::vector<std::string> tips;   ///< --tip LINK (repeatable)
+  std::vector<std::string> locks;  ///< --lock JOINT=VALUE (repeatable)
+  std::string gravity;             ///< --gravity gx,gy,gz (empty: the model's)
+  bool allow_nonphysical = false;  ///< --allow-nonphysical
 };
 
 /// Registers MODEL, --root, --tip, --lock, --gravity and --allow-nonphysical on `sub`.

@@ -1,10 +1,10 @@
 // eldyn eval MODEL --q ... --qd ... --qdd ...: M, C, g, tau, Mdot, K, P at one state, as text or
 // JSON, computed on the recursive path (default) or the textbook Euler-Lagrange path.
 #include <algorithm>
-#include <eldyn/data.hpp>
 #include <eldyn/christoffel.hpp>
 #include <eldyn/coriolis.hpp>
 #include <eldyn/crba.hpp>
+#include <eldyn/data.hpp>
 #include <eldyn/friction.hpp>
 #include <eldyn/lagrange.hpp>
 #include <eldyn/rnea.hpp>
@@ -24,7 +24,7 @@ const std::vector<std::string> kMethods{"recursive", "lagrange"};
 
 struct EvalOptions {
   ModelOptions model;
-  std::string q, qd, qdd;   ///< comma-separated vectors; omitted: zero
+  std::string q, qd, qdd;  ///< comma-separated vectors; omitted: zero
   CLI::Option *q_opt = nullptr, *qd_opt = nullptr, *qdd_opt = nullptr;
   std::string method = "recursive";
   bool json = false, christoffel = false, friction = false;
@@ -111,7 +111,9 @@ void check_finite(const Result& r) {
 }
 
 // a vector as a JSON list
-nlohmann::ordered_json to_json(const Eigen::VectorXd& v) { return std::vector<double>(v.begin(), v.end()); }
+nlohmann::ordered_json to_json(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.begin(), v.end());
+}
 
 // a matrix as a JSON list of rows
 nlohmann::ordered_json rows_json(const Eigen::MatrixXd& m) {
@@ -159,13 +161,19 @@ std::string text_report(const Model& model, const Result& r, const EvalOptions& 
   os << "model " << model.name() << " (n = " << model.n() << "), method " << o.method
      << ", gravity " << fmt(model.gravity().x()) << " " << fmt(model.gravity().y()) << " "
      << fmt(model.gravity().z()) << " m/s^2\n\n"
-     << "state:\n" << format_matrix(state, L, {"q", "qd", "qdd"}) << "\n"
-     << "M(q):\n" << format_matrix(r.M, L, I) << "\n"
-     << "C(q, qd):\n" << format_matrix(r.C, L, I) << "\n"
-     << "g(q):\n" << format_matrix(r.g, L) << "\n";
+     << "state:\n"
+     << format_matrix(state, L, {"q", "qd", "qdd"}) << "\n"
+     << "M(q):\n"
+     << format_matrix(r.M, L, I) << "\n"
+     << "C(q, qd):\n"
+     << format_matrix(r.C, L, I) << "\n"
+     << "g(q):\n"
+     << format_matrix(r.g, L) << "\n";
   if (o.friction) os << "tau_f(qd):\n" << format_matrix(r.tau_f, L) << "\n";
-  os << "tau = M qdd + C qd + g + tau_f:\n" << format_matrix(r.tau, L) << "\n"
-     << "Mdot:\n" << format_matrix(r.Mdot, L, I) << "\n";
+  os << "tau = M qdd + C qd + g + tau_f:\n"
+     << format_matrix(r.tau, L) << "\n"
+     << "Mdot:\n"
+     << format_matrix(r.Mdot, L, I) << "\n";
   for (size_t k = 0; o.christoffel && k < r.christoffel.size(); ++k)
     os << "christoffel c_ijk, k = " << k << " (" << L[k] << "), rows i, columns j:\n"
        << format_matrix(r.christoffel[k], L, I) << "\n";
@@ -180,10 +188,14 @@ void add_eval(CLI::App& app, int& status) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* sub = app.add_subcommand("eval", "evaluate M, C, g, tau, Mdot, K and P at one state");
   add_model_options(*sub, o->model);
-  o->q_opt = sub->add_option("--q", o->q, "joint positions, rad or m (default 0)")->type_name("V1,V2,...");
-  o->qd_opt = sub->add_option("--qd", o->qd, "joint velocities (default 0)")->type_name("V1,V2,...");
-  o->qdd_opt = sub->add_option("--qdd", o->qdd, "joint accelerations (default 0)")->type_name("V1,V2,...");
-  sub->add_option("--method", o->method, "algorithm: recursive (spatial algebra, default) or lagrange (the textbook path)")
+  o->q_opt =
+      sub->add_option("--q", o->q, "joint positions, rad or m (default 0)")->type_name("V1,V2,...");
+  o->qd_opt =
+      sub->add_option("--qd", o->qd, "joint velocities (default 0)")->type_name("V1,V2,...");
+  o->qdd_opt =
+      sub->add_option("--qdd", o->qdd, "joint accelerations (default 0)")->type_name("V1,V2,...");
+  sub->add_option("--method", o->method,
+                  "algorithm: recursive (spatial algebra, default) or lagrange (the textbook path)")
       ->type_name("METHOD")
       ->check(method_validator())
       ->capture_default_str();

@@ -15,7 +15,9 @@ std::string vec3(const Eigen::Vector3d& v) {
 }
 
 // a limit that is absent (infinite) prints as "-"
-std::string limit(double x) { return std::isinf(x) ? "-" : fmt(x); }
+std::string limit(double x) {
+  return std::isinf(x) ? "-" : fmt(x);
+}
 
 // "b=... c+=... c-=... off=..." or "-" for no friction
 std::string friction(const Friction& f) {
@@ -29,7 +31,9 @@ std::string friction(const Friction& f) {
 }
 
 // name of body i, or of the root for -1
-std::string body_name(const Model& m, int i) { return i < 0 ? m.root_name() : m.body(i).name; }
+std::string body_name(const Model& m, int i) {
+  return i < 0 ? m.root_name() : m.body(i).name;
+}
 
 // the joint table, in q order
 std::string joint_table(const Model& m) {

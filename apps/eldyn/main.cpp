@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
   eldyn::cli::add_info(app, status);
   eldyn::cli::add_eval(app, status);
   eldyn::cli::add_check(app, status);
-  if (const std::string bad = unknown_subcommand(app, argc, argv); !bad.empty()) return fail(bad, 2);
+  if (const std::string bad = unknown_subcommand(app, argc, argv); !bad.empty())
+    return fail(bad, 2);
   try {
     app.parse(argc, argv);
     return status;

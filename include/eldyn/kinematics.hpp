@@ -24,8 +24,8 @@ void com_jacobians(const Model& model, Data& data);
 
 /// Geometric Jacobian of the point p_world (root frame) fixed to body `body`.
 /// @pre forward_kinematics. @param[out] J 6 x n.
-void point_jacobian(const Model& model, const Data& data, int body,
-                    const Eigen::Vector3d& p_world, Eigen::Ref<Matrix6X> J);
+void point_jacobian(const Model& model, const Data& data, int body, const Eigen::Vector3d& p_world,
+                    Eigen::Ref<Matrix6X> J);
 
 /// Geometric Jacobian of a frame's origin (see point_jacobian). @pre forward_kinematics.
 void frame_jacobian(const Model& model, const Data& data, int frame, Eigen::Ref<Matrix6X> J);
@@ -40,7 +40,7 @@ void point_jacobian_derivative(const Model& model, const Data& data, int body,
 /// Time derivative Jdot = sum_k dJ/dq_k qd_k of the point Jacobian. @pre forward_kinematics.
 /// @param[out] Jdot 6 x n. O(n^2).
 void point_jacobian_dot(const Model& model, const Data& data, int body,
-                        const Eigen::Vector3d& p_world,
-                        const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Matrix6X> Jdot);
+                        const Eigen::Vector3d& p_world, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                        Eigen::Ref<Matrix6X> Jdot);
 
 }  // namespace eldyn

@@ -35,8 +35,8 @@ const char* to_string(JointType type);
 /// never enforced by the dynamics.
 struct JointLimits {
   bool has_position = false;  ///< false for continuous joints and tables without limits
-  double lower = -std::numeric_limits<double>::infinity();  ///< rad or m
-  double upper = std::numeric_limits<double>::infinity();   ///< rad or m
+  double lower = -std::numeric_limits<double>::infinity();    ///< rad or m
+  double upper = std::numeric_limits<double>::infinity();     ///< rad or m
   double velocity = std::numeric_limits<double>::infinity();  ///< rad/s or m/s
   double effort = std::numeric_limits<double>::infinity();    ///< N m or N
 };
@@ -60,9 +60,9 @@ struct Friction {
 /// Mass properties of a rigid body in a frame F: mass m, centre of mass c (in F), and the
 /// inertia tensor I about the centre of mass, axes of F.
 struct RigidInertia {
-  double mass = 0;                                      ///< kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();        ///< m, in F
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();    ///< kg m^2, about com, axes of F
+  double mass = 0;                                    ///< kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< m, in F
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< kg m^2, about com, axes of F
 
   /// This body expressed in frame P, given the pose of F in P.
   RigidInertia transformed(const Eigen::Isometry3d& X_PF) const;
@@ -76,10 +76,11 @@ struct Body {
   std::string joint_name;  ///< name of the joint that moves this body
   int parent = -1;         ///< index of the parent body, -1 for the fixed root
   JointType joint_type = JointType::revolute;
-  Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();  ///< body frame in parent frame at q=0
+  Eigen::Isometry3d placement =
+      Eigen::Isometry3d::Identity();                ///< body frame in parent frame at q=0
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit joint axis, in the body frame
-  RigidInertia inertia;       ///< lumped mass properties, in the body frame
-  double rotor_inertia = 0;   ///< reflected rotor inertia G^2 Jm added to M_ii, kg m^2 (kg)
+  RigidInertia inertia;                             ///< lumped mass properties, in the body frame
+  double rotor_inertia = 0;  ///< reflected rotor inertia G^2 Jm added to M_ii, kg m^2 (kg)
   Friction friction;
   JointLimits limits;
 };
@@ -95,15 +96,15 @@ struct Frame {
 /// frame is rotated about its origin by R_align so that the joint axis is its z axis.
 /// Arrays of n, in q order.
 struct Tree {
-  std::vector<int> parent;                   ///< parent body, -1 for the root
-  std::vector<int> subtree_end;              ///< body i's subtree is the bodies [i, subtree_end)
-  std::vector<JointType> type;               ///< joint type
-  std::vector<spatial::Transform> X_tree;    ///< parent aligned frame -> aligned joint frame at q=0
-  std::vector<spatial::Inertia> I;           ///< spatial inertia in the aligned frame
-  std::vector<double> rotor_inertia;         ///< reflected rotor inertia G^2 Jm
-  std::vector<Friction> friction;            ///< joint friction
-  bool has_joint_terms = false;              ///< some joint has rotor inertia or friction
-  std::vector<Eigen::Matrix3d> R_align;      ///< aligned frame in body frame: R_align e_z = axis
+  std::vector<int> parent;                 ///< parent body, -1 for the root
+  std::vector<int> subtree_end;            ///< body i's subtree is the bodies [i, subtree_end)
+  std::vector<JointType> type;             ///< joint type
+  std::vector<spatial::Transform> X_tree;  ///< parent aligned frame -> aligned joint frame at q=0
+  std::vector<spatial::Inertia> I;         ///< spatial inertia in the aligned frame
+  std::vector<double> rotor_inertia;       ///< reflected rotor inertia G^2 Jm
+  std::vector<Friction> friction;          ///< joint friction
+  bool has_joint_terms = false;            ///< some joint has rotor inertia or friction
+  std::vector<Eigen::Matrix3d> R_align;    ///< aligned frame in body frame: R_align e_z = axis
   std::vector<packed::Transform> X_tree_packed;  ///< X_tree, packed (packed.hpp) for the hot loops
   std::vector<packed::Inertia> I_packed;         ///< I, packed
   std::vector<packed::ArticulatedInertia> I_articulated;  ///< I as a 6x6 matrix, packed

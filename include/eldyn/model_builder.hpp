@@ -31,7 +31,7 @@ struct JointSpec {
   JointKind type = JointKind::fixed;
   Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();  ///< child frame in parent, q=0
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< in the child frame; normalised by build()
-  double rotor_inertia = 0;  ///< reflected G^2 Jm, kg m^2
+  double rotor_inertia = 0;                         ///< reflected G^2 Jm, kg m^2
   Friction friction;
   JointLimits limits;
 };
@@ -41,7 +41,7 @@ struct LinkSpec {
   std::string name;
   std::string parent;  ///< an earlier link, or the root
   JointSpec joint;
-  RigidInertia inertia;  ///< in this link's frame
+  RigidInertia inertia;                    ///< in this link's frame
   bool allow_nonphysical_inertia = false;  ///< accept this link's inertia with a warning
   std::string element;  ///< how to name it in messages (default: "link '<name>'")
 };

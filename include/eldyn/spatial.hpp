@@ -23,7 +23,11 @@ struct Motion {
   Motion operator+(const Motion& o) const { return {w + o.w, v + o.v}; }
   Motion operator-(const Motion& o) const { return {w - o.w, v - o.v}; }
   Motion operator*(double s) const { return {w * s, v * s}; }
-  Motion& operator+=(const Motion& o) { w += o.w; v += o.v; return *this; }
+  Motion& operator+=(const Motion& o) {
+    w += o.w;
+    v += o.v;
+    return *this;
+  }
   double dot_force(const struct Force& f) const;
 };
 
@@ -35,11 +39,21 @@ struct Force {
   Force operator+(const Force& o) const { return {n + o.n, f + o.f}; }
   Force operator-(const Force& o) const { return {n - o.n, f - o.f}; }
   Force operator*(double s) const { return {n * s, f * s}; }
-  Force& operator+=(const Force& o) { n += o.n; f += o.f; return *this; }
-  Force& operator-=(const Force& o) { n -= o.n; f -= o.f; return *this; }
+  Force& operator+=(const Force& o) {
+    n += o.n;
+    f += o.f;
+    return *this;
+  }
+  Force& operator-=(const Force& o) {
+    n -= o.n;
+    f -= o.f;
+    return *this;
+  }
 };
 
-inline double Motion::dot_force(const Force& f) const { return w.dot(f.n) + v.dot(f.f); }
+inline double Motion::dot_force(const Force& f) const {
+  return w.dot(f.n) + v.dot(f.f);
+}
 
 /// m1 x m2 (crm, RBDA eq. 2.31): [w1 x w2; w1 x v2 + v1 x w2].
 inline Motion cross(const Motion& a, const Motion& b) {
@@ -90,12 +104,20 @@ struct Inertia {
 
   /// From mass, centre of mass c and inertia I_c about it.
   static Inertia from_com(double mass, const Vector3d& c, const Matrix3d& I_c) {
-    return {mass, mass * c, I_c + mass * (c.squaredNorm() * Matrix3d::Identity() - c * c.transpose())};
+    return {mass, mass * c,
+            I_c + mass * (c.squaredNorm() * Matrix3d::Identity() - c * c.transpose())};
   }
   /// I m = [Ibar w + h x v; m v - h x w].
-  Force operator*(const Motion& x) const { return {Ibar * x.w + h.cross(x.v), m * x.v - h.cross(x.w)}; }
+  Force operator*(const Motion& x) const {
+    return {Ibar * x.w + h.cross(x.v), m * x.v - h.cross(x.w)};
+  }
   Inertia operator+(const Inertia& o) const { return {m + o.m, h + o.h, Ibar + o.Ibar}; }
-  Inertia& operator+=(const Inertia& o) { m += o.m; h += o.h; Ibar += o.Ibar; return *this; }
+  Inertia& operator+=(const Inertia& o) {
+    m += o.m;
+    h += o.h;
+    Ibar += o.Ibar;
+    return *this;
+  }
   /// X^T I X: this inertia, expressed in B, expressed in A (RBDA eq. 2.66):
   /// h_A = E^T h + m r,  Ibar_A = E^T Ibar E - [r][E^T h] - [h_A][r].
   Inertia transformed_back(const Transform& X) const {
@@ -114,7 +136,9 @@ struct ArticulatedInertia {
   static ArticulatedInertia from(const Inertia& I) {
     return {I.Ibar, skew(I.h), I.m * Matrix3d::Identity()};
   }
-  Force operator*(const Motion& x) const { return {A * x.w + B * x.v, B.transpose() * x.w + D * x.v}; }
+  Force operator*(const Motion& x) const {
+    return {A * x.w + B * x.v, B.transpose() * x.w + D * x.v};
+  }
   /// X^T IA X, the inertia in A (see docs: rotate by E, then shift by r).
   ArticulatedInertia transformed_back(const Transform& X) const {
     const Matrix3d Et = X.E.transpose();
@@ -124,7 +148,9 @@ struct ArticulatedInertia {
     return {A1 + RBt + RBt.transpose() - R * D1 * R, B1 + R * D1, D1};
   }
   ArticulatedInertia& operator+=(const ArticulatedInertia& o) {
-    A += o.A; B += o.B; D += o.D;
+    A += o.A;
+    B += o.B;
+    D += o.D;
     return *this;
   }
   /// IA - U U^T / d for a spatial force U.

@@ -93,7 +93,9 @@ void require_map(const Ctx& ctx, const YAML::Node& node, const std::string& what
   if (!node.IsMap()) fail(ctx, node, "'" + what + "' must be a map of keys, got " + kind(node));
 }
 
-bool has(const YAML::Node& map, const char* key) { return static_cast<bool>(map[key]); }
+bool has(const YAML::Node& map, const char* key) {
+  return static_cast<bool>(map[key]);
+}
 
 // Required number `key` of `map` (`prefix` + key in messages).
 double number(const Ctx& ctx, const YAML::Node& map, const char* key,
@@ -110,15 +112,17 @@ double number_or(const Ctx& ctx, const YAML::Node& map, const char* key, double 
 // [x, y, z] of finite numbers.
 Vector3d vector3(const Ctx& ctx, const YAML::Node& node, const std::string& what) {
   if (!node.IsSequence() || node.size() != 3)
-    fail(ctx, node, "'" + what + "' must be a list of 3 numbers [x, y, z], got " +
-                        (node.IsSequence() ? std::to_string(node.size()) + " entries" : kind(node)));
+    fail(ctx, node,
+         "'" + what + "' must be a list of 3 numbers [x, y, z], got " +
+             (node.IsSequence() ? std::to_string(node.size()) + " entries" : kind(node)));
   Vector3d v;
   for (int k = 0; k < 3; ++k)
     v[k] = to_number(ctx, node[static_cast<size_t>(k)], what + "[" + std::to_string(k) + "]");
   return v;
 }
 
-std::string text(const Ctx& ctx, const YAML::Node& map, const char* key, const std::string& fallback) {
+std::string text(const Ctx& ctx, const YAML::Node& map, const char* key,
+                 const std::string& fallback) {
   if (!has(map, key)) return fallback;
   const YAML::Node node = map[key];
   if (!node.IsScalar() || node.Scalar().empty())
@@ -134,23 +138,33 @@ bool boolean(const Ctx& ctx, const YAML::Node& map, const char* key) {
   return b;
 }
 
-Isometry3d Rx(double a) { return Isometry3d(Eigen::AngleAxisd(a, Vector3d::UnitX())); }
-Isometry3d Rz(double a) { return Isometry3d(Eigen::AngleAxisd(a, Vector3d::UnitZ())); }
-Isometry3d Tx(double a) { return Isometry3d(Eigen::Translation3d(a, 0, 0)); }
-Isometry3d Tz(double d) { return Isometry3d(Eigen::Translation3d(0, 0, d)); }
+Isometry3d Rx(double a) {
+  return Isometry3d(Eigen::AngleAxisd(a, Vector3d::UnitX()));
+}
+Isometry3d Rz(double a) {
+  return Isometry3d(Eigen::AngleAxisd(a, Vector3d::UnitZ()));
+}
+Isometry3d Tx(double a) {
+  return Isometry3d(Eigen::Translation3d(a, 0, 0));
+}
+Isometry3d Tz(double d) {
+  return Isometry3d(Eigen::Translation3d(0, 0, d));
+}
 
 // {xyz: [x, y, z], rpy: [roll, pitch, yaw]}: translation, then R = Rz(yaw) Ry(pitch) Rx(roll).
 Isometry3d pose(const Ctx& ctx, const YAML::Node& node, const std::string& what) {
   require_map(ctx, node, what);
   check_keys(ctx, node, {"xyz", "rpy"}, "'" + what + "'");
-  const Vector3d xyz = has(node, "xyz") ? vector3(ctx, node["xyz"], what + ".xyz") : Vector3d::Zero();
-  const Vector3d rpy = has(node, "rpy") ? vector3(ctx, node["rpy"], what + ".rpy") : Vector3d::Zero();
+  const Vector3d xyz =
+      has(node, "xyz") ? vector3(ctx, node["xyz"], what + ".xyz") : Vector3d::Zero();
+  const Vector3d rpy =
+      has(node, "rpy") ? vector3(ctx, node["rpy"], what + ".rpy") : Vector3d::Zero();
   Isometry3d X = Isometry3d::Identity();
   X.translation() = xyz;
-  X.linear() = (Eigen::AngleAxisd(rpy[2], Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(rpy[1], Vector3d::UnitY()) *
-                Eigen::AngleAxisd(rpy[0], Vector3d::UnitX()))
-                   .toRotationMatrix();
+  X.linear() =
+      (Eigen::AngleAxisd(rpy[2], Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy[1], Vector3d::UnitY()) *
+       Eigen::AngleAxisd(rpy[0], Vector3d::UnitX()))
+          .toRotationMatrix();
   return X;
 }
 
@@ -190,11 +204,13 @@ JointLimits joint_limits(const Ctx& ctx, const YAML::Node& node, JointKind type)
   JointLimits L;
   const bool deg = has(node, "lower_deg") || has(node, "upper_deg");
   if (deg && (has(node, "lower") || has(node, "upper")))
-    fail(ctx, node, "give the position limits either in rad/m (lower, upper) or in degrees "
-                    "(lower_deg, upper_deg), not both");
+    fail(ctx, node,
+         "give the position limits either in rad/m (lower, upper) or in degrees "
+         "(lower_deg, upper_deg), not both");
   if (deg && type == JointKind::prismatic)
-    fail(ctx, node, "lower_deg / upper_deg are for revolute joints; a prismatic joint's limits "
-                    "are 'lower' and 'upper' in m");
+    fail(ctx, node,
+         "lower_deg / upper_deg are for revolute joints; a prismatic joint's limits "
+         "are 'lower' and 'upper' in m");
   const char* lo = deg ? "lower_deg" : "lower";
   const char* hi = deg ? "upper_deg" : "upper";
   if (has(node, lo) != has(node, hi))
@@ -258,8 +274,9 @@ void drive(const Ctx& ctx, const YAML::Node& node, DhRow& row) {
   }
   if (has(node, "friction")) {
     if (motor_friction)
-      fail(ctx, node["friction"], "give friction either joint side ('friction') or motor side "
-                                  "('motor.B', 'motor.Tc_pos', 'motor.Tc_neg'), not both");
+      fail(ctx, node["friction"],
+           "give friction either joint side ('friction') or motor side "
+           "('motor.B', 'motor.Tc_pos', 'motor.Tc_neg'), not both");
     row.friction = joint_friction(ctx, node["friction"]);
   }
 }
@@ -281,19 +298,25 @@ DhRow parse_row(const std::string& source, const YAML::Node& node, int i) {
   const bool revolute = type == "revolute";
   row.type = revolute ? JointKind::revolute : JointKind::prismatic;
   if (revolute && has(node, "theta"))
-    fail(ctx, node["theta"], "'theta' is the joint variable of a revolute joint (theta = q + "
-                             "theta_offset); give its constant part as 'theta_offset'");
+    fail(ctx, node["theta"],
+         "'theta' is the joint variable of a revolute joint (theta = q + "
+         "theta_offset); give its constant part as 'theta_offset'");
   if (!revolute && has(node, "d"))
-    fail(ctx, node["d"], "'d' is the joint variable of a prismatic joint (d = q + d_offset); "
-                         "give its constant part as 'd_offset'");
+    fail(ctx, node["d"],
+         "'d' is the joint variable of a prismatic joint (d = q + d_offset); "
+         "give its constant part as 'd_offset'");
   if (revolute)
-    check_keys(ctx, node, {"name", "joint", "type", "a", "alpha", "d", "theta_offset", "mass",
-                           "com", "inertia", "limits", "motor", "rotor_inertia", "friction",
-                           "allow_nonphysical_inertia"}, "the link");
+    check_keys(
+        ctx, node,
+        {"name", "joint", "type", "a", "alpha", "d", "theta_offset", "mass", "com", "inertia",
+         "limits", "motor", "rotor_inertia", "friction", "allow_nonphysical_inertia"},
+        "the link");
   else
-    check_keys(ctx, node, {"name", "joint", "type", "a", "alpha", "theta", "d_offset", "mass",
-                           "com", "inertia", "limits", "motor", "rotor_inertia", "friction",
-                           "allow_nonphysical_inertia"}, "the link");
+    check_keys(
+        ctx, node,
+        {"name", "joint", "type", "a", "alpha", "theta", "d_offset", "mass", "com", "inertia",
+         "limits", "motor", "rotor_inertia", "friction", "allow_nonphysical_inertia"},
+        "the link");
   // DH parameters
   row.a = number(ctx, node, "a");
   row.alpha = number(ctx, node, "alpha");
@@ -301,7 +324,8 @@ DhRow parse_row(const std::string& source, const YAML::Node& node, int i) {
   row.theta = revolute ? number_or(ctx, node, "theta_offset", 0) : number(ctx, node, "theta");
   // mass properties in DH frame i
   row.inertia.mass = number(ctx, node, "mass");
-  if (row.inertia.mass < 0) fail(ctx, node["mass"], "mass must be >= 0, got " + node["mass"].Scalar());
+  if (row.inertia.mass < 0)
+    fail(ctx, node["mass"], "mass must be >= 0, got " + node["mass"].Scalar());
   if (!has(node, "com")) fail(ctx, node, "missing required key 'com'");
   row.inertia.com = vector3(ctx, node["com"], "com");
   if (!has(node, "inertia")) fail(ctx, node, "missing required key 'inertia'");
@@ -314,22 +338,23 @@ DhRow parse_row(const std::string& source, const YAML::Node& node, int i) {
 }
 
 // Link and joint names are unique.
-void check_names(const std::string& source, const YAML::Node& links, const std::vector<DhRow>& rows) {
+void check_names(const std::string& source, const YAML::Node& links,
+                 const std::vector<DhRow>& rows) {
   for (size_t i = 0; i < rows.size(); ++i)
     for (size_t j = 0; j < i; ++j) {
       const Ctx ctx{source, rows[i].element};
       if (rows[i].name == rows[j].name)
-        fail(ctx, links[i], "link name '" + rows[i].name + "' is already used by link " +
-                                std::to_string(j + 1));
+        fail(ctx, links[i],
+             "link name '" + rows[i].name + "' is already used by link " + std::to_string(j + 1));
       if (rows[i].joint == rows[j].joint)
-        fail(ctx, links[i], "joint name '" + rows[i].joint + "' is already used by link " +
-                                std::to_string(j + 1));
+        fail(ctx, links[i],
+             "joint name '" + rows[i].joint + "' is already used by link " + std::to_string(j + 1));
     }
 }
 
 // The moving body of a row: its joint moves about / along z of the body frame.
-LinkSpec body_spec(const DhRow& row, const DhOptions& options, std::string name,
-                   std::string parent, const Isometry3d& placement, const Isometry3d& X_body_dh) {
+LinkSpec body_spec(const DhRow& row, const DhOptions& options, std::string name, std::string parent,
+                   const Isometry3d& placement, const Isometry3d& X_body_dh) {
   LinkSpec link;
   link.name = std::move(name);
   link.parent = std::move(parent);
@@ -354,7 +379,8 @@ void add_standard(ModelBuilder& b, const std::vector<DhRow>& rows, const DhOptio
   for (const DhRow& row : rows) {
     const bool revolute = row.type == JointKind::revolute;
     const Isometry3d placement = revolute ? Rz(row.theta) : Rz(row.theta) * Tz(row.d);
-    const Isometry3d G = (revolute ? Tz(row.d) : Isometry3d::Identity()) * Tx(row.a) * Rx(row.alpha);
+    const Isometry3d G =
+        (revolute ? Tz(row.d) : Isometry3d::Identity()) * Tx(row.a) * Rx(row.alpha);
     const std::string body = row.name + "_joint";
     b.add_link(body_spec(row, options, body, dh_prev, placement, G));
     b.add_frame(row.name, body, G);
@@ -377,16 +403,17 @@ Model build_model(const YAML::Node& doc, const DhOptions& options, const std::st
   const Ctx ctx{source, ""};
   if (doc.IsNull()) fail(ctx, doc, "the file is empty");
   if (!doc.IsMap())
-    fail(ctx, doc, "the file must be a YAML map with the keys convention, name, links, ...; got " +
-                       kind(doc));
+    fail(
+        ctx, doc,
+        "the file must be a YAML map with the keys convention, name, links, ...; got " + kind(doc));
   check_keys(ctx, doc, {"convention", "name", "gravity", "base", "tool", "links"}, "the file");
   // convention: never guessed
   if (!has(doc, "convention"))
     fail(ctx, doc, "missing required key 'convention' (standard_dh or modified_dh)");
   const std::string convention = text(ctx, doc, "convention", "");
   if (convention != "standard_dh" && convention != "modified_dh")
-    fail(ctx, doc["convention"], "convention '" + convention +
-                                     "' is not allowed; expected standard_dh or modified_dh");
+    fail(ctx, doc["convention"],
+         "convention '" + convention + "' is not allowed; expected standard_dh or modified_dh");
   if (!has(doc, "name")) fail(ctx, doc, "missing required key 'name'");
   ModelBuilder b(text(ctx, doc, "name", ""), "base");
   b.set_source(source, convention == "standard_dh" ? "standard DH" : "modified DH");
@@ -426,8 +453,9 @@ Model load_dh_yaml_string(const std::string& yaml, const DhOptions& options,
     return build_model(doc, options, source);
   } catch (const YAML::Exception& e) {
     // yaml-cpp complaining while reading an odd document: keep its line and text
-    throw ModelError(source + (e.mark.is_null() ? "" : ": line " + std::to_string(e.mark.line + 1)) +
-                     ": " + e.msg);
+    throw ModelError(source +
+                     (e.mark.is_null() ? "" : ": line " + std::to_string(e.mark.line + 1)) + ": " +
+                     e.msg);
   }
 }
 

@@ -5,17 +5,17 @@
 // itself uses) and the children are sorted by it.
 #include <console_bridge/console.h>
 #include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <eldyn/error.hpp>
 #include <eldyn/io/urdf.hpp>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
-#include <urdf_parser/urdf_parser.h>
 
 namespace eldyn {
 namespace {
@@ -96,18 +96,27 @@ RigidInertia to_inertia(const urdf::InertialSharedPtr& in) {
 
 const char* type_name(int type) {
   switch (type) {
-    case urdf::Joint::REVOLUTE: return "revolute";
-    case urdf::Joint::CONTINUOUS: return "continuous";
-    case urdf::Joint::PRISMATIC: return "prismatic";
-    case urdf::Joint::FLOATING: return "floating";
-    case urdf::Joint::PLANAR: return "planar";
-    case urdf::Joint::FIXED: return "fixed";
-    default: return "unknown";
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    default:
+      return "unknown";
   }
 }
 
-// Placement of the child frame at q = value: origin * Rot(axis, value) or origin * Trans(axis value).
-Eigen::Isometry3d locked_placement(const urdf::Joint& j, const Eigen::Vector3d& axis, double value) {
+// Placement of the child frame at q = value: origin * Rot(axis, value) or origin * Trans(axis
+// value).
+Eigen::Isometry3d locked_placement(const urdf::Joint& j, const Eigen::Vector3d& axis,
+                                   double value) {
   Eigen::Isometry3d X = to_isometry(j.parent_to_joint_origin_transform);
   if (j.type == urdf::Joint::PRISMATIC) return X * Eigen::Translation3d(value * axis.normalized());
   return X * Eigen::AngleAxisd(value, axis.normalized());

@@ -19,7 +19,8 @@ void assemble_christoffel(const Model& model, Data& data) {
                    data.dM[static_cast<size_t>(k)](i, j));
 }
 
-void assemble_coriolis(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& qd) {
+void assemble_coriolis(const Model& model, Data& data,
+                       const Eigen::Ref<const Eigen::VectorXd>& qd) {
   // C_kj = sum_i c_ijk qd_i
   for (int k = 0; k < model.n(); ++k)
     data.C.row(k).noalias() = qd.transpose() * data.christoffel[static_cast<size_t>(k)];

@@ -60,8 +60,7 @@ void assemble_mass_matrix_derivatives(const Model& model, Data& data) {
           // dM_ab/dq_k = m (dJv_a.Jv_b + Jv_a.dJv_b) + dJw_a.I Jw_b + Jw_a.I dJw_b + Jw_a.dI Jw_b
           D(a, b) += m * (data.J6.col(a).head<3>().dot(Jv.col(b)) +
                           Jv.col(a).dot(data.J6.col(b).head<3>())) +
-                     data.J6.col(a).tail<3>().dot(IJb) + Jw.col(a).dot(IdJb) +
-                     Jw.col(a).dot(dIJb);
+                     data.J6.col(a).tail<3>().dot(IJb) + Jw.col(a).dot(IdJb) + Jw.col(a).dot(dIJb);
         }
       }
     }

@@ -5,14 +5,15 @@
 
 namespace eldyn::detail {
 
-bool external_body_forces(const Model& model, Data& data, std::span<const ExternalWrench> wrenches) {
+bool external_body_forces(const Model& model, Data& data,
+                          std::span<const ExternalWrench> wrenches) {
   if (wrenches.empty()) return false;
   const Tree& t = model.tree();
   // iX_0 = iX_parent parentX_0
   for (int i = 0; i < model.n(); ++i) {
     const size_t s = static_cast<size_t>(i);
-    data.X0[s] = t.parent[s] < 0 ? data.Xup[s]
-                                 : data.X0[static_cast<size_t>(t.parent[s])].then(data.Xup[s]);
+    data.X0[s] =
+        t.parent[s] < 0 ? data.Xup[s] : data.X0[static_cast<size_t>(t.parent[s])].then(data.Xup[s]);
     data.f_ext[s] = spatial::Force{};
   }
   for (const ExternalWrench& w : wrenches) {

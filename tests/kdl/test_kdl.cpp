@@ -14,9 +14,10 @@
 // Compared, at 100 random states per model (q within the joint limits, [-pi, pi] for
 // continuous joints, qd and qdd in [-2, 2]):
 //   M(q)                 KDL::ChainDynParam::JntToMass        vs eldyn::lagrange::mass_matrix
-//   C(q, qd) qd          KDL::ChainDynParam::JntToCoriolis    vs data.C qd (lagrange::coriolis_matrix)
-//   g(q)                 KDL::ChainDynParam::JntToGravity     vs lagrange::gravity_vector
-//   tau = M qdd + C qd + g   KDL::ChainIdSolver_RNE           vs lagrange::inverse_dynamics minus
+//   C(q, qd) qd          KDL::ChainDynParam::JntToCoriolis    vs data.C qd
+//   (lagrange::coriolis_matrix) g(q)                 KDL::ChainDynParam::JntToGravity     vs
+//   lagrange::gravity_vector tau = M qdd + C qd + g   KDL::ChainIdSolver_RNE           vs
+//   lagrange::inverse_dynamics minus
 //                        data.tau_f (URDF <dynamics> becomes friction in eldyn; KDL has none)
 //   tip pose             KDL::ChainFkSolverPos_recursive      vs eldyn::frame_pose
 //   tip Jacobian         KDL::ChainJntToJacSolver             vs eldyn::frame_jacobian
@@ -27,6 +28,7 @@
 //                        vs eldyn's body mass, data.com_world, data.I_world
 // Gravity (0, 0, -9.81) in the root frame for both.
 #include <gtest/gtest.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <cmath>
@@ -61,7 +63,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <urdf_parser/urdf_parser.h>
 #include <vector>
 
 #include "urdf_to_kdl.hpp"
@@ -72,7 +73,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kStates = 100;
 
 // Tolerances (relative, see rel_err; FK absolute in m and for the rotation matrix entries).
-constexpr double kTolDynamics = 1e-9;    // M, C qd, g, tau
+constexpr double kTolDynamics = 1e-9;     // M, C qd, g, tau
 constexpr double kTolKinematics = 1e-10;  // tip pose, J, Jdot
 constexpr double kTolInertia = 1e-10;     // lumped body mass, com, inertia
 
@@ -187,9 +188,13 @@ const Case kCases[] = {
     {"two_link", "two_link.urdf", "world", "tip"},
 };
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.file << " " << c.root << ".." << c.tip; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.file << " " << c.root << ".." << c.tip;
+}
 
-Eigen::Vector3d to_eigen(const KDL::Vector& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d to_eigen(const KDL::Vector& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 Eigen::Matrix3d to_eigen(const KDL::Rotation& R) {
   Eigen::Matrix3d out;
@@ -246,7 +251,8 @@ TEST_P(KdlCrossCheck, DynamicsAndKinematicsAgree) {
   EXPECT_EQ(model.joint_names(), kdl.joint_names) << "q order differs from the chain order";
   // eldyn's index of KDL's joint i (by name; the orders should agree, but don't rely on it).
   std::vector<int> perm(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) perm[static_cast<size_t>(i)] = model.joint_index(kdl.joint_names[static_cast<size_t>(i)]);
+  for (int i = 0; i < n; ++i)
+    perm[static_cast<size_t>(i)] = model.joint_index(kdl.joint_names[static_cast<size_t>(i)]);
   const int tip_frame = model.frame_index(c.tip);
   const int tip_body = model.frames()[static_cast<size_t>(tip_frame)].body;
 
@@ -308,8 +314,8 @@ TEST_P(KdlCrossCheck, DynamicsAndKinematicsAgree) {
     ASSERT_GE(jac.JntToJac(q, J), 0);
     ASSERT_GE(jacdot.JntToJacDot(KDL::JntArrayVel(q, qd), Jd), 0);
     // KDL against itself: RNE tau = M qdd + C qd + g (guards the oracle).
-    worst.oracle = std::max(worst.oracle,
-                            rel_err(H.data * qdd.data + cor.data + grav.data, tau.data));
+    worst.oracle =
+        std::max(worst.oracle, rel_err(H.data * qdd.data + cor.data + grav.data, tau.data));
 
     // --- eldyn: dynamics ---
     eldyn::lagrange::mass_matrix(model, data, qe);
@@ -339,7 +345,8 @@ TEST_P(KdlCrossCheck, DynamicsAndKinematicsAgree) {
     worst.Jdot = std::max(worst.Jdot, rel_err(cols(Jde), Jd.data));
 
     // --- the rigid bodies: KDL segments welded to each eldyn body, in the root frame ---
-    std::vector<KDL::RigidBodyInertia> lumped(static_cast<size_t>(n), KDL::RigidBodyInertia::Zero());
+    std::vector<KDL::RigidBodyInertia> lumped(static_cast<size_t>(n),
+                                              KDL::RigidBodyInertia::Zero());
     for (unsigned k = 0; k < chain.getNrOfSegments(); ++k) {
       if (seg_body[k] < 0) continue;
       KDL::Frame X_seg;
@@ -355,19 +362,20 @@ TEST_P(KdlCrossCheck, DynamicsAndKinematicsAgree) {
       // massless body: only the rotational inertia (about the root origin = about anything)
       const KDL::Vector com = m > 0 ? Ik.getCOG() : KDL::Vector::Zero();
       const Eigen::Matrix3d Ic = to_eigen(Ik.RefPoint(com).getRotationalInertia());
-      const double err = std::max(
-          {std::abs(me - m) / std::max(m, 1e-12),
-           m > 0 ? (data.com_world[k] - to_eigen(com)).norm() : 0.0, rel_err(data.I_world[k], Ic)});
+      const double err = std::max({std::abs(me - m) / std::max(m, 1e-12),
+                                   m > 0 ? (data.com_world[k] - to_eigen(com)).norm() : 0.0,
+                                   rel_err(data.I_world[k], Ic)});
       if (err > kTolInertia && worst.body <= kTolInertia) {  // say which body, once
         const Eigen::IOFormat row(6, 0, " ", "; ", "", "", "[", "]");
-        std::printf("[ KDL      ] %s body %s: eldyn m %.9g com %s I %s\n"
-                    "[ KDL      ] %*s     KDL m %.9g com %s I %s\n",
-                    c.name, model.body(b).name.c_str(), me,
-                    to_string(data.com_world[k].transpose().format(row)).c_str(),
-                    to_string(data.I_world[k].format(row)).c_str(),
-                    static_cast<int>(std::strlen(c.name) + model.body(b).name.size() + 6), "", m,
-                    to_string(to_eigen(com).transpose().format(row)).c_str(),
-                    to_string(Ic.format(row)).c_str());
+        std::printf(
+            "[ KDL      ] %s body %s: eldyn m %.9g com %s I %s\n"
+            "[ KDL      ] %*s     KDL m %.9g com %s I %s\n",
+            c.name, model.body(b).name.c_str(), me,
+            to_string(data.com_world[k].transpose().format(row)).c_str(),
+            to_string(data.I_world[k].format(row)).c_str(),
+            static_cast<int>(std::strlen(c.name) + model.body(b).name.size() + 6), "", m,
+            to_string(to_eigen(com).transpose().format(row)).c_str(),
+            to_string(Ic.format(row)).c_str());
       }
       worst.body = std::max(worst.body, err);
     }
@@ -439,8 +447,10 @@ TEST_P(KdlCrossCheck, OracleReproducesReferenceData) {
     worst_g = std::max(worst_g, rel_err(grav.data, vec(s["g"])));
     worst_tau = std::max(worst_tau, rel_err(tau.data, vec(s["tau"])));
   }
-  std::printf("[ KDL      ] %-12s this KDL chain vs reference_kdl.json: M %.1e  Cqd %.1e  g %.1e"
-              "  tau %.1e\n", c.name, worst_M, worst_Cqd, worst_g, worst_tau);
+  std::printf(
+      "[ KDL      ] %-12s this KDL chain vs reference_kdl.json: M %.1e  Cqd %.1e  g %.1e"
+      "  tau %.1e\n",
+      c.name, worst_M, worst_Cqd, worst_g, worst_tau);
   EXPECT_LE(worst_M, kTolDynamics);
   EXPECT_LE(worst_Cqd, kTolDynamics);
   EXPECT_LE(worst_g, kTolDynamics);

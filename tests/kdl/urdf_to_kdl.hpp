@@ -3,17 +3,20 @@
 // packaged by Debian, so its element conversions are re-written here.
 #pragma once
 
+#include <urdf_parser/urdf_parser.h>
+
 #include <kdl/frames.hpp>
 #include <kdl/joint.hpp>
 #include <kdl/rigidbodyinertia.hpp>
 #include <kdl/rotationalinertia.hpp>
 #include <stdexcept>
 #include <string>
-#include <urdf_parser/urdf_parser.h>
 
 namespace eldyn_kdl {
 
-inline KDL::Vector to_kdl(const urdf::Vector3& v) { return KDL::Vector(v.x, v.y, v.z); }
+inline KDL::Vector to_kdl(const urdf::Vector3& v) {
+  return KDL::Vector(v.x, v.y, v.z);
+}
 
 // urdfdom stores <origin rpy> as a unit quaternion (set from fixed-axis roll-pitch-yaw,
 // R = Rz(yaw) Ry(pitch) Rx(roll) = KDL::Rotation::RPY); kdl_parser converts that quaternion,
@@ -22,7 +25,9 @@ inline KDL::Rotation to_kdl(const urdf::Rotation& r) {
   return KDL::Rotation::Quaternion(r.x, r.y, r.z, r.w);
 }
 
-inline KDL::Frame to_kdl(const urdf::Pose& p) { return KDL::Frame(to_kdl(p.rotation), to_kdl(p.position)); }
+inline KDL::Frame to_kdl(const urdf::Pose& p) {
+  return KDL::Frame(to_kdl(p.rotation), to_kdl(p.position));
+}
 
 // The joint sits at the child link frame's origin (joint origin = child link frame in the parent
 // link frame); its axis is given in the child frame, KDL wants it in the parent frame.

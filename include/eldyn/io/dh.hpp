@@ -4,7 +4,8 @@
 // a table without one is rejected, never guessed:
 // - standard DH (distal; Spong, Corke): T_{i-1,i} = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i),
 //   joint i moves about/along z_{i-1};
-// - modified DH (proximal; Craig, Khalil): T_{i-1,i} = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i),
+// - modified DH (proximal; Craig, Khalil): T_{i-1,i} = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i)
+// Tz(d_i),
 //   joint i moves about/along z_i. Row i of the file holds alpha_{i-1}, a_{i-1}, theta_i, d_i.
 // The joint variable is never a key: revolute theta_i = q_i + theta_offset_i (d_i constant),
 // prismatic d_i = q_i + d_offset_i (theta_i constant).
