@@ -27,6 +27,7 @@ Data::Data(const Model& model)
       f_ext(static_cast<size_t>(n)),
       v(static_cast<size_t>(n)),
       d(Eigen::VectorXd::Zero(n)),
+      d_inv(Eigen::VectorXd::Zero(n)),
       u(Eigen::VectorXd::Zero(n)),
       Cqd(Eigen::VectorXd::Zero(n)),
       b(Eigen::VectorXd::Zero(n)),

@@ -61,6 +61,7 @@ struct Data {
   std::vector<spatial::Force> f_ext;    ///< external wrenches in body coordinates (n x 6)
   std::vector<spatial::Motion> v;       ///< body spatial velocities, C^T qd (n x 6)
   Eigen::VectorXd d;                    ///< S^T IA S + rotor inertia of ABA and M^-1 (n)
+  Eigen::VectorXd d_inv;                ///< 1 / d of ABA (n)
   Eigen::VectorXd u;                    ///< tau - tau_f - S^T pA of ABA (n)
   Eigen::VectorXd Cqd;                  ///< coriolis_forces: C(q, qd) qd (n)
   Eigen::VectorXd b;                    ///< bias_forces: C(q, qd) qd + g(q) (n)

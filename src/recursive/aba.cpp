@@ -48,14 +48,15 @@ void aba(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd
     // U_i = IA_i S_i;  d_i = S_i^T U_i + rotor;  u_i = tau_i - tau_f,i - S_i^T pA_i
     const Force& U = joint::I_S(type, h.IA[s]);
     data.d[i] = joint::S_transpose(type, U) + t.rotor_inertia[s];
+    data.d_inv[i] = 1.0 / data.d[i];  // one division per joint, off the later chains
     data.u[i] = tau[i] - joint::S_transpose(type, h.pA[s]);
     if (t.has_joint_terms) data.u[i] -= friction_torque(t.friction[s], qd[i]);
     const int p = t.parent[s];
     if (p < 0) continue;
     // Ia = IA_i - U_i U_i^T / d_i;  pa = pA_i + Ia c_i + U_i u_i / d_i
     packed::ArticulatedInertia Ia = h.IA[s];
-    Ia.subtract_outer(U, 1.0 / data.d[i]);
-    const Force pa = h.pA[s] + Ia * h.c[s] + U * (data.u[i] / data.d[i]);
+    Ia.subtract_outer(U, data.d_inv[i]);
+    const Force pa = h.pA[s] + Ia * h.c[s] + U * (data.u[i] * data.d_inv[i]);
     // IA_p += Xup^T Ia Xup;  pA_p += Xup^T pa
     h.IA[static_cast<size_t>(p)] += packed::transformed_back(Ia, h.Xup[s]);
     h.pA[static_cast<size_t>(p)] += h.Xup[s].apply_transpose(pa);
@@ -68,7 +69,7 @@ void aba(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd
     const JointType type = t.type[s];
     // a'_i = Xup a_p + c_i;  qdd_i = (u_i - U_i^T a'_i) / d_i;  a_i = a'_i + S qdd_i
     Motion a = h.Xup[s].apply(p < 0 ? a0 : h.a[static_cast<size_t>(p)]) + h.c[s];
-    data.qdd[i] = (data.u[i] - packed::dot(a, joint::I_S(type, h.IA[s]))) / data.d[i];
+    data.qdd[i] = (data.u[i] - packed::dot(a, joint::I_S(type, h.IA[s]))) * data.d_inv[i];
     joint::add_S_times(type, data.qdd[i], a);
     h.a[s] = a;
   }
