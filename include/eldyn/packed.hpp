@@ -97,9 +97,6 @@ ELDYN_PACKED Motion load(const spatial::Motion& m) {
 ELDYN_PACKED Force load(const spatial::Force& f) {
   return {load(f.n), load(f.f)};
 }
-ELDYN_PACKED spatial::Force to_spatial(const Force& f) {
-  return {to_eigen(f.n), to_eigen(f.f)};
-}
 
 /// m x* f (crf): [w x n + v x f; w x f].
 ELDYN_PACKED Force cross(const Motion& m, const Force& f) {

@@ -38,7 +38,7 @@ void aba(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd
   }
   // pA_i -= iX*_0 f_ext,i
   if (!wrenches.empty()) {
-    detail::joint_transforms(model, data, q);
+    detail::spatial_from_packed_transforms(model, data);
     detail::external_body_forces(model, data, wrenches);
     for (size_t s = 0; s < static_cast<size_t>(n); ++s) h.pA[s] -= packed::load(data.f_ext[s]);
   }

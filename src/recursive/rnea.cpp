@@ -69,7 +69,7 @@ void rnea(const Model& model, Data& data, const VectorRef& q, const VectorRef& q
   forward_pass<true, true, true>(model, data, q, qd, qdd);
   // f_i -= iX*_0 f_ext,i
   if (!wrenches.empty()) {
-    detail::joint_transforms(model, data, q);
+    detail::spatial_from_packed_transforms(model, data);
     detail::external_body_forces(model, data, wrenches);
     for (size_t s = 0; s < static_cast<size_t>(model.n()); ++s)
       data.hot.f[s] -= packed::load(data.f_ext[s]);

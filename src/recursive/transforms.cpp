@@ -26,4 +26,12 @@ void packed_joint_transforms(const Model& model, Data& data, const VectorRef& q)
   }
 }
 
+void spatial_from_packed_transforms(const Model& model, Data& data) {
+  for (size_t s = 0; s < static_cast<size_t>(model.n()); ++s) {
+    const packed::Transform& P = data.hot.Xup[s];
+    for (int k = 0; k < 3; ++k) data.Xup[s].E.row(k) = packed::to_eigen(P.row[k]).transpose();
+    data.Xup[s].r = packed::to_eigen(P.r);
+  }
+}
+
 }  // namespace eldyn::detail
