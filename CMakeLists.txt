@@ -18,23 +18,20 @@ find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 # --- the library ---
-file(GLOB_RECURSE ELDYN_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-add_library(eldyn ${ELDYN_SOURCES})
+# A shared library that exports only its API (ELDYN_API, -fvisibility=hidden): its own Eigen
+# code and kernels can never mix with a program's copies compiled with other flags, and nothing
+# of its build flags reaches the program. The recursive kernels are compiled once per
+# instruction set and chosen at run time (cmake/eldyn_library.cmake, docs/architecture.md).
+option(ELDYN_NATIVE "Compile the kernels for this machine only (-march=native) instead of the portable x86-64 / x86-64-v3 / x86-64-v4 variants" OFF)
+include(cmake/eldyn_library.cmake)
+if(ELDYN_NATIVE)
+  set(ELDYN_VARIANTS native)
+else()
+  eldyn_default_variants(ELDYN_VARIANTS)
+endif()
+eldyn_add_library(eldyn "${ELDYN_VARIANTS}")
 add_library(eldyn::eldyn ALIAS eldyn)
-target_include_directories(eldyn PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(eldyn PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model yaml-cpp)
-target_compile_options(eldyn PRIVATE -Wall -Wextra)
-# packed.hpp's always-inlined 32-byte vector functions: GCC's note that their ABI differs
-# with and without AVX concerns out-of-line copies, of which there are none
-target_compile_options(eldyn PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
-# Eigen aligns member data to 16 bytes on plain x86-64 and to 32 with AVX: code built with
-# -mavx against this library would lay out its structs differently. Capping the alignment for
-# every user of the target keeps the layouts equal (EIGEN_MAX_ALIGN_BYTES); Eigen's heap
-# buffers are made and freed only inside the library (Data's special members are out of line,
-# data.cpp), since Eigen 3.4 frees 32-byte-aligned buffers differently whatever the cap.
-target_compile_definitions(eldyn PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
+message(STATUS "eldyn: kernel variants ${ELDYN_VARIANTS}")
 
 # --- the command-line tool ---
 if(ELDYN_BUILD_APPS)
@@ -45,13 +42,15 @@ if(ELDYN_BUILD_APPS)
   set_target_properties(eldyn_cli PROPERTIES OUTPUT_NAME eldyn)
   target_link_libraries(eldyn_cli PRIVATE eldyn CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_options(eldyn_cli PRIVATE -Wall -Wextra)
+  set_target_properties(eldyn_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
   install(TARGETS eldyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 # --- install: library, headers, CMake package, bundled models ---
 install(TARGETS eldyn EXPORT eldynTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/eldyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/eldyn/models)
 install(EXPORT eldynTargets NAMESPACE eldyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eldyn)

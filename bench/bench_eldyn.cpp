@@ -4,29 +4,19 @@
 // (bench/common.hpp), checks itself against the textbook (Euler-Lagrange) path, then times:
 //   rnea             eldyn::rnea(q, qd, qdd)          -> data.tau
 //   crba             eldyn::crba(q)                   -> data.M (full, symmetric)
-//   gravity          eldyn::gravity(q)                -> data.g
-//   coriolis_forces  eldyn::coriolis_forces(q, qd)    -> data.Cqd = C(q, qd) qd
-//   coriolis_matrix  eldyn::coriolis_matrix(q, qd)    -> data.C (n x n)
-//   christoffel      eldyn::christoffel(q)            -> data.christoffel (n x n x n)
+//   gravity          eldyn::recursive::gravity(q)                -> data.g
+//   coriolis_forces  eldyn::recursive::coriolis_forces(q, qd)    -> data.Cqd = C(q, qd) qd
+//   coriolis_matrix  eldyn::recursive::coriolis_matrix(q, qd)    -> data.C (n x n)
+//   christoffel      eldyn::recursive::christoffel(q)            -> data.christoffel (n x n x n)
 //   aba              eldyn::aba(q, qd, tau)           -> data.qdd
-//   minv             eldyn::mass_matrix_inverse(q)    -> data.Minv (full)
-//   jacobians        eldyn::jacobians(q)              -> data.J: the 6 x n joint axes in the
+//   minv             eldyn::recursive::mass_matrix_inverse(q)    -> data.Minv (full)
+//   jacobians        eldyn::recursive::jacobians(q)              -> data.J: the 6 x n joint axes in the
 //                    root frame, from which every link's Jacobian is a column selection
-#include <eldyn/aba.hpp>
-#include <eldyn/crba.hpp>
-#include <eldyn/data.hpp>
+#include <eldyn/eldyn.hpp>
 #include <eldyn/io/urdf.hpp>
-#include <eldyn/jacobians.hpp>
-#include <eldyn/kinematics.hpp>
-#include <eldyn/lagrange.hpp>
-#include <eldyn/minv.hpp>
-#include <eldyn/model.hpp>
-#include <eldyn/rnea.hpp>
 #if ELDYN_BENCH_HAVE_CORIOLIS
-#include <eldyn/coriolis.hpp>
 #endif
 #if ELDYN_BENCH_HAVE_CHRISTOFFEL
-#include <eldyn/christoffel.hpp>
 #endif
 
 #include <cstdint>
@@ -113,19 +103,19 @@ int main(int argc, char** argv) {
     eldyn::crba(model, data, s.q);
     ref.values["crba"] = data.M;
     check.add(spec.name, "crba", data.M, lag.M, "vs lagrange M");
-    eldyn::gravity(model, data, s.q);
+    eldyn::recursive::gravity(model, data, s.q);
     ref.values["gravity"] = data.g;
     check.add(spec.name, "gravity", data.g, lag.g, "vs lagrange g");
-    eldyn::coriolis_forces(model, data, s.q, s.qd);
+    eldyn::recursive::coriolis_forces(model, data, s.q, s.qd);
     ref.values["coriolis_forces"] = data.Cqd;
     check.add(spec.name, "coriolis_forces", data.Cqd, lag.C * s.qd, "vs lagrange C qd");
 #if ELDYN_BENCH_HAVE_CORIOLIS
-    eldyn::coriolis_matrix(model, data, s.q, s.qd);
+    eldyn::recursive::coriolis_matrix(model, data, s.q, s.qd);
     ref.values["coriolis_matrix"] = data.C;
     check.add(spec.name, "coriolis_matrix", data.C, lag.C, "vs lagrange C");
 #endif
 #if ELDYN_BENCH_HAVE_CHRISTOFFEL
-    eldyn::christoffel(model, data, s.q);
+    eldyn::recursive::christoffel(model, data, s.q);
     check.add(spec.name, "christoffel", christoffel_flat(data.christoffel),
               christoffel_flat(lag.christoffel), "vs lagrange c_ijk");
 #endif
@@ -133,12 +123,12 @@ int main(int argc, char** argv) {
     ref.values["aba"] = data.qdd;
     eldyn::lagrange::forward_dynamics(model, lag, s.q, s.qd, s.tau);
     check.add(spec.name, "aba", data.qdd, lag.qdd, "vs lagrange::forward_dynamics");
-    eldyn::mass_matrix_inverse(model, data, s.q);
+    eldyn::recursive::mass_matrix_inverse(model, data, s.q);
     ref.values["minv"] = data.Minv;
     check.add(spec.name, "minv", data.Minv, Eigen::MatrixXd(lag.M.inverse()),
               "vs inverse of lagrange M");
     // Link Jacobians [v; w] at each body origin (root axes) from data.J, and the tip frame's.
-    eldyn::jacobians(model, data, s.q);
+    eldyn::recursive::jacobians(model, data, s.q);
     eldyn::forward_kinematics(model, data, s.q);
     eldyn::Matrix6X J(6, model.n()), Jk(6, model.n());
     double worst = 0, scale = 1e-12;
@@ -168,23 +158,23 @@ int main(int argc, char** argv) {
     ops.push_back(
         {r, "rnea", [c, &S](int i) { eldyn::rnea(c->model, c->data, S[i].q, S[i].qd, S[i].qdd); }});
     ops.push_back({r, "crba", [c, &S](int i) { eldyn::crba(c->model, c->data, S[i].q); }});
-    ops.push_back({r, "gravity", [c, &S](int i) { eldyn::gravity(c->model, c->data, S[i].q); }});
+    ops.push_back({r, "gravity", [c, &S](int i) { eldyn::recursive::gravity(c->model, c->data, S[i].q); }});
     ops.push_back({r, "coriolis_forces",
-                   [c, &S](int i) { eldyn::coriolis_forces(c->model, c->data, S[i].q, S[i].qd); }});
+                   [c, &S](int i) { eldyn::recursive::coriolis_forces(c->model, c->data, S[i].q, S[i].qd); }});
 #if ELDYN_BENCH_HAVE_CORIOLIS
     ops.push_back({r, "coriolis_matrix",
-                   [c, &S](int i) { eldyn::coriolis_matrix(c->model, c->data, S[i].q, S[i].qd); }});
+                   [c, &S](int i) { eldyn::recursive::coriolis_matrix(c->model, c->data, S[i].q, S[i].qd); }});
 #endif
 #if ELDYN_BENCH_HAVE_CHRISTOFFEL
     ops.push_back(
-        {r, "christoffel", [c, &S](int i) { eldyn::christoffel(c->model, c->data, S[i].q); }});
+        {r, "christoffel", [c, &S](int i) { eldyn::recursive::christoffel(c->model, c->data, S[i].q); }});
 #endif
     ops.push_back(
         {r, "aba", [c, &S](int i) { eldyn::aba(c->model, c->data, S[i].q, S[i].qd, S[i].tau); }});
     ops.push_back(
-        {r, "minv", [c, &S](int i) { eldyn::mass_matrix_inverse(c->model, c->data, S[i].q); }});
+        {r, "minv", [c, &S](int i) { eldyn::recursive::mass_matrix_inverse(c->model, c->data, S[i].q); }});
     ops.push_back(
-        {r, "jacobians", [c, &S](int i) { eldyn::jacobians(c->model, c->data, S[i].q); }});
+        {r, "jacobians", [c, &S](int i) { eldyn::recursive::jacobians(c->model, c->data, S[i].q); }});
   }
   return bench::run(argc, argv, opt, "eldyn", ops);
 }

@@ -19,16 +19,26 @@ Eigen::Vector3d angular_column(const Model& model, const Data& data, int k) {
   return data.axis_world[static_cast<size_t>(k)];
 }
 
+// The checks of a point Jacobian query: data of this model, body index, J of 6 x n.
+void check_point_query(const Model& model, const Data& data, int body,
+                       const Eigen::Ref<Matrix6X>& J) {
+  check_data(model, data);
+  check_index("body", body, model.n());
+  if (J.cols() != model.n())
+    throw ArgumentError("J: expected 6 x " + std::to_string(model.n()) + ", got 6 x " +
+                        std::to_string(J.cols()));
+}
+
 }  // namespace
 
-void forward_kinematics(const Model& model, Data& data,
-                        const Eigen::Ref<const Eigen::VectorXd>& q) {
+void forward_kinematics(const Model& model, Data& data, const VectorRef& q) {
+  check_data(model, data);
   check_vector("q", q, model.n());
   for (int i = 0; i < model.n(); ++i) {
     const Body& b = model.body(i);
     const size_t s = static_cast<size_t>(i);
     // X_0i = X_0,parent * X_tree,i * X_J(q_i)
-    Eigen::Isometry3d X =
+    Pose X =
         b.parent < 0 ? b.placement : data.X_world[static_cast<size_t>(b.parent)] * b.placement;
     if (b.joint_type == JointType::revolute)
       X.linear() = X.linear() * Eigen::AngleAxisd(q[i], b.axis).toRotationMatrix();
@@ -42,13 +52,16 @@ void forward_kinematics(const Model& model, Data& data,
   }
 }
 
-Eigen::Isometry3d frame_pose(const Model& model, const Data& data, int frame) {
-  const Frame& f = model.frames().at(static_cast<size_t>(frame));
+Pose frame_pose(const Model& model, Data& data, const VectorRef& q, int frame) {
+  check_index("frame", frame, static_cast<long>(model.frames().size()));
+  forward_kinematics(model, data, q);
+  const Frame& f = model.frames()[static_cast<size_t>(frame)];
   if (f.body < 0) return f.pose;
   return data.X_world[static_cast<size_t>(f.body)] * f.pose;
 }
 
 void com_jacobians(const Model& model, Data& data) {
+  check_data(model, data);
   for (int i = 0; i < model.n(); ++i) {
     const size_t s = static_cast<size_t>(i);
     data.Jv[s].setZero();
@@ -63,6 +76,7 @@ void com_jacobians(const Model& model, Data& data) {
 
 void point_jacobian(const Model& model, const Data& data, int body, const Eigen::Vector3d& p_world,
                     Eigen::Ref<Matrix6X> J) {
+  check_point_query(model, data, body, J);
   J.setZero();
   for (int k = body; k >= 0; k = model.parent(k)) {
     J.col(k).head<3>() = linear_column(model, data, k, p_world);
@@ -70,15 +84,25 @@ void point_jacobian(const Model& model, const Data& data, int body, const Eigen:
   }
 }
 
-void frame_jacobian(const Model& model, const Data& data, int frame, Eigen::Ref<Matrix6X> J) {
-  const Frame& f = model.frames().at(static_cast<size_t>(frame));
-  point_jacobian(model, data, f.body, frame_pose(model, data, frame).translation(), J);
+void frame_jacobian(const Model& model, Data& data, const VectorRef& q, int frame,
+                    Eigen::Ref<Matrix6X> J) {
+  check_index("frame", frame, static_cast<long>(model.frames().size()));
+  forward_kinematics(model, data, q);
+  const Frame& f = model.frames()[static_cast<size_t>(frame)];
+  if (f.body < 0) {  // a frame on the fixed root does not move
+    check_point_query(model, data, 0, J);
+    J.setZero();
+    return;
+  }
+  point_jacobian(model, data, f.body, (data.X_world[static_cast<size_t>(f.body)] * f.pose).translation(), J);
 }
 
 void point_jacobian_derivative(const Model& model, const Data& data, int body,
                                const Eigen::Vector3d& p_world, int k, Eigen::Ref<Matrix6X> dJ) {
+  check_point_query(model, data, body, dJ);
+  check_index("k", k, model.n());
   dJ.setZero();
-  if (body < 0 || !model.supports(k, body)) return;
+  if (!model.supports(k, body)) return;
   const bool k_revolute = model.body(k).joint_type == JointType::revolute;
   const Eigen::Vector3d& z_k = data.axis_world[static_cast<size_t>(k)];
   const Eigen::Vector3d v_k = linear_column(model, data, k, p_world);
@@ -96,11 +120,11 @@ void point_jacobian_derivative(const Model& model, const Data& data, int body,
 }
 
 void point_jacobian_dot(const Model& model, const Data& data, int body,
-                        const Eigen::Vector3d& p_world, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                        const Eigen::Vector3d& p_world, const VectorRef& qd,
                         Eigen::Ref<Matrix6X> Jdot) {
+  check_point_query(model, data, body, Jdot);
   check_vector("qd", qd, model.n());
   Jdot.setZero();
-  if (body < 0) return;
   // point velocity pdot = sum_k J_k qd_k, relative velocities accumulated from the tip
   // d/dt col_j = w_j x col_j + [z_j x (pdot - odot_j)] for revolute j, where
   // pdot - odot_j = sum over joints k after j of v_k(p) qd_k (the part that moves p w.r.t. o_j),

@@ -1,3 +1,4 @@
+#include <eldyn/error.hpp>
 #include <eldyn/model.hpp>
 #include <stdexcept>
 
@@ -7,7 +8,7 @@ const char* to_string(JointType type) {
   return type == JointType::revolute ? "revolute" : "prismatic";
 }
 
-RigidInertia RigidInertia::transformed(const Eigen::Isometry3d& X_PF) const {
+RigidInertia RigidInertia::transformed(const Pose& X_PF) const {
   const Eigen::Matrix3d& R = X_PF.linear();
   return {mass, X_PF * com, R * inertia * R.transpose()};
 }
@@ -31,13 +32,13 @@ RigidInertia RigidInertia::lumped_with(const RigidInertia& other) const {
 int Model::frame_index(const std::string& name) const {
   for (size_t f = 0; f < frames_.size(); ++f)
     if (frames_[f].name == name) return static_cast<int>(f);
-  throw std::invalid_argument("model '" + name_ + "' has no frame or link named '" + name + "'");
+  throw ArgumentError("model '" + name_ + "' has no frame or link named '" + name + "'");
 }
 
 int Model::joint_index(const std::string& joint_name) const {
   for (int i = 0; i < n(); ++i)
     if (bodies_[static_cast<size_t>(i)].joint_name == joint_name) return i;
-  throw std::invalid_argument("model '" + name_ + "' has no moving joint named '" + joint_name +
+  throw ArgumentError("model '" + name_ + "' has no moving joint named '" + joint_name +
                               "'");
 }
 
@@ -48,7 +49,7 @@ std::vector<std::string> Model::joint_names() const {
 }
 
 Model Model::with_gravity(const Eigen::Vector3d& g0) const {
-  if (!g0.allFinite()) throw std::invalid_argument("gravity: not a finite vector");
+  if (!g0.allFinite()) throw ArgumentError("gravity: not a finite vector");
   Model copy = *this;
   copy.gravity_ = g0;
   return copy;

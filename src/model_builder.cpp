@@ -2,13 +2,13 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <eldyn/data.hpp>
 #include <eldyn/error.hpp>
-#include <eldyn/lagrange.hpp>
 #include <eldyn/model_builder.hpp>
 #include <functional>
 #include <map>
 #include <sstream>
+
+#include "recursive/kernels.hpp"
 
 namespace eldyn {
 namespace {
@@ -28,7 +28,7 @@ std::string joint_element(const LinkSpec& link) {
   return "joint '" + link.joint.name + "'";
 }
 
-bool finite(const Eigen::Isometry3d& X) {
+bool finite(const Pose& X) {
   return X.matrix().allFinite();
 }
 
@@ -97,50 +97,20 @@ int singular_joint(const Eigen::MatrixXd& M) {
   return -1;
 }
 
-// A rotation R with R e_z = axis; exact for coordinate axes.
-Eigen::Matrix3d aligning_rotation(const Eigen::Vector3d& axis) {
-  Eigen::Index least = 0;
-  axis.cwiseAbs().minCoeff(&least);
-  const Eigen::Vector3d e = Eigen::Vector3d::Unit(least);
-  const Eigen::Vector3d x = (e - e.dot(axis) * axis).normalized();
-  Eigen::Matrix3d R;
-  R << x, axis.cross(x), axis;
-  return R;
-}
-
-// The aligned tree of the recursive algorithms (see Model::Tree).
-Tree aligned_tree(const std::vector<Body>& bodies) {
-  Tree t;
-  for (const Body& b : bodies) {
-    const Eigen::Matrix3d Rc = aligning_rotation(b.axis);
-    const Eigen::Matrix3d Rp =
-        b.parent < 0 ? Eigen::Matrix3d::Identity() : t.R_align[static_cast<size_t>(b.parent)];
-    // pose of the aligned joint frame in the parent's aligned frame: Rp^T placement Rc
-    spatial::Transform X;
-    X.E = (Rp.transpose() * b.placement.linear() * Rc).transpose();
-    X.r = Rp.transpose() * b.placement.translation();
-    t.parent.push_back(b.parent);
-    t.type.push_back(b.joint_type);
-    t.X_tree.push_back(X);
-    t.I.push_back(spatial::Inertia::from_com(b.inertia.mass, Rc.transpose() * b.inertia.com,
-                                             Rc.transpose() * b.inertia.inertia * Rc));
-    t.rotor_inertia.push_back(b.rotor_inertia);
-    t.friction.push_back(b.friction);
-    t.has_joint_terms = t.has_joint_terms || b.rotor_inertia != 0 || !b.friction.is_zero();
-    t.R_align.push_back(Rc);
-    t.X_tree_packed.push_back(packed::Transform::from(t.X_tree.back()));
-    t.I_packed.push_back(packed::Inertia::from(t.I.back()));
-    t.I_articulated.push_back(packed::ArticulatedInertia::from(t.I_packed.back()));
-  }
-  // depth-first order: a subtree is contiguous, and ends where its last descendant does
-  t.subtree_end.resize(bodies.size());
-  for (size_t i = bodies.size(); i-- > 0;) {
-    t.subtree_end[i] = std::max(t.subtree_end[i], static_cast<int>(i) + 1);
-    if (t.parent[i] >= 0)
-      t.subtree_end[static_cast<size_t>(t.parent[i])] =
-          std::max(t.subtree_end[static_cast<size_t>(t.parent[i])], t.subtree_end[i]);
-  }
-  return t;
+// The body that a link on a moving joint becomes, its frame at X in the parent body's frame.
+Body body_of(const LinkSpec& link, int parent, const Pose& X) {
+  Body b;
+  b.name = link.name;
+  b.joint_name = link.joint.name;
+  b.parent = parent;
+  b.joint_type = link.joint.type == JointKind::revolute ? JointType::revolute : JointType::prismatic;
+  b.placement = X;
+  b.axis = link.joint.axis.normalized();
+  b.inertia = link.inertia;
+  b.rotor_inertia = link.joint.rotor_inertia;
+  b.friction = link.joint.friction;
+  b.limits = link.joint.limits;
+  return b;
 }
 
 }  // namespace
@@ -170,7 +140,7 @@ ModelBuilder& ModelBuilder::add_link(LinkSpec link) {
 }
 
 ModelBuilder& ModelBuilder::add_frame(const std::string& name, const std::string& parent,
-                                      const Eigen::Isometry3d& pose) {
+                                      const Pose& pose) {
   LinkSpec link;
   link.name = name;
   link.parent = parent;
@@ -181,26 +151,44 @@ ModelBuilder& ModelBuilder::add_frame(const std::string& name, const std::string
 }
 
 Model ModelBuilder::build(const BuildOptions& options) const {
-  const std::string src = source_ + ": ";
   Model model;
   model.name_ = name_;
   model.source_ = source_;
   model.convention_ = convention_;
   model.root_name_ = root_;
+  model.root_inertia_ = root_inertia_;
+  check_root(model);
+  if (!gravity_.allFinite()) throw ModelError(source_ + ": gravity is not a finite vector");
+  model.gravity_ = gravity_;
+  const std::vector<std::vector<int>> children = check_links(options, model.warnings_);
+  place_links(children, model);
+  if (model.n() == 0) throw ModelError(source_ + ": the model has no moving joint");
+  const int n = model.n();
+  model.tree_ = std::make_shared<const detail::Tree>(detail::build_tree(model.bodies_));
+  // support: k supports i when k is i or an ancestor of i
+  model.support_.assign(static_cast<size_t>(n * n), 0);
+  for (int i = 0; i < n; ++i)
+    for (int k = i; k >= 0; k = model.parent(k)) model.support_[static_cast<size_t>(i * n + k)] = 1;
+  check_nonsingular(model);
+  return model;
+}
+
+void ModelBuilder::check_root(Model& model) const {
   // the root is fixed: its inertia is only reported, so a bad one is a warning, not an error
+  const std::string where = source_ + ": root link '" + root_ + "'";
   try {
-    const std::string problem = check_inertia(src + "root link '" + root_ + "'", root_inertia_);
+    const std::string problem = check_inertia(where, root_inertia_);
     if (!problem.empty())
-      model.warnings_.push_back(src + "root link '" + root_ + "': " + problem +
-                                " (ignored: the root is fixed)");
+      model.warnings_.push_back(where + ": " + problem + " (ignored: the root is fixed)");
   } catch (const ModelError& e) {
     model.warnings_.push_back(std::string(e.what()) + " (ignored: the root is fixed)");
   }
-  model.root_inertia_ = root_inertia_;
-  if (!gravity_.allFinite()) throw ModelError(src + "gravity is not a finite vector");
-  model.gravity_ = gravity_;
+}
 
-  // names are unique, parents exist: children lists in insertion order
+std::vector<std::vector<int>> ModelBuilder::check_links(const BuildOptions& options,
+                                                        std::vector<std::string>& warnings) const {
+  const std::string src = source_ + ": ";
+  // names are unique, parents exist: children lists in insertion order (last entry: the root)
   std::map<std::string, int> index;
   for (size_t l = 0; l < links_.size(); ++l) {
     const LinkSpec& link = links_[l];
@@ -209,13 +197,12 @@ Model ModelBuilder::build(const BuildOptions& options) const {
       throw ModelError(src + element_of(link) + ": link name is used twice");
   }
   std::map<std::string, int> joint_names;
-  std::vector<std::vector<int>> children(links_.size() + 1);  // last entry: the root
-  const int root_slot = static_cast<int>(links_.size());
+  std::vector<std::vector<int>> children(links_.size() + 1);
   for (size_t l = 0; l < links_.size(); ++l) {
     const LinkSpec& link = links_[l];
     if (!joint_names.emplace(link.joint.name, 0).second)
       throw ModelError(src + joint_element(link) + ": joint name is used twice");
-    int p = root_slot;
+    int p = static_cast<int>(links_.size());
     if (link.parent != root_) {
       auto it = index.find(link.parent);
       if (it == index.end())
@@ -226,86 +213,72 @@ Model ModelBuilder::build(const BuildOptions& options) const {
     children[static_cast<size_t>(p)].push_back(static_cast<int>(l));
     check_joint(src + joint_element(link), link.joint);
     const std::string problem = check_inertia(src + element_of(link), link.inertia);
-    if (!problem.empty()) {
-      const std::string msg = src + element_of(link) + ": " + problem;
-      if (!(options.allow_nonphysical_inertia || link.allow_nonphysical_inertia))
-        throw ModelError(
-            msg + " (to accept it knowingly: --allow-nonphysical, or allow_nonphysical_inertia)");
-      model.warnings_.push_back(msg + "; accepted as published");
-    }
+    if (problem.empty()) continue;
+    const std::string msg = src + element_of(link) + ": " + problem;
+    if (!(options.allow_nonphysical_inertia || link.allow_nonphysical_inertia))
+      throw ModelError(
+          msg + " (to accept it knowingly: --allow-nonphysical, or allow_nonphysical_inertia)");
+    warnings.push_back(msg + "; accepted as published");
   }
+  return children;
+}
 
+void ModelBuilder::place_links(const std::vector<std::vector<int>>& children, Model& model) const {
   // depth-first walk from the root: a moving joint starts a new body, a fixed joint welds the
   // link to the body of its parent (owner), lumping its inertia there
   struct Placed {
     int body;
-    Eigen::Isometry3d X_body_link;
+    Pose X_body_link;
   };
-  std::vector<Placed> placed(links_.size() + 1, {-1, Eigen::Isometry3d::Identity()});
+  std::vector<Placed> placed(links_.size() + 1, {-1, Pose::Identity()});
   std::vector<char> visited(links_.size(), 0);
-  model.frames_.push_back({root_, -1, Eigen::Isometry3d::Identity()});
+  model.frames_.push_back({root_, -1, Pose::Identity()});
   std::function<void(int)> visit = [&](int p) {
     for (int l : children[static_cast<size_t>(p)]) {
       const LinkSpec& link = links_[static_cast<size_t>(l)];
       visited[static_cast<size_t>(l)] = 1;
       const Placed& up = placed[static_cast<size_t>(p)];
-      const Eigen::Isometry3d X = up.X_body_link * link.joint.placement;
+      const Pose X = up.X_body_link * link.joint.placement;
       if (link.joint.type == JointKind::fixed) {
         placed[static_cast<size_t>(l)] = {up.body, X};
         RigidInertia& I = up.body >= 0 ? model.bodies_[static_cast<size_t>(up.body)].inertia
                                        : model.root_inertia_;
         I = I.lumped_with(link.inertia.transformed(X));
       } else {
-        Body b;
-        b.name = link.name;
-        b.joint_name = link.joint.name;
-        b.parent = up.body;
-        b.joint_type =
-            link.joint.type == JointKind::revolute ? JointType::revolute : JointType::prismatic;
-        b.placement = X;
-        b.axis = link.joint.axis.normalized();
-        b.inertia = link.inertia;
-        b.rotor_inertia = link.joint.rotor_inertia;
-        b.friction = link.joint.friction;
-        b.limits = link.joint.limits;
-        model.bodies_.push_back(b);
-        placed[static_cast<size_t>(l)] = {model.n() - 1, Eigen::Isometry3d::Identity()};
+        model.bodies_.push_back(body_of(link, up.body, X));
+        placed[static_cast<size_t>(l)] = {model.n() - 1, Pose::Identity()};
       }
       const Placed& me = placed[static_cast<size_t>(l)];
       model.frames_.push_back({link.name, me.body, me.X_body_link});
       visit(l);
     }
   };
-  visit(root_slot);
+  visit(static_cast<int>(links_.size()));
   for (size_t l = 0; l < links_.size(); ++l)
     if (!visited[l])
-      throw ModelError(src + element_of(links_[l]) + ": not connected to the root '" + root_ +
-                       "' (a loop or a second root)");
-  if (model.n() == 0) throw ModelError(src + "the model has no moving joint");
+      throw ModelError(source_ + ": " + element_of(links_[l]) + ": not connected to the root '" +
+                       root_ + "' (a loop or a second root)");
+}
 
-  model.tree_ = aligned_tree(model.bodies_);
-
-  // support: k supports i when k is i or an ancestor of i
+void ModelBuilder::check_nonsingular(const Model& model) const {
+  // M must be non-singular: every joint must move some inertia. Checked at one q inside the
+  // limits whose joint angles are not multiples of one another, where no two axes align by
+  // accident.
   const int n = model.n();
-  model.support_.assign(static_cast<size_t>(n * n), 0);
-  for (int i = 0; i < n; ++i)
-    for (int k = i; k >= 0; k = model.parent(k)) model.support_[static_cast<size_t>(i * n + k)] = 1;
-
-  // M must be non-singular: every joint must move some inertia (checked at a generic q)
-  Data data(model);
   Eigen::VectorXd q(n);
   for (int i = 0; i < n; ++i) {
     const JointLimits& L = model.bodies_[static_cast<size_t>(i)].limits;
     q[i] =
         std::clamp(0.3 + 0.17 * i, L.has_position ? L.lower : -1e9, L.has_position ? L.upper : 1e9);
   }
-  lagrange::mass_matrix(model, data, q);
-  const int j = singular_joint(data.M);
+  detail::Workspace w(n);
+  Eigen::MatrixXd M(n, n);
+  kernels::active().mass_matrix(model.tree(), w, q.data(), M.data());
+  const int j = singular_joint(M);
   if (j >= 0)
-    throw ModelError(src + "joint '" + model.bodies_[static_cast<size_t>(j)].joint_name +
+    throw ModelError(source_ + ": joint '" + model.bodies_[static_cast<size_t>(j)].joint_name +
                      "': moves no mass or inertia that the joints before it do not, so M(q) is "
                      "singular");
-  return model;
 }
 
 }  // namespace eldyn

@@ -2,8 +2,9 @@ find_package(GTest REQUIRED)
 find_package(nlohmann_json REQUIRED)
 include(GoogleTest)
 
-# every tests/test_*.cpp goes into one executable; tests that need an oracle library live in
-# their own executable (see below)
+# every tests/test_*.cpp goes into one executable, linked against the library as a user links
+# it (its public API only); tests that need an oracle library or the library's private headers
+# live in their own executables (below)
 file(GLOB ELDYN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(eldyn_tests ${ELDYN_TEST_SOURCES})
 target_link_libraries(eldyn_tests PRIVATE eldyn GTest::gtest_main nlohmann_json::nlohmann_json)
@@ -19,6 +20,39 @@ if(TARGET eldyn_cli)
 endif()
 target_link_libraries(eldyn_tests PRIVATE yaml-cpp)
 gtest_discover_tests(eldyn_tests DISCOVERY_TIMEOUT 60)
+
+# The whole suite once more on every other kernel variant this machine runs (ELDYN_ISA forces
+# the variant; the unprefixed run above uses the one the dispatch chooses).
+include(CheckCXXSourceRuns)
+foreach(v IN LISTS ELDYN_VARIANTS)
+  eldyn_variant_traits(${v} tag flags runs)
+  check_cxx_source_runs("int main() { __builtin_cpu_init(); return (${runs}) ? 0 : 1; }"
+                        ELDYN_CPU_RUNS_${tag})
+  if(ELDYN_CPU_RUNS_${tag})
+    gtest_discover_tests(eldyn_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "isa_${v}/"
+                         PROPERTIES ENVIRONMENT ELDYN_ISA=${v})
+  endif()
+endforeach()
+
+# The library's private pieces against their references: the packed algebra against
+# spatial.hpp, the vectorized sin/cos against libm (compiled here, with the test's flags).
+add_executable(eldyn_internal_tests internal/test_packed.cpp internal/test_sincos.cpp
+               ${PROJECT_SOURCE_DIR}/src/math/sincos.cpp)
+target_include_directories(eldyn_internal_tests PRIVATE ${PROJECT_SOURCE_DIR}/src
+                           ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eldyn_internal_tests PRIVATE eldyn GTest::gtest_main)
+target_compile_options(eldyn_internal_tests PRIVATE -Wall -Wextra -Wno-psabi)
+gtest_discover_tests(eldyn_internal_tests DISCOVERY_TIMEOUT 60)
+
+# No kernel object defines a shared (weak) symbol outside its instruction set's namespace: an
+# AVX-512 copy of an inline function could otherwise be linked into the plain x86-64 path.
+foreach(v IN LISTS ELDYN_VARIANTS)
+  eldyn_variant_traits(${v} tag flags runs)
+  add_test(NAME KernelSymbols.${tag}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_kernel_symbols.sh ${tag}
+                   "$<TARGET_OBJECTS:eldyn_kernels_${tag}>"
+           COMMAND_EXPAND_LISTS)
+endforeach()
 add_subdirectory(kdl)  # eldyn_kdl_tests: cross-check against Orocos KDL, when it is found (ELDYN_TEST_KDL)
 
 # a consumer compiled with AVX2 against the plain x86-64 library (tests/simd/consumer.cpp),

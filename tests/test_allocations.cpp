@@ -4,16 +4,7 @@
 
 #include <atomic>
 #include <cstdlib>
-#include <eldyn/aba.hpp>
-#include <eldyn/christoffel.hpp>
-#include <eldyn/coriolis.hpp>
-#include <eldyn/crba.hpp>
-#include <eldyn/friction.hpp>
-#include <eldyn/jacobians.hpp>
-#include <eldyn/kinematics.hpp>
-#include <eldyn/lagrange.hpp>
-#include <eldyn/minv.hpp>
-#include <eldyn/rnea.hpp>
+#include <eldyn/eldyn.hpp>
 #include <new>
 
 #include "random_robot.hpp"
@@ -92,7 +83,7 @@ TEST(Allocations, NoAlgorithmAllocatesAfterDataIsBuilt) {
     const eldyn::ExternalWrench w{model.n() - 1, {0.1, 0, 0}, {1, 2, 3}, {0.1, 0.2, 0.3}};
     EXPECT_EQ(allocations_in([&] { eldyn::forward_kinematics(model, data, x.q); }), 0);
     EXPECT_EQ(allocations_in([&] { eldyn::com_jacobians(model, data); }), 0);
-    EXPECT_EQ(allocations_in([&] { eldyn::frame_jacobian(model, data, model.n() - 1, J); }), 0);
+    EXPECT_EQ(allocations_in([&] { eldyn::frame_jacobian(model, data, x.q, model.n() - 1, J); }), 0);
     EXPECT_EQ(allocations_in([&] {
                 eldyn::point_jacobian_dot(model, data, model.n() - 1, data.com_world.back(), x.qd,
                                           J);
@@ -100,7 +91,7 @@ TEST(Allocations, NoAlgorithmAllocatesAfterDataIsBuilt) {
               0);
     EXPECT_EQ(allocations_in([&] { eldyn::friction_torque(model, x.qd, out); }), 0);
     EXPECT_EQ(allocations_in([&] { lagrange::mass_matrix(model, data, x.q); }), 0);
-    EXPECT_EQ(allocations_in([&] { lagrange::gravity_vector(model, data, x.q); }), 0);
+    EXPECT_EQ(allocations_in([&] { lagrange::gravity(model, data, x.q); }), 0);
     EXPECT_EQ(allocations_in([&] { lagrange::coriolis_matrix(model, data, x.q, x.qd); }), 0);
     EXPECT_EQ(allocations_in([&] { lagrange::mass_matrix_dot(model, data, x.q, x.qd); }), 0);
     EXPECT_EQ(allocations_in([&] { lagrange::compute_all(model, data, x.q, x.qd); }), 0);
@@ -117,16 +108,16 @@ TEST(Allocations, NoAlgorithmAllocatesAfterDataIsBuilt) {
     // the recursive path
     EXPECT_EQ(allocations_in([&] { eldyn::rnea(model, data, x.q, x.qd, x.qdd); }), 0);
     EXPECT_EQ(allocations_in([&] { eldyn::rnea(model, data, x.q, x.qd, x.qdd, {&w, 1}); }), 0);
-    EXPECT_EQ(allocations_in([&] { eldyn::gravity(model, data, x.q); }), 0);
-    EXPECT_EQ(allocations_in([&] { eldyn::coriolis_forces(model, data, x.q, x.qd); }), 0);
-    EXPECT_EQ(allocations_in([&] { eldyn::bias_forces(model, data, x.q, x.qd); }), 0);
+    EXPECT_EQ(allocations_in([&] { eldyn::recursive::gravity(model, data, x.q); }), 0);
+    EXPECT_EQ(allocations_in([&] { eldyn::recursive::coriolis_forces(model, data, x.q, x.qd); }), 0);
+    EXPECT_EQ(allocations_in([&] { eldyn::recursive::bias_forces(model, data, x.q, x.qd); }), 0);
     EXPECT_EQ(allocations_in([&] { eldyn::crba(model, data, x.q); }), 0);
     EXPECT_EQ(allocations_in([&] { eldyn::aba(model, data, x.q, x.qd, x.qdd, {&w, 1}); }), 0);
-    EXPECT_EQ(allocations_in([&] { eldyn::mass_matrix_inverse(model, data, x.q); }), 0);
-    EXPECT_EQ(allocations_in([&] { eldyn::jacobians(model, data, x.q); }), 0);
-    EXPECT_EQ(allocations_in([&] { eldyn::coriolis_matrix(model, data, x.q, x.qd); }), 0);
-    EXPECT_EQ(allocations_in([&] { eldyn::mass_matrix_dot(model, data, x.q, x.qd); }), 0);
-    EXPECT_EQ(allocations_in([&] { eldyn::christoffel(model, data, x.q); }), 0);
+    EXPECT_EQ(allocations_in([&] { eldyn::recursive::mass_matrix_inverse(model, data, x.q); }), 0);
+    EXPECT_EQ(allocations_in([&] { eldyn::recursive::jacobians(model, data, x.q); }), 0);
+    EXPECT_EQ(allocations_in([&] { eldyn::recursive::coriolis_matrix(model, data, x.q, x.qd); }), 0);
+    EXPECT_EQ(allocations_in([&] { eldyn::recursive::mass_matrix_dot(model, data, x.q, x.qd); }), 0);
+    EXPECT_EQ(allocations_in([&] { eldyn::recursive::christoffel(model, data, x.q); }), 0);
   }
 }
 

@@ -1,14 +1,9 @@
-// Every recursive algorithm rejects a vector of the wrong size, or with an inf or a NaN, with
-// a std::invalid_argument naming the argument and the entry, before computing anything.
+// Every algorithm rejects a vector of the wrong size, or with an inf or a NaN, a body or frame
+// index out of range and a Data made for another model, with an ArgumentError naming the
+// argument and what is wrong, before computing anything.
 #include <gtest/gtest.h>
 
-#include <eldyn/aba.hpp>
-#include <eldyn/christoffel.hpp>
-#include <eldyn/coriolis.hpp>
-#include <eldyn/crba.hpp>
-#include <eldyn/jacobians.hpp>
-#include <eldyn/minv.hpp>
-#include <eldyn/rnea.hpp>
+#include <eldyn/eldyn.hpp>
 #include <functional>
 #include <limits>
 
@@ -17,11 +12,12 @@
 namespace {
 
 using namespace eldyn;
+using namespace eldyn::recursive;
 
 std::string message_of(const std::function<void()>& call) {
   try {
     call();
-  } catch (const std::invalid_argument& e) {
+  } catch (const ArgumentError& e) {
     return e.what();
   }
   return "(no exception)";
@@ -67,6 +63,64 @@ TEST(Arguments, BadVectorsAreNamed) {
             "qd[1] is not a finite number (-inf)");
   EXPECT_EQ(message_of([&] { aba(model, data, ok, ok, nan); }),
             "tau[4] is not a finite number (nan)");
+}
+
+TEST(Arguments, DataOfAnotherModelIsRefused) {
+  std::mt19937_64 rng(6);
+  const Model small = eldyn::testing::random_robot(rng, {.min_joints = 2, .max_joints = 2});
+  const Model big = eldyn::testing::random_robot(rng, {.min_joints = 7, .max_joints = 7});
+  Data data(small);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+  const std::string expected =
+      "data: made for another model (2 joints), not for '" + big.name() +
+      "' (7 joints): make a Data from this model";
+  EXPECT_EQ(message_of([&] { rnea(big, data, q, q, q); }), expected);
+  EXPECT_EQ(message_of([&] { crba(big, data, q); }), expected);
+  EXPECT_EQ(message_of([&] { aba(big, data, q, q, q); }), expected);
+  EXPECT_EQ(message_of([&] { christoffel(big, data, q); }), expected);
+  EXPECT_EQ(message_of([&] { lagrange::compute_all(big, data, q, q); }), expected);
+  EXPECT_EQ(message_of([&] { forward_kinematics(big, data, q); }), expected);
+  // a copy of the model shares its structure: the Data serves it
+  const Model copy = small;
+  EXPECT_EQ(message_of([&] { crba(copy, data, Eigen::VectorXd::Zero(2)); }), "(no exception)");
+  const Model other_gravity = small.with_gravity({0, 0, -1.62});
+  EXPECT_EQ(message_of([&] { rnea(other_gravity, data, Eigen::VectorXd::Zero(2),
+                                  Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)); }),
+            "(no exception)");
+}
+
+TEST(Arguments, IndicesAndSizesAreNamed) {
+  std::mt19937_64 rng(7);
+  const Model model = eldyn::testing::random_robot(rng, {.min_joints = 4, .max_joints = 4});
+  Data data(model);
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(4, 0.2);
+  Matrix6X J(6, 4), J_short(6, 3);
+  const long frames = static_cast<long>(model.frames().size());
+  EXPECT_EQ(message_of([&] { recursive::point_jacobian(model, data, q, 4, {0, 0, 0}, J); }),
+            "body: expected an index in [0, 4), got 4");
+  EXPECT_EQ(message_of([&] { recursive::point_jacobian(model, data, q, 1, {0, 0, 0}, J_short); }),
+            "J: expected 6 x 4, got 6 x 3");
+  EXPECT_EQ(message_of([&] { (void)frame_pose(model, data, q, -1); }),
+            "frame: expected an index in [0, " + std::to_string(frames) + "), got -1");
+  EXPECT_EQ(message_of([&] { frame_jacobian(model, data, q, static_cast<int>(frames), J); }),
+            "frame: expected an index in [0, " + std::to_string(frames) + "), got " +
+                std::to_string(frames));
+  forward_kinematics(model, data, q);
+  EXPECT_EQ(message_of([&] { eldyn::point_jacobian(model, data, -2, {0, 0, 0}, J); }),
+            "body: expected an index in [0, 4), got -2");
+  EXPECT_EQ(message_of([&] { point_jacobian_derivative(model, data, 1, {0, 0, 0}, 9, J); }),
+            "k: expected an index in [0, 4), got 9");
+  EXPECT_EQ(message_of([&] { (void)model.body(5); }), "body: expected an index in [0, 4), got 5");
+  const ExternalWrench bad_body{7, {0, 0, 0}, {1, 0, 0}, {0, 0, 0}};
+  EXPECT_EQ(message_of([&] { rnea(model, data, q, q, q, {&bad_body, 1}); }),
+            "wrenches[0].body: expected an index in [0, 4), got 7");
+  ExternalWrench bad_force{1, {0, 0, 0}, {1, 0, 0}, {0, 0, 0}};
+  bad_force.force.y() = std::numeric_limits<double>::quiet_NaN();
+  const ExternalWrench two[2] = {{0, {0, 0, 0}, {1, 0, 0}, {0, 0, 0}}, bad_force};
+  EXPECT_EQ(message_of([&] { aba(model, data, q, q, q, two); }),
+            "wrenches[1].force: not a finite vector");
+  EXPECT_EQ(message_of([&] { lagrange::inverse_dynamics(model, data, q, q, q, two); }),
+            "wrenches[1].force: not a finite vector");
 }
 
 }  // namespace

@@ -3,13 +3,8 @@
 // positive definite, and the recursive path equal to the textbook path.
 #include <gtest/gtest.h>
 
-#include <eldyn/aba.hpp>
-#include <eldyn/christoffel.hpp>
-#include <eldyn/coriolis.hpp>
-#include <eldyn/crba.hpp>
+#include <eldyn/eldyn.hpp>
 #include <eldyn/io/load.hpp>
-#include <eldyn/lagrange.hpp>
-#include <eldyn/rnea.hpp>
 #include <string>
 
 #include "random_robot.hpp"
@@ -43,12 +38,12 @@ TEST_P(BundledModel, IdentitiesHoldAndBothPathsAgreeAt1000States) {
     paths = std::max(paths, relative_error(data.tau, ref.tau, scale));
     eldyn::crba(model, data, x.q);
     paths = std::max(paths, relative_error(data.M, ref.M));
-    eldyn::mass_matrix_dot(model, data, x.q, x.qd);
+    eldyn::recursive::mass_matrix_dot(model, data, x.q, x.qd);
     paths = std::max(
         {paths, relative_error(data.C, ref.C, scale), relative_error(data.Mdot, ref.Mdot, scale)});
     const Eigen::MatrixXd Nr = data.Mdot - 2 * data.C;
     skew = std::max(skew, (Nr + Nr.transpose()).norm() / scale);
-    eldyn::christoffel(model, data, x.q);
+    eldyn::recursive::christoffel(model, data, x.q);
     for (int k = 0; k < n; ++k)
       paths =
           std::max(paths, relative_error(data.christoffel[static_cast<size_t>(k)],
@@ -56,7 +51,7 @@ TEST_P(BundledModel, IdentitiesHoldAndBothPathsAgreeAt1000States) {
     eldyn::aba(model, data, x.q, x.qd, ref.tau);
     paths = std::max(paths, relative_error(data.qdd, x.qdd));
     // C(q, 0) = 0 on both paths
-    eldyn::coriolis_matrix(model, data, x.q, Eigen::VectorXd::Zero(n));
+    eldyn::recursive::coriolis_matrix(model, data, x.q, Eigen::VectorXd::Zero(n));
     c0 = std::max(c0, data.C.norm());
   }
   EXPECT_LT(skew, 1e-9);

@@ -4,11 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <eldyn/christoffel.hpp>
-#include <eldyn/coriolis.hpp>
-#include <eldyn/crba.hpp>
-#include <eldyn/lagrange.hpp>
-#include <eldyn/rnea.hpp>
+#include <eldyn/eldyn.hpp>
 #include <stdexcept>
 
 #include "random_robot.hpp"
@@ -43,14 +39,14 @@ void check(const eldyn::Model& model, std::mt19937_64& rng, Worst& w) {
   // natural scales: C and the tensor vanish for one joint
   const double sC = ref.M.norm() * x.qd.norm(), sM = ref.M.norm();
 
-  eldyn::christoffel(model, data, x.q);
+  eldyn::recursive::christoffel(model, data, x.q);
   w.chr = std::max(w.chr, tensor_error(data.christoffel, ref.christoffel, sM));
   for (int k = 0; k < n; ++k) {
     const Eigen::MatrixXd& ck = data.christoffel[static_cast<size_t>(k)];
     w.chr_sym = std::max(w.chr_sym, (ck - ck.transpose()).norm() / sM);  // c_ijk = c_jik
   }
 
-  eldyn::mass_matrix_dot(model, data, x.q, x.qd);  // also C
+  eldyn::recursive::mass_matrix_dot(model, data, x.q, x.qd);  // also C
   w.C = std::max(w.C, relative_error(data.C, ref.C, sC));
   w.Mdot = std::max(w.Mdot, relative_error(data.Mdot, ref.Mdot, sC));
   // Mdot = C + C^T against central differences of CRBA along qd: M(q + h qd) - M(q - h qd) / 2h
@@ -67,14 +63,14 @@ void check(const eldyn::Model& model, std::mt19937_64& rng, Worst& w) {
   w.chr_contract = std::max(w.chr_contract, relative_error(C_from_chr, data.C, sC));
   // C qd = the RNEA Coriolis forces;  C^T qd
   const double sCqd = ref.M.norm() * x.qd.squaredNorm();
-  eldyn::coriolis_forces(model, data, x.q, x.qd);
+  eldyn::recursive::coriolis_forces(model, data, x.q, x.qd);
   w.Cqd = std::max(w.Cqd, relative_error(Eigen::VectorXd(data.C * x.qd), data.Cqd, sCqd));
-  eldyn::coriolis_transpose_forces(model, data, x.q, x.qd);
+  eldyn::recursive::coriolis_transpose_forces(model, data, x.q, x.qd);
   w.CTqd =
       std::max(w.CTqd, relative_error(data.CTqd, Eigen::VectorXd(ref.C.transpose() * x.qd), sCqd));
 
   // C(q, 0) = 0
-  eldyn::coriolis_matrix(model, data, x.q, Eigen::VectorXd::Zero(n));
+  eldyn::recursive::coriolis_matrix(model, data, x.q, Eigen::VectorXd::Zero(n));
   w.C_at_rest = std::max(w.C_at_rest, data.C.norm() / sM);
 }
 
@@ -128,10 +124,10 @@ TEST(Coriolis, RejectsBadSizes) {
   eldyn::Data data(model);
   const Eigen::VectorXd good = Eigen::VectorXd::Zero(model.n()),
                         bad = Eigen::VectorXd::Zero(model.n() + 1);
-  EXPECT_THROW(eldyn::coriolis_matrix(model, data, bad, good), std::invalid_argument);
-  EXPECT_THROW(eldyn::mass_matrix_dot(model, data, good, bad), std::invalid_argument);
-  EXPECT_THROW(eldyn::coriolis_transpose_forces(model, data, good, bad), std::invalid_argument);
-  EXPECT_THROW(eldyn::christoffel(model, data, bad), std::invalid_argument);
+  EXPECT_THROW(eldyn::recursive::coriolis_matrix(model, data, bad, good), std::invalid_argument);
+  EXPECT_THROW(eldyn::recursive::mass_matrix_dot(model, data, good, bad), std::invalid_argument);
+  EXPECT_THROW(eldyn::recursive::coriolis_transpose_forces(model, data, good, bad), std::invalid_argument);
+  EXPECT_THROW(eldyn::recursive::christoffel(model, data, bad), std::invalid_argument);
 }
 
 }  // namespace

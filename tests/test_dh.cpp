@@ -5,11 +5,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <eldyn/error.hpp>
+#include <eldyn/eldyn.hpp>
 #include <eldyn/io/dh.hpp>
 #include <eldyn/io/urdf.hpp>
-#include <eldyn/kinematics.hpp>
-#include <eldyn/lagrange.hpp>
 #include <functional>
 #include <numbers>
 #include <random>
@@ -43,8 +41,7 @@ double pose_error(const Isometry3d& A, const Isometry3d& B) {
 
 Eigen::Isometry3d pose_of(const eldyn::Model& model, eldyn::Data& data, const VectorXd& q,
                           const std::string& frame) {
-  eldyn::forward_kinematics(model, data, q);
-  return eldyn::frame_pose(model, data, model.frame_index(frame));
+  return eldyn::frame_pose(model, data, q, model.frame_index(frame));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -140,7 +137,7 @@ TEST(DhPuma560, MatchesRoboticsToolboxGravloadAndInertia) {
     MatrixXd M_ref(6, 6);
     for (int i = 0; i < 6; ++i) M_ref.row(i) = to_vector(c["M_with_motor_inertia"][i]).transpose();
     // printed to 6 decimals
-    eldyn::lagrange::gravity_vector(model, data, q);
+    eldyn::lagrange::gravity(model, data, q);
     EXPECT_LT((data.g - to_vector(c["gravload"])).cwiseAbs().maxCoeff(), 1e-6);
     eldyn::lagrange::mass_matrix(model, data, q);
     EXPECT_LT((data.M - M_ref).cwiseAbs().maxCoeff(), 1e-6);

@@ -3,9 +3,7 @@
 // five-point finite differences.
 #include <gtest/gtest.h>
 
-#include <eldyn/friction.hpp>
-#include <eldyn/kinematics.hpp>
-#include <eldyn/lagrange.hpp>
+#include <eldyn/eldyn.hpp>
 
 #include "random_robot.hpp"
 
@@ -163,7 +161,7 @@ TEST_F(RandomRobots, GravityIsTheGradientOfPotentialEnergy) {
     const Model model = eldyn::testing::random_robot(rng);
     Data data(model), fd(model);
     const auto x = eldyn::testing::random_state(model, rng);
-    lagrange::gravity_vector(model, data, x.q);
+    lagrange::gravity(model, data, x.q);
     Eigen::VectorXd g_fd(model.n());
     for (int k = 0; k < model.n(); ++k)
       g_fd[k] = five_point(
@@ -244,9 +242,8 @@ TEST_F(RandomRobots, ExternalWrenchGeneralizedForceIsVirtualWork) {
     eldyn::ExternalWrench w{body, eldyn::testing::random_vector(rng, 0.2),
                             eldyn::testing::random_vector(rng, 10),
                             eldyn::testing::random_vector(rng, 2)};
-    eldyn::forward_kinematics(model, data, x.q);
     Eigen::VectorXd tau(n);
-    lagrange::generalized_forces(model, data, {&w, 1}, tau);
+    lagrange::generalized_forces(model, data, x.q, {&w, 1}, tau);
     const Eigen::Matrix3d R = data.X_world[static_cast<size_t>(body)].linear();
     for (int k = 0; k < n; ++k) {
       const Eigen::MatrixXd d = five_point(
@@ -254,7 +251,7 @@ TEST_F(RandomRobots, ExternalWrenchGeneralizedForceIsVirtualWork) {
             Eigen::VectorXd q = x.q;
             q[k] += t;
             eldyn::forward_kinematics(model, fd, q);
-            const Eigen::Isometry3d& X = fd.X_world[static_cast<size_t>(body)];
+            const Eigen::Isometry3d X = fd.X_world[static_cast<size_t>(body)];
             Eigen::MatrixXd out(3, 4);
             out << X * w.point, X.linear();
             return out;

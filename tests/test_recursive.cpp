@@ -2,13 +2,7 @@
 // revolute and prismatic, fixed joints, rotor inertia, friction, external wrenches).
 #include <gtest/gtest.h>
 
-#include <eldyn/aba.hpp>
-#include <eldyn/crba.hpp>
-#include <eldyn/jacobians.hpp>
-#include <eldyn/kinematics.hpp>
-#include <eldyn/lagrange.hpp>
-#include <eldyn/minv.hpp>
-#include <eldyn/rnea.hpp>
+#include <eldyn/eldyn.hpp>
 
 #include "random_robot.hpp"
 
@@ -32,14 +26,14 @@ TEST(Recursive, AgreeWithTheTextbookPathOnRandomRobots) {
     worst_tau = std::max(worst_tau, relative_error(data.tau, ref.tau));
     eldyn::crba(model, data, x.q);
     worst_M = std::max(worst_M, relative_error(data.M, ref.M));
-    eldyn::gravity(model, data, x.q);
+    eldyn::recursive::gravity(model, data, x.q);
     worst_g = std::max(worst_g, relative_error(data.g, ref.g, 1e-9));
-    eldyn::coriolis_forces(model, data, x.q, x.qd);
+    eldyn::recursive::coriolis_forces(model, data, x.q, x.qd);
     const Eigen::VectorXd Cqd = ref.C * x.qd;
     // C qd vanishes for one joint: below its natural scale |M| |qd|^2 the error is relative to that
     const double scale = ref.M.norm() * x.qd.squaredNorm();
     worst_Cqd = std::max(worst_Cqd, relative_error(data.Cqd, Cqd, scale));
-    eldyn::bias_forces(model, data, x.q, x.qd);
+    eldyn::recursive::bias_forces(model, data, x.q, x.qd);
     worst_b = std::max(worst_b, relative_error(data.b, Eigen::VectorXd(Cqd + ref.g), 1e-9));
     eldyn::aba(model, data, x.q, x.qd, ref.tau, {&w, 1});
     worst_qdd = std::max(worst_qdd, relative_error(data.qdd, x.qdd));
@@ -65,16 +59,15 @@ TEST(Recursive, MassMatrixInverseAndJacobians) {
     eldyn::Data ref(model), data(model);
     const auto x = eldyn::testing::random_state(model, rng);
     eldyn::lagrange::mass_matrix(model, ref, x.q);
-    eldyn::mass_matrix_inverse(model, data, x.q);
+    eldyn::recursive::mass_matrix_inverse(model, data, x.q);
     worst_minv =
         std::max(worst_minv, relative_error(data.Minv * ref.M, Eigen::MatrixXd::Identity(n, n)));
     // every link's point Jacobian from the root-frame joint axes
-    eldyn::jacobians(model, data, x.q);
     eldyn::forward_kinematics(model, ref, x.q);
     eldyn::Matrix6X J(6, n), J_ref(6, n);
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector3d p = ref.com_world[static_cast<size_t>(i)];
-      eldyn::link_jacobian(model, data, i, p, J);
+      eldyn::recursive::point_jacobian(model, data, x.q, i, p, J);
       eldyn::point_jacobian(model, ref, i, p, J_ref);
       worst_J = std::max(worst_J, relative_error(J, J_ref));
     }

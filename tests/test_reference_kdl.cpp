@@ -12,9 +12,8 @@
 // 2e-8.
 #include <gtest/gtest.h>
 
-#include <eldyn/error.hpp>
+#include <eldyn/eldyn.hpp>
 #include <eldyn/io/urdf.hpp>
-#include <eldyn/lagrange.hpp>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>

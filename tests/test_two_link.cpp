@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <eldyn/lagrange.hpp>
+#include <eldyn/eldyn.hpp>
 #include <eldyn/model_builder.hpp>
 
 namespace {
@@ -73,7 +73,7 @@ TEST(TwoLink, ChristoffelSymbolsAreTheTextbookOnes) {
   const eldyn::Model model = two_link();
   eldyn::Data data(model);
   const Eigen::Vector2d q(0.3, -1.1);
-  eldyn::lagrange::christoffel_symbols(model, data, q);
+  eldyn::lagrange::christoffel(model, data, q);
   const double h = -m2 * l1 * lc2 * std::sin(q[1]);
   // c121 = c211 = c221 = h, c112 = -h, all others zero; christoffel[k](i, j) = c_ijk
   auto c = [&](int i, int j, int k) { return data.christoffel[k - 1](i - 1, j - 1); };

@@ -3,9 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <eldyn/error.hpp>
+#include <eldyn/eldyn.hpp>
 #include <eldyn/io/urdf.hpp>
-#include <eldyn/lagrange.hpp>
 #include <functional>
 #include <initializer_list>
 #include <string>

@@ -3,8 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <eldyn/data.hpp>
-#include <eldyn/model.hpp>
+#include <eldyn/eldyn.hpp>
 #include <string>
 #include <vector>
 

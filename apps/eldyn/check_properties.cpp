@@ -5,13 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <eldyn/aba.hpp>
-#include <eldyn/christoffel.hpp>
-#include <eldyn/coriolis.hpp>
-#include <eldyn/crba.hpp>
-#include <eldyn/friction.hpp>
-#include <eldyn/lagrange.hpp>
-#include <eldyn/rnea.hpp>
+#include <eldyn/eldyn.hpp>
 #include <limits>
 #include <type_traits>
 
@@ -119,11 +113,9 @@ double paths_difference(const Model& model, Data& data, const State& s) {
   e = std::max(e, rel(data.tau, tau, scale));
   crba(model, data, s.q);
   e = std::max(e, rel(data.M, M, scale));
-  mass_matrix_dot(model, data, s.q, s.qd);
+  recursive::compute_all(model, data, s.q, s.qd);
   e = std::max({e, rel(data.C, C, scale), rel(data.Mdot, Mdot, scale)});
-  gravity(model, data, s.q);
   e = std::max(e, rel(data.g, g, scale));
-  christoffel(model, data, s.q);
   for (size_t k = 0; k < c.size(); ++k) e = std::max(e, rel(data.christoffel[k], c[k], M.norm()));
   aba(model, data, s.q, s.qd, tau);
   return std::max(e, rel(data.qdd, s.qdd, 1e-9 * (1 + s.qdd.norm())));
@@ -153,11 +145,7 @@ std::vector<double> property_errors(const Model& model, Data& data, const State&
   // tau by inverse dynamics, with M, C, Mdot, christoffel, g, tau_f at (q, qd)
   if (recursive) {
     rnea(model, data, s.q, s.qd, s.qdd);
-    crba(model, data, s.q);
-    mass_matrix_dot(model, data, s.q, s.qd);
-    christoffel(model, data, s.q);
-    gravity(model, data, s.q);
-    friction_torque(model, s.qd, data.tau_f);
+    recursive::compute_all(model, data, s.q, s.qd);
   } else {
     lagrange::inverse_dynamics(model, data, s.q, s.qd, s.qdd);
   }
@@ -177,7 +165,7 @@ std::vector<double> property_errors(const Model& model, Data& data, const State&
   e.push_back(mdot_error(model, data, s, C, Mdot, mdot_scale, recursive));
   // C(q, 0) at zero velocity
   if (recursive)
-    coriolis_matrix(model, data, s.q, VectorXd::Zero(model.n()));
+    recursive::coriolis_matrix(model, data, s.q, VectorXd::Zero(model.n()));
   else
     lagrange::coriolis_matrix(model, data, s.q, VectorXd::Zero(model.n()));
   e.push_back(relative(max_abs(data.C), [&] {

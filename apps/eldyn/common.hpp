@@ -8,7 +8,7 @@
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
-#include <eldyn/model.hpp>
+#include <eldyn/eldyn.hpp>
 #include <map>
 #include <string>
 #include <vector>

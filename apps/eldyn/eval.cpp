@@ -1,13 +1,7 @@
 // eldyn eval MODEL --q ... --qd ... --qdd ...: M, C, g, tau, Mdot, K, P at one state, as text or
 // JSON, computed on the recursive path (default) or the textbook Euler-Lagrange path.
 #include <algorithm>
-#include <eldyn/christoffel.hpp>
-#include <eldyn/coriolis.hpp>
-#include <eldyn/crba.hpp>
-#include <eldyn/data.hpp>
-#include <eldyn/friction.hpp>
-#include <eldyn/lagrange.hpp>
-#include <eldyn/rnea.hpp>
+#include <eldyn/eldyn.hpp>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -76,21 +70,16 @@ Result compute(const Model& model, const EvalOptions& o) {
     r.christoffel = data.christoffel;
     r.K = lagrange::kinetic_energy(model, data, r.q, r.qd);
   } else {
-    // RNEA, CRBA, gravity, the O(N d) C and Mdot, the O(N d^2) Christoffel symbols
+    // RNEA; CRBA, gravity, the O(N d) C and Mdot, the O(N d^2) Christoffel symbols, tau_f
     rnea(model, data, r.q, r.qd, r.qdd);
     r.tau = data.tau;
-    crba(model, data, r.q);
+    recursive::compute_all(model, data, r.q, r.qd);
     r.M = data.M;
-    coriolis_matrix(model, data, r.q, r.qd);
     r.C = data.C;
-    mass_matrix_dot(model, data, r.q, r.qd);
     r.Mdot = data.Mdot;
-    gravity(model, data, r.q);
     r.g = data.g;
-    christoffel(model, data, r.q);
     r.christoffel = data.christoffel;
-    r.tau_f.resize(model.n());
-    friction_torque(model, r.qd, r.tau_f);
+    r.tau_f = data.tau_f;
     r.K = 0.5 * r.qd.dot(r.M * r.qd);
   }
   r.P = lagrange::potential_energy(model, data, r.q);

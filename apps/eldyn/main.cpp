@@ -1,7 +1,7 @@
 // eldyn: the command-line tool. One subcommand per file (info.cpp, eval.cpp, check.cpp).
 // Exit codes: 0 success, 1 a check failed or a result is not finite, 2 bad input or usage.
 #include <CLI/CLI.hpp>
-#include <eldyn/error.hpp>
+#include <eldyn/eldyn.hpp>
 #include <exception>
 #include <iostream>
 #include <string>

@@ -1,6 +1,7 @@
 // Joint friction torque tau_f(qd) (see Friction in model.hpp for the law and its signs).
 #pragma once
 
+#include <eldyn/export.hpp>
 #include <eldyn/model.hpp>
 
 namespace eldyn {
@@ -12,7 +13,7 @@ inline double friction_torque(const Friction& f, double qd) {
 }
 
 /// tau_f_i = b_i qd_i + coulomb_i(qd_i) + offset_i for every joint. @param[out] tau_f n.
-void friction_torque(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& qd,
+ELDYN_API void friction_torque(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& qd,
                      Eigen::Ref<Eigen::VectorXd> tau_f);
 
 }  // namespace eldyn

@@ -1,6 +1,6 @@
 // The robot model: an immutable kinematic tree of rigid bodies, one joint per body.
 //
-// Conventions (see docs/theory.md and ../DESIGN):
+// Conventions (see docs/theory.md):
 // - SI units, radians. Gravity g0 is a model parameter, default (0, 0, -9.81) m/s^2, in the
 //   root (world) frame.
 // - Body i is the rigid body moved by joint i; q_i is joint i's coordinate. Bodies are stored in
@@ -16,20 +16,24 @@
 // Model never changes and can be shared across threads.
 #pragma once
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-#include <eldyn/packed.hpp>
-#include <eldyn/spatial.hpp>
+#include <eldyn/error.hpp>
+#include <eldyn/export.hpp>
+#include <eldyn/types.hpp>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace eldyn {
 
+namespace detail {
+struct Tree;  // the recursive algorithms' form of the model (private: src/recursive/tree.hpp)
+}
+
 enum class JointType { revolute, prismatic };
 
 /// "revolute" or "prismatic".
-const char* to_string(JointType type);
+ELDYN_API const char* to_string(JointType type);
 
 /// Position, velocity and effort limits of a joint, as given by the source; kept and reported,
 /// never enforced by the dynamics.
@@ -59,13 +63,13 @@ struct Friction {
 
 /// Mass properties of a rigid body in a frame F: mass m, centre of mass c (in F), and the
 /// inertia tensor I about the centre of mass, axes of F.
-struct RigidInertia {
+struct ELDYN_API RigidInertia {
   double mass = 0;                                    ///< kg
   Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< m, in F
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< kg m^2, about com, axes of F
 
   /// This body expressed in frame P, given the pose of F in P.
-  RigidInertia transformed(const Eigen::Isometry3d& X_PF) const;
+  RigidInertia transformed(const Pose& X_PF) const;
   /// The composite body of this and `other` (both in the same frame).
   RigidInertia lumped_with(const RigidInertia& other) const;
 };
@@ -76,8 +80,8 @@ struct Body {
   std::string joint_name;  ///< name of the joint that moves this body
   int parent = -1;         ///< index of the parent body, -1 for the fixed root
   JointType joint_type = JointType::revolute;
-  Eigen::Isometry3d placement =
-      Eigen::Isometry3d::Identity();                ///< body frame in parent frame at q=0
+  Pose placement =
+      Pose::Identity();                ///< body frame in parent frame at q=0
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit joint axis, in the body frame
   RigidInertia inertia;                             ///< lumped mass properties, in the body frame
   double rotor_inertia = 0;  ///< reflected rotor inertia G^2 Jm added to M_ii, kg m^2 (kg)
@@ -89,29 +93,11 @@ struct Body {
 struct Frame {
   std::string name;
   int body = -1;                                           ///< attached to this body, -1 = root
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< pose in the body frame
-};
-
-/// The tree as the recursive algorithms see it (Featherstone's model structure): each joint
-/// frame is rotated about its origin by R_align so that the joint axis is its z axis.
-/// Arrays of n, in q order.
-struct Tree {
-  std::vector<int> parent;                 ///< parent body, -1 for the root
-  std::vector<int> subtree_end;            ///< body i's subtree is the bodies [i, subtree_end)
-  std::vector<JointType> type;             ///< joint type
-  std::vector<spatial::Transform> X_tree;  ///< parent aligned frame -> aligned joint frame at q=0
-  std::vector<spatial::Inertia> I;         ///< spatial inertia in the aligned frame
-  std::vector<double> rotor_inertia;       ///< reflected rotor inertia G^2 Jm
-  std::vector<Friction> friction;          ///< joint friction
-  bool has_joint_terms = false;            ///< some joint has rotor inertia or friction
-  std::vector<Eigen::Matrix3d> R_align;    ///< aligned frame in body frame: R_align e_z = axis
-  std::vector<packed::Transform> X_tree_packed;  ///< X_tree, packed (packed.hpp) for the hot loops
-  std::vector<packed::Inertia> I_packed;         ///< I, packed
-  std::vector<packed::ArticulatedInertia> I_articulated;  ///< I as a 6x6 matrix, packed
+  Pose pose = Pose::Identity();  ///< pose in the body frame
 };
 
 /// An immutable kinematic tree. Build it with ModelBuilder or a loader (io/urdf.hpp, io/dh.hpp).
-class Model {
+class ELDYN_API Model {
  public:
   /// Number of joints = number of bodies = size of q.
   int n() const { return static_cast<int>(bodies_.size()); }
@@ -129,19 +115,26 @@ class Model {
   const RigidInertia& root_inertia() const { return root_inertia_; }
 
   const std::vector<Body>& bodies() const { return bodies_; }
-  const Body& body(int i) const { return bodies_.at(static_cast<size_t>(i)); }
+  /// Body i; throws ArgumentError unless 0 <= i < n.
+  const Body& body(int i) const {
+    check_index("body", i, n());
+    return bodies_[static_cast<size_t>(i)];
+  }
   int parent(int i) const { return bodies_[static_cast<size_t>(i)].parent; }
   /// True when body k is body i or one of its ancestors (joint k moves body i).
   bool supports(int k, int i) const { return support_[static_cast<size_t>(i * n() + k)] != 0; }
 
   /// Every named frame: the root, every body, every merged link, DH frames.
   const std::vector<Frame>& frames() const { return frames_; }
-  /// Index of the frame with this name; throws std::invalid_argument naming it when absent.
+  /// Index of the frame with this name; throws ArgumentError naming it when absent.
   int frame_index(const std::string& name) const;
-  /// Index of the joint (= body) with this joint name; throws std::invalid_argument when absent.
+  /// Index of the joint (= body) with this joint name; throws ArgumentError when absent.
   int joint_index(const std::string& joint_name) const;
-  /// The aligned representation used by the recursive algorithms.
-  const Tree& tree() const { return tree_; }
+  /// The recursive algorithms' form of the model (private to the library). Copies of a model
+  /// share it, and a Data built for one of them serves them all.
+  const detail::Tree& tree() const { return *tree_; }
+  /// The identity of this model's structure, shared by its copies (Data checks it).
+  const void* structure_id() const { return tree_.get(); }
 
   /// Joint names in q order.
   std::vector<std::string> joint_names() const;
@@ -154,12 +147,13 @@ class Model {
 
  private:
   friend class ModelBuilder;
+  friend class Data;
   std::string name_, source_, convention_ = "code", root_name_ = "world";
   Eigen::Vector3d gravity_{0, 0, -9.81};
   std::vector<Body> bodies_;
   std::vector<Frame> frames_;
   RigidInertia root_inertia_;
-  Tree tree_;
+  std::shared_ptr<const detail::Tree> tree_;
   std::vector<char> support_;  // n x n, row i: support_[i*n + k] = supports(k, i)
   std::vector<std::string> warnings_;
 };

@@ -17,6 +17,7 @@
 // LinkSpec::allow_nonphysical_inertia): it then becomes a warning in Model::warnings().
 #pragma once
 
+#include <eldyn/export.hpp>
 #include <eldyn/model.hpp>
 #include <string>
 #include <vector>
@@ -29,7 +30,7 @@ enum class JointKind { revolute, prismatic, fixed };
 struct JointSpec {
   std::string name;
   JointKind type = JointKind::fixed;
-  Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();  ///< child frame in parent, q=0
+  Pose placement = Pose::Identity();  ///< child frame in parent, q=0
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< in the child frame; normalised by build()
   double rotor_inertia = 0;                         ///< reflected G^2 Jm, kg m^2
   Friction friction;
@@ -52,7 +53,7 @@ struct BuildOptions {
   bool allow_nonphysical_inertia = false;
 };
 
-class ModelBuilder {
+class ELDYN_API ModelBuilder {
  public:
   explicit ModelBuilder(std::string model_name, std::string root_name = "world");
 
@@ -64,12 +65,19 @@ class ModelBuilder {
   ModelBuilder& add_link(LinkSpec link);
   /// A massless frame welded to `parent`.
   ModelBuilder& add_frame(const std::string& name, const std::string& parent,
-                          const Eigen::Isometry3d& pose);
+                          const Pose& pose);
 
   /// Validates and builds; throws ModelError.
   Model build(const BuildOptions& options = {}) const;
 
  private:
+  // the steps of build()
+  void check_root(Model& model) const;
+  std::vector<std::vector<int>> check_links(const BuildOptions& options,
+                                            std::vector<std::string>& warnings) const;
+  void place_links(const std::vector<std::vector<int>>& children, Model& model) const;
+  void check_nonsingular(const Model& model) const;
+
   std::string name_, root_, source_ = "<code>", convention_ = "code";
   Eigen::Vector3d gravity_{0, 0, -9.81};
   RigidInertia root_inertia_;

@@ -72,8 +72,8 @@ std::map<std::string, int> joint_file_order(const std::string& xml) {
   return order;
 }
 
-Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+Pose to_isometry(const urdf::Pose& p) {
+  Pose X = Pose::Identity();
   const urdf::Rotation& r = p.rotation;
   X.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
   X.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
@@ -85,7 +85,7 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
 RigidInertia to_inertia(const urdf::InertialSharedPtr& in) {
   RigidInertia I;
   if (!in) return I;
-  const Eigen::Isometry3d X = to_isometry(in->origin);
+  const Pose X = to_isometry(in->origin);
   Eigen::Matrix3d J;
   J << in->ixx, in->ixy, in->ixz, in->ixy, in->iyy, in->iyz, in->ixz, in->iyz, in->izz;
   I.mass = in->mass;
@@ -115,9 +115,9 @@ const char* type_name(int type) {
 
 // Placement of the child frame at q = value: origin * Rot(axis, value) or origin * Trans(axis
 // value).
-Eigen::Isometry3d locked_placement(const urdf::Joint& j, const Eigen::Vector3d& axis,
+Pose locked_placement(const urdf::Joint& j, const Eigen::Vector3d& axis,
                                    double value) {
-  Eigen::Isometry3d X = to_isometry(j.parent_to_joint_origin_transform);
+  Pose X = to_isometry(j.parent_to_joint_origin_transform);
   if (j.type == urdf::Joint::PRISMATIC) return X * Eigen::Translation3d(value * axis.normalized());
   return X * Eigen::AngleAxisd(value, axis.normalized());
 }

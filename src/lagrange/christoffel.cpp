@@ -1,7 +1,8 @@
 // Christoffel symbols of the first kind, the Coriolis matrix and Mdot (Spong 2006,
 // Sec. 7.3).
 #include <eldyn/error.hpp>
-#include <eldyn/lagrange.hpp>
+#include <eldyn/lagrange/christoffel.hpp>
+#include <eldyn/lagrange/mass_matrix.hpp>
 
 #include "detail.hpp"
 
@@ -20,14 +21,14 @@ void assemble_christoffel(const Model& model, Data& data) {
 }
 
 void assemble_coriolis(const Model& model, Data& data,
-                       const Eigen::Ref<const Eigen::VectorXd>& qd) {
+                       const VectorRef& qd) {
   // C_kj = sum_i c_ijk qd_i
   for (int k = 0; k < model.n(); ++k)
     data.C.row(k).noalias() = qd.transpose() * data.christoffel[static_cast<size_t>(k)];
 }
 
 void assemble_mass_matrix_dot(const Model& model, Data& data,
-                              const Eigen::Ref<const Eigen::VectorXd>& qd) {
+                              const VectorRef& qd) {
   // Mdot = sum_k dM/dq_k qd_k
   data.Mdot.setZero();
   for (int k = 0; k < model.n(); ++k) data.Mdot += data.dM[static_cast<size_t>(k)] * qd[k];
@@ -35,18 +36,18 @@ void assemble_mass_matrix_dot(const Model& model, Data& data,
 
 }  // namespace detail
 
-void christoffel_symbols(const Model& model, Data& data, const Vec& q) {
+void christoffel(const Model& model, Data& data, const VectorRef& q) {
   mass_matrix_derivatives(model, data, q);
   detail::assemble_christoffel(model, data);
 }
 
-void coriolis_matrix(const Model& model, Data& data, const Vec& q, const Vec& qd) {
+void coriolis_matrix(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
   check_vector("qd", qd, model.n());
-  christoffel_symbols(model, data, q);
+  christoffel(model, data, q);
   detail::assemble_coriolis(model, data, qd);
 }
 
-void mass_matrix_dot(const Model& model, Data& data, const Vec& q, const Vec& qd) {
+void mass_matrix_dot(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
   check_vector("qd", qd, model.n());
   mass_matrix_derivatives(model, data, q);
   detail::assemble_mass_matrix_dot(model, data, qd);

@@ -3,21 +3,20 @@
 #include <eldyn/error.hpp>
 #include <eldyn/friction.hpp>
 #include <eldyn/kinematics.hpp>
-#include <eldyn/lagrange.hpp>
+#include <eldyn/lagrange/dynamics.hpp>
 
 #include "detail.hpp"
 
 namespace eldyn::lagrange {
 
-void generalized_forces(const Model& model, Data& data, std::span<const ExternalWrench> wrenches,
-                        Eigen::Ref<Eigen::VectorXd> out) {
+namespace detail {
+
+void assemble_generalized_forces(const Model& model, Data& data,
+                                 std::span<const ExternalWrench> wrenches,
+                                 Eigen::Ref<Eigen::VectorXd> out) {
+  check_wrenches(model, wrenches);
   out.setZero();
   for (const ExternalWrench& w : wrenches) {
-    if (w.body < 0 || w.body >= model.n())
-      throw std::invalid_argument("external wrench: body " + std::to_string(w.body) +
-                                  " out of range [0, " + std::to_string(model.n()) + ")");
-    if (!w.point.allFinite() || !w.force.allFinite() || !w.moment.allFinite())
-      throw std::invalid_argument("external wrench: not a finite vector");
     // tau_ext += J^T [f; n] at the point of application
     const Eigen::Vector3d p = data.X_world[static_cast<size_t>(w.body)] * w.point;
     point_jacobian(model, data, w.body, p, data.J6);
@@ -26,7 +25,20 @@ void generalized_forces(const Model& model, Data& data, std::span<const External
   }
 }
 
-void compute_all(const Model& model, Data& data, const Vec& q, const Vec& qd) {
+}  // namespace detail
+
+void generalized_forces(const Model& model, Data& data, const VectorRef& q,
+                        std::span<const ExternalWrench> wrenches, Eigen::Ref<Eigen::VectorXd> out) {
+  check_data(model, data);
+  if (out.size() != model.n())
+    throw ArgumentError("out: expected " + std::to_string(model.n()) + " values, got " +
+                        std::to_string(out.size()));
+  forward_kinematics(model, data, q);
+  detail::assemble_generalized_forces(model, data, wrenches, out);
+}
+
+void compute_all(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
+  check_data(model, data);
   check_vector("qd", qd, model.n());
   detail::kinematics(model, data, q);
   detail::assemble_mass_matrix(model, data);
@@ -38,28 +50,28 @@ void compute_all(const Model& model, Data& data, const Vec& q, const Vec& qd) {
   friction_torque(model, qd, data.tau_f);
 }
 
-void inverse_dynamics(const Model& model, Data& data, const Vec& q, const Vec& qd, const Vec& qdd,
+void inverse_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
                       std::span<const ExternalWrench> wrenches) {
   check_vector("qdd", qdd, model.n());
   compute_all(model, data, q, qd);
   // tau = M qdd + C qd + g + tau_f - sum J^T F
-  generalized_forces(model, data, wrenches, data.tmp_n);
+  detail::assemble_generalized_forces(model, data, wrenches, data.tmp_n);
   data.tau.noalias() = data.M * qdd;
   data.tau.noalias() += data.C * qd;
   data.tau += data.g + data.tau_f - data.tmp_n;
 }
 
-void forward_dynamics(const Model& model, Data& data, const Vec& q, const Vec& qd, const Vec& tau,
+void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
                       std::span<const ExternalWrench> wrenches) {
   check_vector("tau", tau, model.n());
   compute_all(model, data, q, qd);
   // qdd = M^-1 (tau + sum J^T F - C qd - g - tau_f)
-  generalized_forces(model, data, wrenches, data.tmp_n);
+  detail::assemble_generalized_forces(model, data, wrenches, data.tmp_n);
   data.qdd = tau + data.tmp_n - data.g - data.tau_f;
   data.qdd.noalias() -= data.C * qd;
   data.llt.compute(data.M);
   if (data.llt.info() != Eigen::Success)
-    throw std::runtime_error("forward dynamics: M(q) is not positive definite at this q");
+    throw NumericalError("forward dynamics: M(q) is not positive definite at this q");
   data.llt.solveInPlace(data.qdd);
 }
 

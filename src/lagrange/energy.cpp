@@ -2,7 +2,8 @@
 // (Spong 2006, Secs. 7.2-7.3).
 #include <eldyn/error.hpp>
 #include <eldyn/kinematics.hpp>
-#include <eldyn/lagrange.hpp>
+#include <eldyn/lagrange/energy.hpp>
+#include <eldyn/lagrange/mass_matrix.hpp>
 
 #include "detail.hpp"
 
@@ -19,12 +20,13 @@ void assemble_gravity(const Model& model, Data& data) {
 
 }  // namespace detail
 
-void gravity_vector(const Model& model, Data& data, const Vec& q) {
+void gravity(const Model& model, Data& data, const VectorRef& q) {
   detail::kinematics(model, data, q);
   detail::assemble_gravity(model, data);
 }
 
-double potential_energy(const Model& model, Data& data, const Vec& q) {
+double potential_energy(const Model& model, Data& data, const VectorRef& q) {
+  check_data(model, data);
   forward_kinematics(model, data, q);
   double P = 0;
   for (int i = 0; i < model.n(); ++i)
@@ -32,7 +34,7 @@ double potential_energy(const Model& model, Data& data, const Vec& q) {
   return P;
 }
 
-double kinetic_energy(const Model& model, Data& data, const Vec& q, const Vec& qd) {
+double kinetic_energy(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
   check_vector("qd", qd, model.n());
   mass_matrix(model, data, q);
   return 0.5 * qd.dot(data.M * qd);

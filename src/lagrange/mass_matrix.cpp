@@ -3,14 +3,15 @@
 // and its analytic partial derivatives dM/dq_k.
 #include <eldyn/error.hpp>
 #include <eldyn/kinematics.hpp>
-#include <eldyn/lagrange.hpp>
+#include <eldyn/lagrange/mass_matrix.hpp>
 
 #include "detail.hpp"
 
 namespace eldyn::lagrange {
 namespace detail {
 
-void kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+void kinematics(const Model& model, Data& data, const VectorRef& q) {
+  check_data(model, data);
   forward_kinematics(model, data, q);
   com_jacobians(model, data);
 }
@@ -69,12 +70,12 @@ void assemble_mass_matrix_derivatives(const Model& model, Data& data) {
 
 }  // namespace detail
 
-void mass_matrix(const Model& model, Data& data, const Vec& q) {
+void mass_matrix(const Model& model, Data& data, const VectorRef& q) {
   detail::kinematics(model, data, q);
   detail::assemble_mass_matrix(model, data);
 }
 
-void mass_matrix_derivatives(const Model& model, Data& data, const Vec& q) {
+void mass_matrix_derivatives(const Model& model, Data& data, const VectorRef& q) {
   detail::kinematics(model, data, q);
   detail::assemble_mass_matrix(model, data);
   detail::assemble_mass_matrix_derivatives(model, data);

@@ -2,9 +2,11 @@
 // pi/4; sin x and cos x are +-sin r or +-cos r by the quadrant j mod 4.
 #include <array>
 #include <cmath>
-#include <eldyn/sincos.hpp>
+
+#include "sincos.hpp"
 
 namespace eldyn::math {
+inline namespace ELDYN_ISA {
 namespace {
 
 // pi/2 = kPio2Hi + kPio2Lo to 3.5e-27; kPio2Hi has 33 significant bits, so j kPio2Hi is exact
@@ -92,4 +94,5 @@ void sincos(const double* x, double* s, double* c, int n) {
   }
 }
 
+}  // namespace ELDYN_ISA
 }  // namespace eldyn::math

@@ -1,68 +1,78 @@
 // M^-1 by the articulated-body recursions on unit joint torques (Carpentier 2018): the ABA of
-// RBDA Table 7.1 with v = 0 and g = 0, run for all n right-hand sides tau = e_j at once.
-#include <eldyn/error.hpp>
-#include <eldyn/joint.hpp>
-#include <eldyn/minv.hpp>
-
+// RBDA Table 7.1 with v = 0 and g = 0, run for all n right-hand sides tau = e_j at once; a
+// kernel (kernels.hpp).
+#include "../algebra/joint.hpp"
 #include "transforms.hpp"
 
-namespace eldyn {
+namespace eldyn::kernels {
+inline namespace ELDYN_ISA {
+namespace {
 
-using packed::Force;
-using packed::Motion;
+using namespace packed;
 
-void mass_matrix_inverse(const Model& model, Data& data, const VectorRef& q) {
-  check_vector("q", q, model.n());
-  const Tree& t = model.tree();
-  Data::Hot& h = data.hot;
-  const int n = model.n();
-  const auto at = [n](int i, int j) { return static_cast<size_t>(i * n + j); };
-  // Xup_i;  IA_i = I_i;  F_i = 0 on the columns of i's subtree
-  detail::packed_joint_transforms(model, data, q);
+// Leaves to root: IA_i, d_i, the rows Minv_ij = (delta_ij - S_i^T F_i,j) / d_i on i's subtree.
+void articulated_pass(const detail::Tree& t, detail::Workspace& w, double* Minv) {
+  const int n = t.n;
+  const auto F = [&w, n](int i, int j) -> Force& { return w.F[i * n + j]; };
+  const auto Mi = [Minv, n](int i, int j) -> double& { return Minv[i + j * n]; };
+  // IA_i = I_i;  F_i = 0 on the columns of i's subtree
   for (int i = 0; i < n; ++i) {
-    const size_t s = static_cast<size_t>(i);
-    h.IA[s] = t.I_articulated[s];
-    for (int j = i; j < t.subtree_end[s]; ++j) h.F[at(i, j)] = Force{};
+    w.IA[i] = t.I_articulated_start[i];
+    for (int j = i; j < t.subtree_end[i]; ++j) F(i, j) = Force{};
   }
   for (int i = n - 1; i >= 0; --i) {
-    const size_t s = static_cast<size_t>(i);
-    const JointType type = t.type[s];
-    const int end = t.subtree_end[s];
+    const JointType type = t.type[i];
+    const int end = t.subtree_end[i];
     // U_i = IA_i S_i;  d_i = S_i^T U_i + rotor
-    const Force& U = joint::I_S(type, h.IA[s]);
-    data.d[i] = joint::S_transpose(type, U) + t.rotor_inertia[s];
-    const double inv_d = 1.0 / data.d[i];
+    const Force& U = joint::I_S(type, w.IA[i]);
+    w.d[i] = joint::S_transpose(type, U) + t.rotor_inertia[i];
+    w.d_inv[i] = 1.0 / w.d[i];
     // Minv_ij = (delta_ij - S_i^T F_i,j) / d_i on the subtree, 0 on the later branches
     for (int j = i; j < end; ++j)
-      data.Minv(i, j) = ((i == j ? 1.0 : 0.0) - joint::S_transpose(type, h.F[at(i, j)])) * inv_d;
-    for (int j = end; j < n; ++j) data.Minv(i, j) = 0;
-    const int p = t.parent[s];
+      Mi(i, j) = ((i == j ? 1.0 : 0.0) - joint::S_transpose(type, F(i, j))) * w.d_inv[i];
+    for (int j = end; j < n; ++j) Mi(i, j) = 0;
+    const int p = t.parent[i];
     if (p < 0) continue;
     // F_p,j += Xup^T (F_i,j + U_i Minv_ij);  IA_p += Xup^T (IA_i - U_i U_i^T / d_i) Xup
-    for (int j = i; j < end; ++j)
-      h.F[at(p, j)] += h.Xup[s].apply_transpose(h.F[at(i, j)] + U * data.Minv(i, j));
-    packed::ArticulatedInertia Ia = h.IA[s];
-    Ia.subtract_outer(U, inv_d);
-    h.IA[static_cast<size_t>(p)] += packed::transformed_back(Ia, h.Xup[s]);
+    for (int j = i; j < end; ++j) F(p, j) += apply_transpose(w.Xup[i], F(i, j) + U * Mi(i, j));
+    ArticulatedInertia Ia = w.IA[i];
+    subtract_outer(Ia, U, w.d_inv[i]);
+    w.IA[p] += transformed_back(Ia, w.Xup[i]);
   }
+}
+
+// Root to leaves: Minv_ij -= U_i^T Xup P_p,j / d_i, P_i,j = S_i Minv_ij + Xup P_p,j.
+void acceleration_pass(const detail::Tree& t, detail::Workspace& w, double* Minv) {
+  const int n = t.n;
+  const auto P = [&w, n](int i, int j) -> Motion& { return w.P[i * n + j]; };
+  const auto Mi = [Minv, n](int i, int j) -> double& { return Minv[i + j * n]; };
   for (int i = 0; i < n; ++i) {
-    const size_t s = static_cast<size_t>(i);
-    const int p = t.parent[s];
-    const Force& U = joint::I_S(t.type[s], h.IA[s]);
-    const double inv_d = 1.0 / data.d[i];
+    const int p = t.parent[i];
+    const Force& U = joint::I_S(t.type[i], w.IA[i]);
     for (int j = i; j < n; ++j) {
       // a = Xup P_p,j;  Minv_ij -= U_i^T a / d_i;  P_i,j = S_i Minv_ij + a
       Motion a;
       if (p >= 0) {
-        a = h.Xup[s].apply(h.P[at(p, j)]);
-        data.Minv(i, j) -= packed::dot(a, U) * inv_d;
+        a = apply(w.Xup[i], P(p, j));
+        Mi(i, j) -= dot(a, U) * w.d_inv[i];
       }
-      joint::add_S_times(t.type[s], data.Minv(i, j), a);
-      h.P[at(i, j)] = a;
+      joint::add_S_times(t.type[i], Mi(i, j), a);
+      P(i, j) = a;
     }
   }
   // the lower triangle by symmetry
-  data.Minv.triangularView<Eigen::StrictlyLower>() = data.Minv.transpose();
+  for (int j = 0; j < n; ++j)
+    for (int i = j + 1; i < n; ++i) Mi(i, j) = Mi(j, i);
 }
 
-}  // namespace eldyn
+}  // namespace
+
+void mass_matrix_inverse(const detail::Tree& t, detail::Workspace& w, const double* q,
+                         double* Minv) {
+  joint_transforms(t, w, q);
+  articulated_pass(t, w, Minv);
+  acceleration_pass(t, w, Minv);
+}
+
+}  // namespace ELDYN_ISA
+}  // namespace eldyn::kernels

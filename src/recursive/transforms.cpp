@@ -1,37 +1,46 @@
 #include "transforms.hpp"
 
-#include <eldyn/joint.hpp>
-#include <eldyn/sincos.hpp>
+#include "../algebra/joint.hpp"
+#include "../math/sincos.hpp"
 
-namespace eldyn::detail {
+namespace eldyn::kernels {
+inline namespace ELDYN_ISA {
 
-void joint_transforms(const Model& model, Data& data, const VectorRef& q) {
-  const Tree& t = model.tree();
-  math::sincos(q.data(), data.sin_q.data(), data.cos_q.data(), model.n());
+using namespace packed;
+
+void joint_transforms(const detail::Tree& t, detail::Workspace& w, const double* q) {
+  math::sincos(q, w.sin_q.data(), w.cos_q.data(), t.n);
   // Xup_i = XJ(q_i) Xtree_i
-  for (int i = 0; i < model.n(); ++i) {
-    const size_t s = static_cast<size_t>(i);
-    joint::transform(t.type[s], q[i], data.sin_q[i], data.cos_q[i], t.X_tree[s], data.Xup[s]);
+  for (int i = 0; i < t.n; ++i)
+    joint::transform(t.type[i], q[i], w.sin_q[i], w.cos_q[i], t.X_tree[i], w.Xup[i]);
+}
+
+void root_transforms(const detail::Tree& t, detail::Workspace& w) {
+  // iX_0 = Xup_i pX_0
+  for (int i = 0; i < t.n; ++i) {
+    const int p = t.parent[i];
+    w.X0[i] = p < 0 ? back(w.Xup[i]) : compose(w.Xup[i], w.X0[p]);
   }
 }
 
-void packed_joint_transforms(const Model& model, Data& data, const VectorRef& q) {
-  const Tree& t = model.tree();
-  math::sincos(q.data(), data.sin_q.data(), data.cos_q.data(), model.n());
-  // Xup_i = XJ(q_i) Xtree_i
-  for (int i = 0; i < model.n(); ++i) {
-    const size_t s = static_cast<size_t>(i);
-    joint::transform(t.type[s], q[i], data.sin_q[i], data.cos_q[i], t.X_tree_packed[s],
-                     data.hot.Xup[s]);
+void external_body_forces(const detail::Tree& t, detail::Workspace& w, Wrenches wrenches) {
+  root_transforms(t, w);
+  for (int i = 0; i < t.n; ++i) w.f_ext[i] = Force{};
+  for (const ExternalWrench& e : wrenches) {
+    const int i = e.body;
+    const BackTransform& X = w.X0[i];
+    // point of application in the root frame: p = r + E^T R_align^T point
+    const Vec p = X.r + rotate_back(X, rotate(t.X_align[i], load(e.point.data())));
+    // the wrench about the root origin, then in body coordinates: iX*_0 [n + p x f; f] =
+    // [E (n0 - r x f); E f], E x = [row_k . x]
+    const Vec f = load(e.force.data());
+    const Vec n = load(e.moment.data()) + cross(p, f) - cross(X.r, f);
+    const auto E = [&X](const Vec& x) {
+      return Vec{dot(X.row[0], x), dot(X.row[1], x), dot(X.row[2], x), 0.0};
+    };
+    w.f_ext[i] += Force{E(n), E(f)};
   }
 }
 
-void spatial_from_packed_transforms(const Model& model, Data& data) {
-  for (size_t s = 0; s < static_cast<size_t>(model.n()); ++s) {
-    const packed::Transform& P = data.hot.Xup[s];
-    for (int k = 0; k < 3; ++k) data.Xup[s].E.row(k) = packed::to_eigen(P.row[k]).transpose();
-    data.Xup[s].r = packed::to_eigen(P.r);
-  }
-}
-
-}  // namespace eldyn::detail
+}  // namespace ELDYN_ISA
+}  // namespace eldyn::kernels

@@ -1,21 +1,23 @@
-// The joint transforms of every joint, shared by the recursive algorithms (private to
-// src/recursive).
+// Steps shared by the recursive kernels (private to src/recursive): the joint transforms, the
+// root-frame transforms iX_0 and the external wrenches in body coordinates. In the namespace of
+// the instruction set, like every kernel.
 #pragma once
 
-#include <eldyn/data.hpp>
-#include <eldyn/rnea.hpp>
+#include "kernels.hpp"
 
-namespace eldyn::detail {
+namespace eldyn::kernels {
+inline namespace ELDYN_ISA {
 
-/// data.Xup[i] = XJ(q_i) Xtree_i for every joint, the sines and cosines in one vectorized pass
-/// (data.sin_q, data.cos_q).
-void joint_transforms(const Model& model, Data& data, const VectorRef& q);
+/// w.Xup[i] = XJ(q_i) Xtree_i for every joint, the sines and cosines in one vectorized pass
+/// (w.sin_q, w.cos_q).
+void joint_transforms(const detail::Tree& t, detail::Workspace& w, const double* q);
 
-/// data.hot.Xup[i] = XJ(q_i) Xtree_i for every joint, packed (and data.sin_q, data.cos_q).
-void packed_joint_transforms(const Model& model, Data& data, const VectorRef& q);
+/// w.X0[i] = iX_0 = Xup_i pX_0 for every body. @pre joint_transforms.
+void root_transforms(const detail::Tree& t, detail::Workspace& w);
 
-/// data.Xup from data.hot.Xup: the same transforms in the spatial.hpp layout, for the code
-/// that runs on it (external wrenches) after a packed algorithm computed them.
-void spatial_from_packed_transforms(const Model& model, Data& data);
+/// w.f_ext[i] = iX*_0 (sum of the wrenches on body i, about the root origin).
+/// @pre joint_transforms; sets w.X0.
+void external_body_forces(const detail::Tree& t, detail::Workspace& w, Wrenches wrenches);
 
-}  // namespace eldyn::detail
+}  // namespace ELDYN_ISA
+}  // namespace eldyn::kernels

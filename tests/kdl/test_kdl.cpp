@@ -34,11 +34,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <eldyn/data.hpp>
+#include <eldyn/eldyn.hpp>
 #include <eldyn/io/urdf.hpp>
-#include <eldyn/kinematics.hpp>
-#include <eldyn/lagrange.hpp>
-#include <eldyn/model.hpp>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -327,7 +324,7 @@ TEST_P(KdlCrossCheck, DynamicsAndKinematicsAgree) {
     eldyn::lagrange::coriolis_matrix(model, data, qe, qde);
     worst.Cqd = std::max(worst.Cqd, rel_err(vec(data.C * qde), cor.data));
 
-    eldyn::lagrange::gravity_vector(model, data, qe);
+    eldyn::lagrange::gravity(model, data, qe);
     worst.g = std::max(worst.g, rel_err(vec(data.g), grav.data));
 
     // URDF <dynamics damping/friction> is friction in eldyn (tau_f); KDL has no friction.
@@ -335,11 +332,10 @@ TEST_P(KdlCrossCheck, DynamicsAndKinematicsAgree) {
     worst.tau = std::max(worst.tau, rel_err(vec(data.tau - data.tau_f), tau.data));
 
     // --- eldyn: kinematics of the tip ---
-    eldyn::forward_kinematics(model, data, qe);
-    const Eigen::Isometry3d X_tip = eldyn::frame_pose(model, data, tip_frame);
+    const Eigen::Isometry3d X_tip = eldyn::frame_pose(model, data, qe, tip_frame);
     worst.fk = std::max({worst.fk, (X_tip.translation() - to_eigen(F.p)).norm(),
                          (X_tip.linear() - to_eigen(F.M)).norm()});
-    eldyn::frame_jacobian(model, data, tip_frame, Je);
+    eldyn::frame_jacobian(model, data, qe, tip_frame, Je);
     worst.J = std::max(worst.J, rel_err(cols(Je), J.data));
     eldyn::point_jacobian_dot(model, data, tip_body, X_tip.translation(), qde, Jde);
     worst.Jdot = std::max(worst.Jdot, rel_err(cols(Jde), Jd.data));

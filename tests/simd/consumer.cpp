@@ -4,10 +4,8 @@
 // loads the Panda, runs RNEA, CRBA and ABA through the packed code inlined here, and checks
 // ABA(RNEA(qdd)) = qdd and M qdd = RNEA(qdd) - RNEA(0) to 1e-10 relative; exit 1 on failure.
 #include <cstdio>
-#include <eldyn/aba.hpp>
-#include <eldyn/crba.hpp>
+#include <eldyn/eldyn.hpp>
 #include <eldyn/io/load.hpp>
-#include <eldyn/rnea.hpp>
 
 int main() {
   const eldyn::Model model = eldyn::load_model(ELDYN_MODELS_DIR "/panda.urdf");

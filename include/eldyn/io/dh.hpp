@@ -49,10 +49,10 @@ struct DhOptions {
 
 /// Loads a DH / modified-DH YAML file. Throws ModelError, one line:
 /// "<path>: line L: link i ('name'): <what is wrong>" (line when known, link when inside one).
-Model load_dh_yaml(const std::string& path, const DhOptions& options = {});
+ELDYN_API Model load_dh_yaml(const std::string& path, const DhOptions& options = {});
 
 /// Loads YAML text; `source` names it in error messages.
-Model load_dh_yaml_string(const std::string& yaml, const DhOptions& options = {},
+ELDYN_API Model load_dh_yaml_string(const std::string& yaml, const DhOptions& options = {},
                           const std::string& source = "<yaml string>");
 
 }  // namespace eldyn

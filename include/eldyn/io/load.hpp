@@ -13,6 +13,6 @@ struct LoadOptions {
 };
 
 /// Throws ModelError naming the file when it is missing, unreadable, of an unknown kind or bad.
-Model load_model(const std::string& path, const LoadOptions& options = {});
+ELDYN_API Model load_model(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace eldyn

@@ -46,10 +46,10 @@ struct UrdfOptions {
 };
 
 /// Loads a URDF file. Throws ModelError "<path>: <element>: <what is wrong>".
-Model load_urdf(const std::string& path, const UrdfOptions& options = {});
+ELDYN_API Model load_urdf(const std::string& path, const UrdfOptions& options = {});
 
 /// Loads URDF text; `source` names it in error messages.
-Model load_urdf_string(const std::string& xml, const UrdfOptions& options = {},
+ELDYN_API Model load_urdf_string(const std::string& xml, const UrdfOptions& options = {},
                        const std::string& source = "<urdf string>");
 
 }  // namespace eldyn

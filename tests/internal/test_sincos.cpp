@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <eldyn/sincos.hpp>
+#include "math/sincos.hpp"
 #include <limits>
 #include <random>
 #include <vector>

@@ -1,11 +1,12 @@
-// The packed spatial algebra (packed.hpp, joint.hpp's packed overloads) against the plain
+// The packed spatial algebra (src/algebra/packed.hpp, joint.hpp's packed overloads) against the plain
 // spatial.hpp operations it replaces in the hot loops, on random transforms, inertias and
 // vectors. Both are exact formulas for the same quantities, so they agree to rounding.
 #include <gtest/gtest.h>
 
-#include <eldyn/joint.hpp>
-#include <eldyn/packed.hpp>
-#include <eldyn/spatial.hpp>
+#include "algebra/joint.hpp"
+#include "algebra/packed.hpp"
+#include "algebra/packed_convert.hpp"
+#include "algebra/spatial.hpp"
 
 #include "random_robot.hpp"
 
@@ -79,26 +80,26 @@ TEST(Packed, TransformsAndProductsMatchSpatial) {
   std::mt19937_64 rng(11);
   for (int trial = 0; trial < 200; ++trial) {
     const Sample s = draw(rng);
-    const packed::Transform X = packed::Transform::from(s.X);
+    const packed::Transform X = packed::load(s.X);
     const packed::Motion m = packed::load(s.m);
     const packed::Force f = packed::load(s.f);
-    EXPECT_LT((six(X.apply(m)) - six(s.X.apply(s.m))).norm(), kTol);
-    EXPECT_LT((six(X.apply_transpose(f)) - six(s.X.apply_transpose(s.f))).norm(), kTol);
-    EXPECT_LT((six(X.apply_inverse(m)) - six(s.X.apply_inverse(s.m))).norm(), kTol);
-    EXPECT_TRUE(lane3_zero(X.apply(m)) && lane3_zero(X.apply_transpose(f)));
+    EXPECT_LT((six(packed::apply(X, m)) - six(s.X.apply(s.m))).norm(), kTol);
+    EXPECT_LT((six(packed::apply_transpose(X, f)) - six(s.X.apply_transpose(s.f))).norm(), kTol);
+    EXPECT_LT((six(packed::apply_inverse(X, m)) - six(s.X.apply_inverse(s.m))).norm(), kTol);
+    EXPECT_TRUE(lane3_zero(packed::apply(X, m)) && lane3_zero(packed::apply_transpose(X, f)));
     // composition: (CXB)(BXA) applied = CXB applied after BXA
     const Sample s2 = draw(rng);
-    const packed::Transform XC = X.then(packed::Transform::from(s2.X));
-    EXPECT_LT((six(XC.apply(m)) - six(s2.X.apply(s.X.apply(s.m)))).norm(), kTol);
+    const packed::Transform XC = packed::compose(packed::load(s2.X), X);
+    EXPECT_LT((six(packed::apply(XC, m)) - six(s2.X.apply(s.X.apply(s.m)))).norm(), kTol);
     EXPECT_LT(
-        (six(XC.apply_transpose(f)) - six(s.X.apply_transpose(s2.X.apply_transpose(s.f)))).norm(),
+        (six(packed::apply_transpose(XC, f)) - six(s.X.apply_transpose(s2.X.apply_transpose(s.f)))).norm(),
         kTol);
     // the back part of the composition, composed on its own
-    const packed::BackTransform BC = packed::back(X).then(packed::Transform::from(s2.X));
+    const packed::BackTransform BC = packed::compose(packed::load(s2.X), packed::back(X));
     EXPECT_LT(
-        (six(BC.apply_transpose(f)) - six(s.X.apply_transpose(s2.X.apply_transpose(s.f)))).norm(),
+        (six(packed::apply_transpose(BC, f)) - six(s.X.apply_transpose(s2.X.apply_transpose(s.f)))).norm(),
         kTol);
-    EXPECT_LT((six(BC.apply_inverse(m)) - six(s.X.apply_inverse(s2.X.apply_inverse(s.m)))).norm(),
+    EXPECT_LT((six(packed::apply_inverse(BC, m)) - six(s.X.apply_inverse(s2.X.apply_inverse(s.m)))).norm(),
               kTol);
     // cross products and the dot product
     const packed::Motion m2 = packed::load(s2.m);
@@ -106,7 +107,7 @@ TEST(Packed, TransformsAndProductsMatchSpatial) {
     EXPECT_LT((six(packed::cross(m, m2)) - six(spatial::cross(s.m, s2.m))).norm(), kTol);
     EXPECT_NEAR(packed::dot(m, f), s.m.dot_force(s.f), kTol);
     // rigid inertia: I m, X^T I X
-    const packed::Inertia I = packed::Inertia::from(s.I);
+    const packed::Inertia I = packed::load(s.I);
     EXPECT_LT((six(I * m) - six(s.I * s.m)).norm(), kTol);
     const packed::Inertia IA = packed::transformed_back(I, X);
     const spatial::Inertia IA_ref = s.I.transformed_back(s.X);
@@ -114,10 +115,10 @@ TEST(Packed, TransformsAndProductsMatchSpatial) {
     EXPECT_NEAR(IA.m, IA_ref.m, kTol);
     // articulated inertia: from, product, rank-one update, X^T IA X
     spatial::ArticulatedInertia A_ref = spatial::ArticulatedInertia::from(s.I);
-    packed::ArticulatedInertia A = packed::ArticulatedInertia::from(I);
+    packed::ArticulatedInertia A = packed::as_articulated(I);
     EXPECT_LT((six(A) - six(A_ref)).norm(), kTol);
     A_ref.subtract_outer(s.f, 0.25);
-    A.subtract_outer(f, 0.25);
+    packed::subtract_outer(A, f, 0.25);
     EXPECT_LT((six(A) - six(A_ref)).norm(), kTol);
     EXPECT_LT((six(A * m) - six(A_ref * s.m)).norm(), kTol);
     EXPECT_LT((six(packed::transformed_back(A, X)) - six(A_ref.transformed_back(s.X))).norm(),
@@ -135,10 +136,10 @@ TEST(Packed, JointOperationsMatchSpatial) {
     spatial::Transform X_ref;
     joint::transform(type, q, std::sin(q), std::cos(q), s.X, X_ref);
     packed::Transform X;
-    joint::transform(type, q, std::sin(q), std::cos(q), packed::Transform::from(s.X), X);
+    joint::transform(type, q, std::sin(q), std::cos(q), packed::load(s.X), X);
     const packed::Motion m = packed::load(s.m);
-    EXPECT_LT((six(X.apply(m)) - six(X_ref.apply(s.m))).norm(), kTol);
-    EXPECT_LT((six(X.apply_transpose(packed::load(s.f))) - six(X_ref.apply_transpose(s.f))).norm(),
+    EXPECT_LT((six(packed::apply(X, m)) - six(X_ref.apply(s.m))).norm(), kTol);
+    EXPECT_LT((six(packed::apply_transpose(X, packed::load(s.f))) - six(X_ref.apply_transpose(s.f))).norm(),
               kTol);
     // S x added, S^T f, m x (S x), I S, IA S, 0X_i S
     packed::Motion mS = m;
@@ -147,11 +148,11 @@ TEST(Packed, JointOperationsMatchSpatial) {
     EXPECT_EQ(joint::S_transpose(type, packed::load(s.f)), joint::S_transpose(type, s.f));
     EXPECT_LT((six(joint::cross_S(type, m, x)) - six(joint::cross_S(type, s.m, x))).norm(), kTol);
     EXPECT_TRUE(lane3_zero(joint::cross_S(type, m, x)));
-    const packed::Inertia I = packed::Inertia::from(s.I);
+    const packed::Inertia I = packed::load(s.I);
     EXPECT_LT((six(joint::I_S(type, I)) - six(joint::I_S(type, s.I))).norm(), kTol);
     const spatial::ArticulatedInertia A_ref = spatial::ArticulatedInertia::from(s.I);
     EXPECT_LT(
-        (six(joint::I_S(type, packed::ArticulatedInertia::from(I))) - six(joint::I_S(type, A_ref)))
+        (six(joint::I_S(type, packed::as_articulated(I))) - six(joint::I_S(type, A_ref)))
             .norm(),
         kTol);
     EXPECT_LT((six(joint::S_transformed_back(type, packed::back(X))) -

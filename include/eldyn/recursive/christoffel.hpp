@@ -18,15 +18,16 @@
 #pragma once
 
 #include <eldyn/data.hpp>
-#include <eldyn/rnea.hpp>
+#include <eldyn/export.hpp>
+#include <eldyn/model.hpp>
+#include <eldyn/types.hpp>
 
-namespace eldyn {
+namespace eldyn::recursive {
 
-/// data.christoffel[k](i, j) = c_ijk (n x n x n), the layout of lagrange::christoffel_symbols.
-/// Also sets data.Xup, data.X0, data.S_world and data.IC_world (composite inertias).
+/// data.christoffel[k](i, j) = c_ijk (n x n x n), the layout of lagrange::christoffel.
 /// Allocation-free.
 /// @warning O(N d^2), d the depth of the tree, plus O(n^3) to zero the tensor when the tree is
 /// not a single chain.
-void christoffel(const Model& model, Data& data, const VectorRef& q);
+ELDYN_API void christoffel(const Model& model, Data& data, const VectorRef& q);
 
-}  // namespace eldyn
+}  // namespace eldyn::recursive

@@ -4,7 +4,10 @@
 // calls.
 #pragma once
 
+#include "../algebra/isa.hpp"
+
 namespace eldyn::math {
+inline namespace ELDYN_ISA {  // compiled once per kernel variant (isa.hpp)
 
 /// s[i] = sin(x[i]), c[i] = cos(x[i]) for i < n. For |x[i]| <= 1e5: Cody-Waite reduction by
 /// pi/2 and Taylor series to degree 17 / 18 on [-pi/4, pi/4]: absolute error <= 2.3e-16, and
@@ -12,4 +15,5 @@ namespace eldyn::math {
 /// to std::sin and std::cos. s and c must not overlap x.
 void sincos(const double* x, double* s, double* c, int n);
 
+}  // namespace ELDYN_ISA
 }  // namespace eldyn::math

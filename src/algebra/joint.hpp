@@ -6,8 +6,9 @@
 
 #include <cmath>
 #include <eldyn/model.hpp>
-#include <eldyn/packed.hpp>
-#include <eldyn/spatial.hpp>
+
+#include "packed.hpp"
+#include "spatial.hpp"
 
 namespace eldyn::joint {
 
@@ -80,7 +81,9 @@ inline Motion S_transformed_back(JointType type, const Transform& X) {
   return {Eigen::Vector3d::Zero(), z};
 }
 
-// --- the same on packed vectors (packed.hpp), for the hot loops ---
+// --- the same on packed vectors (packed.hpp), for the hot loops; in the namespace of the
+//     translation unit's instruction set (isa.hpp) ---
+inline namespace ELDYN_ISA {
 
 /// Xup = XJ(q) Xtree, packed. Revolute: the rows of E = Rz(q)^T E_tree are [c r0 + s r1;
 /// c r1 - s r0; r2], and each column [x, y, z] of E_tree becomes [c x + s y, c y - s x, z].
@@ -139,5 +142,7 @@ ELDYN_PACKED packed::Force I_S(JointType type, const packed::Inertia& I) {
 ELDYN_PACKED const packed::Force& I_S(JointType type, const packed::ArticulatedInertia& IA) {
   return IA.col[type == JointType::revolute ? 2 : 5];
 }
+
+}  // namespace ELDYN_ISA
 
 }  // namespace eldyn::joint

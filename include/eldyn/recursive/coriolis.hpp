@@ -19,26 +19,26 @@
 #pragma once
 
 #include <eldyn/data.hpp>
-#include <eldyn/rnea.hpp>
+#include <eldyn/export.hpp>
+#include <eldyn/model.hpp>
+#include <eldyn/types.hpp>
 
-namespace eldyn {
+namespace eldyn::recursive {
 
 /// data.C = C(q, qd), the Coriolis matrix made of the Christoffel symbols of the first kind,
-/// C_kj = sum_i c_ijk qd_i (n x n). Also sets the root-frame quantities data.S_world,
-/// Sdot_world, v_world, IC_world, ICdot_world, hC_world (composites) and data.Xup, data.X0.
-/// Allocation-free.
+/// C_kj = sum_i c_ijk qd_i (n x n). Allocation-free.
 /// @warning O(N d), d the depth of the tree.
-void coriolis_matrix(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd);
+ELDYN_API void coriolis_matrix(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd);
 
-/// data.Mdot = dM/dt = C + C^T (n x n), and everything coriolis_matrix sets.
+/// data.Mdot = dM/dt = C + C^T (n x n), and data.C.
 /// @warning O(N d) + O(n^2).
-void mass_matrix_dot(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd);
+ELDYN_API void mass_matrix_dot(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd);
 
 /// data.CTqd = C(q, qd)^T qd (n). Since B(I, v)^T v = 0, C^T qd = sum_b Jdot_b^T I_b v_b, so
 /// (C^T qd)_j = Sdot_j^T hC_j = -S_j^T (v_j x* hC_j) with hC_j the momentum of the subtree of j,
-/// here in the aligned joint frames (data.v, data.hC). Equals Mdot qd - C qd.
+/// here in the aligned joint frames. Equals Mdot qd - C qd.
 /// @warning O(n).
-void coriolis_transpose_forces(const Model& model, Data& data, const VectorRef& q,
+ELDYN_API void coriolis_transpose_forces(const Model& model, Data& data, const VectorRef& q,
                                const VectorRef& qd);
 
-}  // namespace eldyn
+}  // namespace eldyn::recursive

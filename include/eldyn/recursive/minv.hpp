@@ -4,11 +4,13 @@
 #pragma once
 
 #include <eldyn/data.hpp>
-#include <eldyn/rnea.hpp>
+#include <eldyn/export.hpp>
+#include <eldyn/model.hpp>
+#include <eldyn/types.hpp>
 
-namespace eldyn {
+namespace eldyn::recursive {
 
 /// data.Minv = M(q)^-1, full and symmetric, rotor inertia included. O(n^2).
-void mass_matrix_inverse(const Model& model, Data& data, const VectorRef& q);
+ELDYN_API void mass_matrix_inverse(const Model& model, Data& data, const VectorRef& q);
 
-}  // namespace eldyn
+}  // namespace eldyn::recursive

@@ -1,0 +1,19 @@
+// Which kernel variant runs. The recursive algorithms are compiled once per instruction set
+// (by default x86-64, x86-64-v3 with AVX2 and FMA, x86-64-v4 with AVX-512) and the best one this
+// CPU runs is chosen when first used; the environment variable ELDYN_ISA names another one
+// (for example ELDYN_ISA=x86-64 to run the plain variant on an AVX-512 machine).
+#pragma once
+
+#include <eldyn/export.hpp>
+#include <string>
+#include <vector>
+
+namespace eldyn {
+
+/// The kernel variant this process runs: "x86-64", "x86-64-v3", "x86-64-v4" or "native".
+ELDYN_API const char* kernel_variant();
+
+/// Every kernel variant compiled into the library, plainest first.
+ELDYN_API std::vector<std::string> kernel_variants();
+
+}  // namespace eldyn

@@ -1,0 +1,42 @@
+// eldyn: the Euler-Lagrange dynamics of robot manipulators. The one include for users.
+//
+//   const eldyn::Model model = eldyn::load_model("panda.urdf");  // immutable, shareable
+//   eldyn::Data data(model);                                     // one workspace per thread
+//   eldyn::rnea(model, data, q, qd, qdd);                        // data.tau, O(n)
+//   eldyn::lagrange::compute_all(model, data, q, qd);            // M, dM, c_ijk, C, Mdot, g
+//
+// The two paths to the same quantities, named alike (docs/architecture.md):
+//   recursive::  inverse_dynamics (rnea), mass_matrix (crba), forward_dynamics (aba), gravity,
+//                coriolis_matrix, mass_matrix_dot, christoffel, compute_all, and the
+//                recursive-only coriolis_forces, bias_forces, coriolis_transpose_forces,
+//                mass_matrix_inverse, jacobians, point_jacobian;
+//   lagrange::   inverse_dynamics, mass_matrix, forward_dynamics, gravity, coriolis_matrix,
+//                mass_matrix_dot, christoffel, compute_all, and the textbook-only
+//                mass_matrix_derivatives, kinetic_energy, potential_energy,
+//                generalized_forces.
+#pragma once
+
+#include <eldyn/build_info.hpp>
+#include <eldyn/data.hpp>
+#include <eldyn/error.hpp>
+#include <eldyn/friction.hpp>
+#include <eldyn/io/dh.hpp>
+#include <eldyn/io/load.hpp>
+#include <eldyn/io/urdf.hpp>
+#include <eldyn/kinematics.hpp>
+#include <eldyn/lagrange/christoffel.hpp>
+#include <eldyn/lagrange/dynamics.hpp>
+#include <eldyn/lagrange/energy.hpp>
+#include <eldyn/lagrange/mass_matrix.hpp>
+#include <eldyn/model.hpp>
+#include <eldyn/model_builder.hpp>
+#include <eldyn/recursive/aba.hpp>
+#include <eldyn/recursive/christoffel.hpp>
+#include <eldyn/recursive/compute_all.hpp>
+#include <eldyn/recursive/coriolis.hpp>
+#include <eldyn/recursive/crba.hpp>
+#include <eldyn/recursive/jacobians.hpp>
+#include <eldyn/recursive/minv.hpp>
+#include <eldyn/recursive/rnea.hpp>
+#include <eldyn/types.hpp>
+#include <eldyn/wrench.hpp>

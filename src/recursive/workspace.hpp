@@ -1,0 +1,49 @@
+// The recursive algorithms' scratch buffers (private to the library): owned by Data, sized once
+// from the model, laid out alike for every kernel variant. Spatial quantities are in the aligned
+// joint frames (tree.hpp) unless their name ends in 0: those are in the root frame, about its
+// origin.
+#pragma once
+
+#include <vector>
+
+#include "../algebra/packed.hpp"
+
+namespace eldyn::detail {
+
+struct Workspace {
+  explicit Workspace(int n);
+
+  std::vector<double> sin_q, cos_q;       ///< sin q_i, cos q_i (n)
+  std::vector<packed::Transform> Xup;     ///< iX_parent(i) (n)
+  std::vector<packed::BackTransform> X0;  ///< iX_0, its back part (n)
+  std::vector<packed::Motion> v;          ///< body velocities (n)
+  std::vector<packed::Motion> a;          ///< body accelerations, gravity included (n)
+  std::vector<packed::Motion> c;          ///< velocity-product accelerations v_i x S_i qd_i (n)
+  std::vector<packed::Force> f;           ///< RNEA body forces (n)
+  std::vector<packed::Force> f_ext;       ///< external wrenches, body coordinates (n)
+  std::vector<packed::Inertia> IC;        ///< composite inertias (CRBA: aligned; C, c_ijk: root) (n)
+  std::vector<packed::ArticulatedInertia> IA;  ///< articulated-body inertias (n)
+  std::vector<packed::Force> pA;               ///< articulated bias forces (n)
+  std::vector<double> d, d_inv, u;             ///< ABA: S^T IA S + rotor, its inverse, u_i (n)
+
+  std::vector<packed::Motion> S0;      ///< joint motion axes 0X_i S_i (n)
+  std::vector<packed::Motion> Sdot0;   ///< their rates v_i x S_i, root frame (n)
+  std::vector<packed::Motion> v0;      ///< body velocities, root frame (n)
+  std::vector<packed::Inertia> ICdot;  ///< composite inertia rates dIC_i/dt, root frame (n)
+  std::vector<packed::Force> hC;       ///< subtree momenta sum I_k v_k (C: root; C^T qd: aligned)
+
+  /// M^-1: articulated forces of body i per unit torque at joint j, F[i n + j] (n x n)
+  std::vector<packed::Force> F;
+  /// M^-1: accelerations of body i per unit torque at joint j, P[i n + j] (n x n)
+  std::vector<packed::Motion> P;
+
+  /// Christoffel symbols, per ancestor m of one body d: T_m = S_m x S_d, G_m = IC_d S_m,
+  /// P_m = S_m x* IC_d S_d, and the ancestors themselves, root first (n each)
+  std::vector<packed::Motion> chr_T;
+  std::vector<packed::Force> chr_G, chr_P;
+  std::vector<int> chr_chain;
+  /// pointers to the n matrices of Data::christoffel, set before each call (n)
+  std::vector<double*> christoffel_k;
+};
+
+}  // namespace eldyn::detail
