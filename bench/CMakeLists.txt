@@ -1,26 +1,15 @@
-# The benchmark (issue 3): one Google Benchmark executable per library, see bench/README.md.
-# Enabled with -DELDYN_BUILD_BENCH=ON (off by default); scripts/bench configures, builds and
-# runs it. Targets:
-#   bench_eldyn     eldyn sources compiled here with -O3 -march=native (not the main library)
-#   bench_eldyn_v3  the same with -O3 -march=x86-64-v3, for callgrind (valgrind has no AVX-512)
+# The benchmark: one Google Benchmark executable per library, see bench/README.md. Enabled
+# with -DELDYN_BUILD_BENCH=ON (off by default); scripts/bench configures, builds and runs it.
+# Targets:
+#   bench_eldyn         linked against libeldyn as the README builds it: every kernel variant,
+#                       chosen at run time (ELDYN_ISA forces one: x86-64 for the plain build,
+#                       x86-64-v3 under callgrind, which has no AVX-512)
+#   bench_eldyn_native  linked against the same library with -march=native kernels only
 #   bench_kdl, bench_mujoco, bench_dart   the Debian peers, generic -O3 (their headers' flags)
 find_package(benchmark REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 set(ELDYN_BENCH_MODELS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/models)
-
-# Coriolis matrix and Christoffel symbols are new: time them only once they exist.
-set(ELDYN_BENCH_HAVE_CORIOLIS 0)
-if(EXISTS ${PROJECT_SOURCE_DIR}/include/eldyn/coriolis.hpp AND
-   EXISTS ${PROJECT_SOURCE_DIR}/src/recursive/coriolis.cpp)
-  set(ELDYN_BENCH_HAVE_CORIOLIS 1)
-endif()
-set(ELDYN_BENCH_HAVE_CHRISTOFFEL 0)
-if(EXISTS ${PROJECT_SOURCE_DIR}/include/eldyn/christoffel.hpp AND
-   EXISTS ${PROJECT_SOURCE_DIR}/src/recursive/christoffel.cpp)
-  set(ELDYN_BENCH_HAVE_CHRISTOFFEL 1)
-endif()
-message(STATUS "eldyn bench: coriolis_matrix ${ELDYN_BENCH_HAVE_CORIOLIS}, christoffel ${ELDYN_BENCH_HAVE_CHRISTOFFEL}")
 
 function(eldyn_bench_common target)
   target_compile_definitions(${target} PRIVATE ELDYN_BENCH_MODELS_DIR="${ELDYN_BENCH_MODELS_DIR}")
@@ -28,23 +17,17 @@ function(eldyn_bench_common target)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
 endfunction()
 
-# --- eldyn, compiled from its sources with the benchmark's flags ---
-file(GLOB_RECURSE ELDYN_BENCH_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-function(eldyn_bench_variant suffix arch)
-  add_library(eldyn_bench_lib${suffix} STATIC EXCLUDE_FROM_ALL ${ELDYN_BENCH_LIB_SOURCES})
-  target_include_directories(eldyn_bench_lib${suffix} PUBLIC ${PROJECT_SOURCE_DIR}/include)
-  target_link_libraries(eldyn_bench_lib${suffix} PUBLIC Eigen3::Eigen
-                        PRIVATE urdfdom::urdfdom_model yaml-cpp)
-  target_compile_options(eldyn_bench_lib${suffix} PUBLIC -O3 ${arch})
-  add_executable(bench_eldyn${suffix} EXCLUDE_FROM_ALL bench_eldyn.cpp)
-  target_link_libraries(bench_eldyn${suffix} PRIVATE eldyn_bench_lib${suffix})
-  target_compile_definitions(bench_eldyn${suffix} PRIVATE
-    ELDYN_BENCH_HAVE_CORIOLIS=${ELDYN_BENCH_HAVE_CORIOLIS}
-    ELDYN_BENCH_HAVE_CHRISTOFFEL=${ELDYN_BENCH_HAVE_CHRISTOFFEL})
-  eldyn_bench_common(bench_eldyn${suffix})
-endfunction()
-eldyn_bench_variant("" -march=native)
-eldyn_bench_variant("_v3" -march=x86-64-v3)
+# --- eldyn: the library as the README builds it, and the same with native kernels ---
+add_executable(bench_eldyn EXCLUDE_FROM_ALL bench_eldyn.cpp)
+target_link_libraries(bench_eldyn PRIVATE eldyn)
+eldyn_bench_common(bench_eldyn)
+if(NOT ELDYN_NATIVE)
+  eldyn_add_library(eldyn_native native)
+  set_target_properties(eldyn_native PROPERTIES EXCLUDE_FROM_ALL ON)
+  add_executable(bench_eldyn_native EXCLUDE_FROM_ALL bench_eldyn.cpp)
+  target_link_libraries(bench_eldyn_native PRIVATE eldyn_native)
+  eldyn_bench_common(bench_eldyn_native)
+endif()
 
 # --- Orocos KDL 1.5.1: its config exports variables only (see tests/kdl/CMakeLists.txt) ---
 find_package(orocos_kdl QUIET)

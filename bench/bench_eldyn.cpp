@@ -1,6 +1,7 @@
-// eldyn's benchmark executable: built from the eldyn sources compiled with this executable's
-// flags (-O3 -march=native for bench_eldyn, -march=x86-64-v3 for bench_eldyn_v3, the
-// callgrind variant). Generates the shared random states and writes the reference results
+// eldyn's benchmark executable, linked against the library as the README builds it
+// (bench_eldyn: the kernel variant the dispatch chooses, or the one ELDYN_ISA forces) or
+// against the same library with its kernels built for this machine only (bench_eldyn_native,
+// -march=native). Generates the shared random states and writes the reference results
 // (bench/common.hpp), checks itself against the textbook (Euler-Lagrange) path, then times:
 //   rnea             eldyn::rnea(q, qd, qdd)          -> data.tau
 //   crba             eldyn::crba(q)                   -> data.M (full, symmetric)
@@ -10,16 +11,12 @@
 //   christoffel      eldyn::recursive::christoffel(q)            -> data.christoffel (n x n x n)
 //   aba              eldyn::aba(q, qd, tau)           -> data.qdd
 //   minv             eldyn::recursive::mass_matrix_inverse(q)    -> data.Minv (full)
-//   jacobians        eldyn::recursive::jacobians(q)              -> data.J: the 6 x n joint axes in the
+//   jacobians        eldyn::recursive::jacobians(q)              -> data.J: the 6 x n joint axes in
+//   the
 //                    root frame, from which every link's Jacobian is a column selection
+#include <cstdint>
 #include <eldyn/eldyn.hpp>
 #include <eldyn/io/urdf.hpp>
-#if ELDYN_BENCH_HAVE_CORIOLIS
-#endif
-#if ELDYN_BENCH_HAVE_CHRISTOFFEL
-#endif
-
-#include <cstdint>
 #include <memory>
 #include <random>
 
@@ -74,7 +71,7 @@ Eigen::MatrixXd christoffel_flat(const std::vector<Eigen::MatrixXd>& c) {
 
 int main(int argc, char** argv) {
   const bench::Options opt = bench::parse_options(argc, argv);
-  bench::Checker check("eldyn");
+  bench::Checker check(opt.library);
   std::vector<std::unique_ptr<Ctx>> ctxs;
   for (const bench::RobotSpec& spec : bench::robots()) {
     eldyn::UrdfOptions uo;
@@ -109,16 +106,12 @@ int main(int argc, char** argv) {
     eldyn::recursive::coriolis_forces(model, data, s.q, s.qd);
     ref.values["coriolis_forces"] = data.Cqd;
     check.add(spec.name, "coriolis_forces", data.Cqd, lag.C * s.qd, "vs lagrange C qd");
-#if ELDYN_BENCH_HAVE_CORIOLIS
     eldyn::recursive::coriolis_matrix(model, data, s.q, s.qd);
     ref.values["coriolis_matrix"] = data.C;
     check.add(spec.name, "coriolis_matrix", data.C, lag.C, "vs lagrange C");
-#endif
-#if ELDYN_BENCH_HAVE_CHRISTOFFEL
     eldyn::recursive::christoffel(model, data, s.q);
     check.add(spec.name, "christoffel", christoffel_flat(data.christoffel),
               christoffel_flat(lag.christoffel), "vs lagrange c_ijk");
-#endif
     eldyn::aba(model, data, s.q, s.qd, s.tau);
     ref.values["aba"] = data.qdd;
     eldyn::lagrange::forward_dynamics(model, lag, s.q, s.qd, s.tau);
@@ -128,23 +121,24 @@ int main(int argc, char** argv) {
     check.add(spec.name, "minv", data.Minv, Eigen::MatrixXd(lag.M.inverse()),
               "vs inverse of lagrange M");
     // Link Jacobians [v; w] at each body origin (root axes) from data.J, and the tip frame's.
-    eldyn::recursive::jacobians(model, data, s.q);
-    eldyn::forward_kinematics(model, data, s.q);
     eldyn::Matrix6X J(6, model.n()), Jk(6, model.n());
     double worst = 0, scale = 1e-12;
     for (int b = 0; b < model.n(); ++b) {
-      eldyn::link_jacobian(model, data, b, data.X_world[b].translation(), J);
-      eldyn::frame_jacobian(model, data, model.frame_index(model.body(b).name), Jk);
+      eldyn::forward_kinematics(model, data, s.q);
+      const Eigen::Vector3d origin = data.X_world[b].translation();
+      eldyn::recursive::point_jacobian(model, data, s.q, b, origin, J);
+      eldyn::frame_jacobian(model, data, s.q, model.frame_index(model.body(b).name), Jk);
       worst = std::max(worst, (J - Jk).cwiseAbs().maxCoeff());
       scale = std::max(scale, Jk.cwiseAbs().maxCoeff());
       ref.jac[model.body(b).name] = J;
     }
     if (!spec.tip.empty() && !ref.jac.count(spec.tip)) {
-      eldyn::frame_jacobian(model, data, model.frame_index(spec.tip), Jk);
+      eldyn::frame_jacobian(model, data, s.q, model.frame_index(spec.tip), Jk);
       ref.jac[spec.tip] = Jk;
     }
-    check.add_rel(spec.name, "jacobians", worst / scale,
-                  "link_jacobian(data.J) vs frame_jacobian, every body (max abs diff / max |J|)");
+    check.add_rel(
+        spec.name, "jacobians", worst / scale,
+        "recursive::point_jacobian vs frame_jacobian, every body (max abs diff / max |J|)");
     bench::write_reference(opt.out, ref);
     ctxs.push_back(std::move(ctx));
   }
@@ -158,23 +152,24 @@ int main(int argc, char** argv) {
     ops.push_back(
         {r, "rnea", [c, &S](int i) { eldyn::rnea(c->model, c->data, S[i].q, S[i].qd, S[i].qdd); }});
     ops.push_back({r, "crba", [c, &S](int i) { eldyn::crba(c->model, c->data, S[i].q); }});
-    ops.push_back({r, "gravity", [c, &S](int i) { eldyn::recursive::gravity(c->model, c->data, S[i].q); }});
-    ops.push_back({r, "coriolis_forces",
-                   [c, &S](int i) { eldyn::recursive::coriolis_forces(c->model, c->data, S[i].q, S[i].qd); }});
-#if ELDYN_BENCH_HAVE_CORIOLIS
-    ops.push_back({r, "coriolis_matrix",
-                   [c, &S](int i) { eldyn::recursive::coriolis_matrix(c->model, c->data, S[i].q, S[i].qd); }});
-#endif
-#if ELDYN_BENCH_HAVE_CHRISTOFFEL
     ops.push_back(
-        {r, "christoffel", [c, &S](int i) { eldyn::recursive::christoffel(c->model, c->data, S[i].q); }});
-#endif
+        {r, "gravity", [c, &S](int i) { eldyn::recursive::gravity(c->model, c->data, S[i].q); }});
+    ops.push_back({r, "coriolis_forces", [c, &S](int i) {
+                     eldyn::recursive::coriolis_forces(c->model, c->data, S[i].q, S[i].qd);
+                   }});
+    ops.push_back({r, "coriolis_matrix", [c, &S](int i) {
+                     eldyn::recursive::coriolis_matrix(c->model, c->data, S[i].q, S[i].qd);
+                   }});
+    ops.push_back({r, "christoffel",
+                   [c, &S](int i) { eldyn::recursive::christoffel(c->model, c->data, S[i].q); }});
     ops.push_back(
         {r, "aba", [c, &S](int i) { eldyn::aba(c->model, c->data, S[i].q, S[i].qd, S[i].tau); }});
-    ops.push_back(
-        {r, "minv", [c, &S](int i) { eldyn::recursive::mass_matrix_inverse(c->model, c->data, S[i].q); }});
-    ops.push_back(
-        {r, "jacobians", [c, &S](int i) { eldyn::recursive::jacobians(c->model, c->data, S[i].q); }});
+    ops.push_back({r, "minv", [c, &S](int i) {
+                     eldyn::recursive::mass_matrix_inverse(c->model, c->data, S[i].q);
+                   }});
+    ops.push_back({r, "jacobians",
+                   [c, &S](int i) { eldyn::recursive::jacobians(c->model, c->data, S[i].q); }});
   }
-  return bench::run(argc, argv, opt, "eldyn", ops);
+  benchmark::AddCustomContext("kernel_variant", eldyn::kernel_variant());
+  return bench::run(argc, argv, opt, opt.library, ops);
 }

@@ -247,17 +247,21 @@ struct Op {
 
 struct Options {
   std::string out = "bench-results";
+  std::string library = "eldyn";  ///< --library NAME: the name of the results (eldyn variants)
   bool callgrind = false;
   long k1 = 64, k2 = 192;
 };
 
-/// Removes --out DIR and --callgrind K1 K2 from argv (the rest goes to Google Benchmark).
+/// Removes --out DIR, --library NAME and --callgrind K1 K2 from argv (the rest goes to Google
+/// Benchmark).
 inline Options parse_options(int& argc, char** argv) {
   Options o;
   int w = 1;
   for (int r = 1; r < argc; ++r) {
     if (std::strcmp(argv[r], "--out") == 0 && r + 1 < argc) {
       o.out = argv[++r];
+    } else if (std::strcmp(argv[r], "--library") == 0 && r + 1 < argc) {
+      o.library = argv[++r];
     } else if (std::strcmp(argv[r], "--callgrind") == 0 && r + 2 < argc) {
       o.callgrind = true;
       o.k1 = std::atol(argv[++r]);

@@ -17,8 +17,10 @@ import os
 import re
 import sys
 
-LIBS = ["eldyn", "kdl", "mujoco", "dart"]
-LIB_NAMES = {"eldyn": "eldyn", "kdl": "KDL", "mujoco": "MuJoCo", "dart": "DART"}
+LIBS = ["eldyn", "eldyn_x86-64", "eldyn_native", "kdl", "mujoco", "dart"]
+LIB_NAMES = {"eldyn": "eldyn", "eldyn_x86-64": "eldyn x86-64", "eldyn_native": "eldyn native",
+             "kdl": "KDL", "mujoco": "MuJoCo", "dart": "DART"}
+PEERS = ["kdl", "mujoco", "dart"]
 ROBOTS = ["panda", "ur5", "iiwa14", "chain30", "tree20", "chain10", "chain20", "chain40"]
 OPS = ["rnea", "crba", "gravity", "coriolis_forces", "coriolis_matrix", "christoffel", "aba",
        "minv", "jacobians"]
@@ -139,10 +141,15 @@ def main():
     ipc = read_callgrind(args.out)
     checks = read_checks(args.out)
     have_cg = bool(ipc)
-    peers = [lib for lib in LIBS[1:] if any(k[2] == lib for k in times)]
+    peers = [lib for lib in PEERS if any(k[2] == lib for k in times)]
+    # eldyn as built by the README, its plain x86-64 variant (the peers' flags), native kernels
+    mine = [lib for lib in LIBS if lib not in PEERS and any(k[2] == lib for k in times)]
+    plain = "eldyn_x86-64" if "eldyn_x86-64" in mine else None
 
-    head = ["robot", "op", "eldyn ns"] + [f"{LIB_NAMES[p]} ns" for p in peers] + \
-           [f"eldyn/{LIB_NAMES[p]}" for p in peers]
+    head = ["robot", "op"] + [f"{LIB_NAMES[m]} ns" for m in mine] + \
+           [f"{LIB_NAMES[p]} ns" for p in peers] + [f"eldyn/{LIB_NAMES[p]}" for p in peers]
+    if plain:
+        head += [f"x86-64/{LIB_NAMES[p]}" for p in peers]
     if have_cg:
         head += ["eldyn instr"] + [f"{LIB_NAMES[p]} instr" for p in peers]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -153,8 +160,12 @@ def main():
             if not row_has:
                 continue
             e = times.get((robot, op, "eldyn"))
-            cells = [robot, op, fmt_ns(e)] + [fmt_ns(times.get((robot, op, p))) for p in peers]
+            cells = [robot, op] + [fmt_ns(times.get((robot, op, m))) for m in mine]
+            cells += [fmt_ns(times.get((robot, op, p))) for p in peers]
             cells += [fmt_ratio(e, times.get((robot, op, p))) for p in peers]
+            if plain:
+                g = times.get((robot, op, plain))
+                cells += [fmt_ratio(g, times.get((robot, op, p))) for p in peers]
             if have_cg:
                 cells += [fmt_ir(ipc.get((robot, op, lib))) for lib in ["eldyn"] + peers]
             lines.append("| " + " | ".join(cells) + " |")
@@ -164,6 +175,15 @@ def main():
                                 "instructions_per_call": ipc.get((robot, op, lib))})
     print("## Median ns per call (cpu time)" + (" and instructions per call (callgrind)" if have_cg else ""))
     print()
+    variants = {}
+    for m in mine:
+        with open(os.path.join(args.out, f"time_{m}.json")) as f:
+            variants[m] = json.load(f).get("context", {}).get("kernel_variant", "?")
+    if variants:
+        print("eldyn's kernel variants: " +
+              ", ".join(f"{LIB_NAMES[m]}: {v}" for m, v in variants.items()) +
+              "; the peers are Debian's plain x86-64 builds.")
+        print()
     print("\n".join(lines))
 
     print()

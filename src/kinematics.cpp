@@ -38,8 +38,7 @@ void forward_kinematics(const Model& model, Data& data, const VectorRef& q) {
     const Body& b = model.body(i);
     const size_t s = static_cast<size_t>(i);
     // X_0i = X_0,parent * X_tree,i * X_J(q_i)
-    Pose X =
-        b.parent < 0 ? b.placement : data.X_world[static_cast<size_t>(b.parent)] * b.placement;
+    Pose X = b.parent < 0 ? b.placement : data.X_world[static_cast<size_t>(b.parent)] * b.placement;
     if (b.joint_type == JointType::revolute)
       X.linear() = X.linear() * Eigen::AngleAxisd(q[i], b.axis).toRotationMatrix();
     else
@@ -94,7 +93,8 @@ void frame_jacobian(const Model& model, Data& data, const VectorRef& q, int fram
     J.setZero();
     return;
   }
-  point_jacobian(model, data, f.body, (data.X_world[static_cast<size_t>(f.body)] * f.pose).translation(), J);
+  point_jacobian(model, data, f.body,
+                 (data.X_world[static_cast<size_t>(f.body)] * f.pose).translation(), J);
 }
 
 void point_jacobian_derivative(const Model& model, const Data& data, int body,

@@ -38,8 +38,7 @@ int Model::frame_index(const std::string& name) const {
 int Model::joint_index(const std::string& joint_name) const {
   for (int i = 0; i < n(); ++i)
     if (bodies_[static_cast<size_t>(i)].joint_name == joint_name) return i;
-  throw ArgumentError("model '" + name_ + "' has no moving joint named '" + joint_name +
-                              "'");
+  throw ArgumentError("model '" + name_ + "' has no moving joint named '" + joint_name + "'");
 }
 
 std::vector<std::string> Model::joint_names() const {

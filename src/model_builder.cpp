@@ -103,7 +103,8 @@ Body body_of(const LinkSpec& link, int parent, const Pose& X) {
   b.name = link.name;
   b.joint_name = link.joint.name;
   b.parent = parent;
-  b.joint_type = link.joint.type == JointKind::revolute ? JointType::revolute : JointType::prismatic;
+  b.joint_type =
+      link.joint.type == JointKind::revolute ? JointType::revolute : JointType::prismatic;
   b.placement = X;
   b.axis = link.joint.axis.normalized();
   b.inertia = link.inertia;

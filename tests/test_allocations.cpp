@@ -83,7 +83,8 @@ TEST(Allocations, NoAlgorithmAllocatesAfterDataIsBuilt) {
     const eldyn::ExternalWrench w{model.n() - 1, {0.1, 0, 0}, {1, 2, 3}, {0.1, 0.2, 0.3}};
     EXPECT_EQ(allocations_in([&] { eldyn::forward_kinematics(model, data, x.q); }), 0);
     EXPECT_EQ(allocations_in([&] { eldyn::com_jacobians(model, data); }), 0);
-    EXPECT_EQ(allocations_in([&] { eldyn::frame_jacobian(model, data, x.q, model.n() - 1, J); }), 0);
+    EXPECT_EQ(allocations_in([&] { eldyn::frame_jacobian(model, data, x.q, model.n() - 1, J); }),
+              0);
     EXPECT_EQ(allocations_in([&] {
                 eldyn::point_jacobian_dot(model, data, model.n() - 1, data.com_world.back(), x.qd,
                                           J);
@@ -109,14 +110,17 @@ TEST(Allocations, NoAlgorithmAllocatesAfterDataIsBuilt) {
     EXPECT_EQ(allocations_in([&] { eldyn::rnea(model, data, x.q, x.qd, x.qdd); }), 0);
     EXPECT_EQ(allocations_in([&] { eldyn::rnea(model, data, x.q, x.qd, x.qdd, {&w, 1}); }), 0);
     EXPECT_EQ(allocations_in([&] { eldyn::recursive::gravity(model, data, x.q); }), 0);
-    EXPECT_EQ(allocations_in([&] { eldyn::recursive::coriolis_forces(model, data, x.q, x.qd); }), 0);
+    EXPECT_EQ(allocations_in([&] { eldyn::recursive::coriolis_forces(model, data, x.q, x.qd); }),
+              0);
     EXPECT_EQ(allocations_in([&] { eldyn::recursive::bias_forces(model, data, x.q, x.qd); }), 0);
     EXPECT_EQ(allocations_in([&] { eldyn::crba(model, data, x.q); }), 0);
     EXPECT_EQ(allocations_in([&] { eldyn::aba(model, data, x.q, x.qd, x.qdd, {&w, 1}); }), 0);
     EXPECT_EQ(allocations_in([&] { eldyn::recursive::mass_matrix_inverse(model, data, x.q); }), 0);
     EXPECT_EQ(allocations_in([&] { eldyn::recursive::jacobians(model, data, x.q); }), 0);
-    EXPECT_EQ(allocations_in([&] { eldyn::recursive::coriolis_matrix(model, data, x.q, x.qd); }), 0);
-    EXPECT_EQ(allocations_in([&] { eldyn::recursive::mass_matrix_dot(model, data, x.q, x.qd); }), 0);
+    EXPECT_EQ(allocations_in([&] { eldyn::recursive::coriolis_matrix(model, data, x.q, x.qd); }),
+              0);
+    EXPECT_EQ(allocations_in([&] { eldyn::recursive::mass_matrix_dot(model, data, x.q, x.qd); }),
+              0);
     EXPECT_EQ(allocations_in([&] { eldyn::recursive::christoffel(model, data, x.q); }), 0);
   }
 }

@@ -71,9 +71,8 @@ TEST(Arguments, DataOfAnotherModelIsRefused) {
   const Model big = eldyn::testing::random_robot(rng, {.min_joints = 7, .max_joints = 7});
   Data data(small);
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
-  const std::string expected =
-      "data: made for another model (2 joints), not for '" + big.name() +
-      "' (7 joints): make a Data from this model";
+  const std::string expected = "data: made for another model (2 joints), not for '" + big.name() +
+                               "' (7 joints): make a Data from this model";
   EXPECT_EQ(message_of([&] { rnea(big, data, q, q, q); }), expected);
   EXPECT_EQ(message_of([&] { crba(big, data, q); }), expected);
   EXPECT_EQ(message_of([&] { aba(big, data, q, q, q); }), expected);
@@ -84,8 +83,10 @@ TEST(Arguments, DataOfAnotherModelIsRefused) {
   const Model copy = small;
   EXPECT_EQ(message_of([&] { crba(copy, data, Eigen::VectorXd::Zero(2)); }), "(no exception)");
   const Model other_gravity = small.with_gravity({0, 0, -1.62});
-  EXPECT_EQ(message_of([&] { rnea(other_gravity, data, Eigen::VectorXd::Zero(2),
-                                  Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)); }),
+  EXPECT_EQ(message_of([&] {
+              rnea(other_gravity, data, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2),
+                   Eigen::VectorXd::Zero(2));
+            }),
             "(no exception)");
 }
 
@@ -96,9 +97,13 @@ TEST(Arguments, IndicesAndSizesAreNamed) {
   const Eigen::VectorXd q = Eigen::VectorXd::Constant(4, 0.2);
   Matrix6X J(6, 4), J_short(6, 3);
   const long frames = static_cast<long>(model.frames().size());
-  EXPECT_EQ(message_of([&] { recursive::point_jacobian(model, data, q, 4, {0, 0, 0}, J); }),
+  EXPECT_EQ(message_of([&] {
+              recursive::point_jacobian(model, data, q, 4, {0, 0, 0}, J);
+            }),
             "body: expected an index in [0, 4), got 4");
-  EXPECT_EQ(message_of([&] { recursive::point_jacobian(model, data, q, 1, {0, 0, 0}, J_short); }),
+  EXPECT_EQ(message_of([&] {
+              recursive::point_jacobian(model, data, q, 1, {0, 0, 0}, J_short);
+            }),
             "J: expected 6 x 4, got 6 x 3");
   EXPECT_EQ(message_of([&] { (void)frame_pose(model, data, q, -1); }),
             "frame: expected an index in [0, " + std::to_string(frames) + "), got -1");
@@ -106,13 +111,19 @@ TEST(Arguments, IndicesAndSizesAreNamed) {
             "frame: expected an index in [0, " + std::to_string(frames) + "), got " +
                 std::to_string(frames));
   forward_kinematics(model, data, q);
-  EXPECT_EQ(message_of([&] { eldyn::point_jacobian(model, data, -2, {0, 0, 0}, J); }),
+  EXPECT_EQ(message_of([&] {
+              eldyn::point_jacobian(model, data, -2, {0, 0, 0}, J);
+            }),
             "body: expected an index in [0, 4), got -2");
-  EXPECT_EQ(message_of([&] { point_jacobian_derivative(model, data, 1, {0, 0, 0}, 9, J); }),
+  EXPECT_EQ(message_of([&] {
+              point_jacobian_derivative(model, data, 1, {0, 0, 0}, 9, J);
+            }),
             "k: expected an index in [0, 4), got 9");
   EXPECT_EQ(message_of([&] { (void)model.body(5); }), "body: expected an index in [0, 4), got 5");
   const ExternalWrench bad_body{7, {0, 0, 0}, {1, 0, 0}, {0, 0, 0}};
-  EXPECT_EQ(message_of([&] { rnea(model, data, q, q, q, {&bad_body, 1}); }),
+  EXPECT_EQ(message_of([&] {
+              rnea(model, data, q, q, q, {&bad_body, 1});
+            }),
             "wrenches[0].body: expected an index in [0, 4), got 7");
   ExternalWrench bad_force{1, {0, 0, 0}, {1, 0, 0}, {0, 0, 0}};
   bad_force.force.y() = std::numeric_limits<double>::quiet_NaN();

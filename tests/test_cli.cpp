@@ -270,8 +270,11 @@ TEST_F(Cli, EveryBadInputGivesOneLineAndExitCode2) {
       {{"eval", two, "--bogus"}, {"--bogus"}},
       {{"check", two, "--samples", "0"}, {"--samples"}},
       {{"check", two, "--seed", "-3"}, {"--seed"}},
+      {{"speed", two, "--seconds", "0"}, {"--seconds"}},
+      {{"speed", two, "--seconds", "abc"}, {"--seconds"}},
+      {{"speed", "/nonexistent/robot.urdf"}, {"/nonexistent/robot.urdf", "no such file"}},
       {{"eval", model("puma560.yaml"), "--root", "link1"}, {"puma560.yaml", "URDF"}},
-      {{"frobnicate", two}, {"frobnicate", "info", "eval", "check"}},
+      {{"frobnicate", two}, {"frobnicate", "info", "eval", "check", "speed"}},
       {{}, {"subcommand"}},
       {{"eval"}, {"MODEL"}},
       {{"info", "/nonexistent/robot.urdf"}, {"/nonexistent/robot.urdf", "no such file"}},
@@ -292,6 +295,33 @@ TEST_F(Cli, EveryBadInputGivesOneLineAndExitCode2) {
     for (const std::string& w : c.words)
       EXPECT_NE(r.err.find(w), std::string::npos) << cmd << ": " << w << "\n" << r.err;
   }
+}
+
+TEST_F(Cli, SpeedJsonTimesEveryOpOfBothPaths) {
+  const Outcome r = run({"speed", model("two_link.urdf"), "--json", "--seconds", "0.1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.is_array());
+  std::vector<std::string> ops;
+  for (const auto& rec : j) {
+    ops.push_back(rec.at("op").get<std::string>());
+    const double ns = rec.at("ns_per_call").get<double>();
+    EXPECT_TRUE(std::isfinite(ns) && ns > 0) << rec.dump();
+    EXPECT_NEAR(rec.at("calls_per_second").get<double>() * ns, 1e9, 1e-3) << rec.dump();
+    EXPECT_EQ(rec.at("n").get<int>(), 2);
+  }
+  for (const char* op : {"rnea", "crba", "gravity", "coriolis_forces", "coriolis_matrix",
+                         "christoffel", "aba", "minv", "jacobians", "lagrange_mass_matrix",
+                         "lagrange_inverse_dynamics", "lagrange_forward_dynamics"})
+    EXPECT_NE(std::find(ops.begin(), ops.end(), op), ops.end()) << op;
+}
+
+TEST_F(Cli, SpeedTextNamesTheKernelVariant) {
+  const Outcome r = run({"speed", model("two_link.urdf"), "--seconds", "0.05"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("kernel variant"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("rnea"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("calls per second"), std::string::npos) << r.out;
 }
 
 TEST_F(Cli, AllowNonphysicalWarnsOnStderr) {

@@ -126,7 +126,8 @@ TEST(Coriolis, RejectsBadSizes) {
                         bad = Eigen::VectorXd::Zero(model.n() + 1);
   EXPECT_THROW(eldyn::recursive::coriolis_matrix(model, data, bad, good), std::invalid_argument);
   EXPECT_THROW(eldyn::recursive::mass_matrix_dot(model, data, good, bad), std::invalid_argument);
-  EXPECT_THROW(eldyn::recursive::coriolis_transpose_forces(model, data, good, bad), std::invalid_argument);
+  EXPECT_THROW(eldyn::recursive::coriolis_transpose_forces(model, data, good, bad),
+               std::invalid_argument);
   EXPECT_THROW(eldyn::recursive::christoffel(model, data, bad), std::invalid_argument);
 }
 

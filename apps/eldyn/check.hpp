@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <eldyn/eldyn.hpp>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,10 @@ namespace eldyn::cli {
 struct State {
   Eigen::VectorXd q, qd, qdd;
 };
+
+/// A random state: q uniform in the joint limits ([-pi, pi] rad or [-0.5, 0.5] m where a joint
+/// has none), qd and qdd uniform in [-2, 2] (prismatic: [-s, s], s = min(2, travel)).
+State random_state(const Model& model, std::mt19937_64& rng);
 
 /// A property: its name, how its error is measured and the tolerance of a pass.
 struct Property {

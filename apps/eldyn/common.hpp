@@ -15,15 +15,14 @@
 
 namespace eldyn::cli {
 
-// --- subcommands (info.cpp, eval.cpp, check.cpp) ---
+// --- subcommands (info.cpp, eval.cpp, check.cpp, speed.cpp) ---
 void add_info(CLI::App& app, int& status);
 void add_eval(CLI::App& app, int& status);
 void add_check(CLI::App& app, int& status);
+void add_speed(CLI::App& app, int& status);
 
-/// A result that cannot be printed (NaN, Inf): exit code 1, never a printed NaN.
-struct NumericalError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// A result that cannot be printed (NaN, Inf) is an eldyn::NumericalError: exit code 1, never a
+// printed NaN.
 
 /// The model file and the options that shape the model, as given on the command line.
 struct ModelOptions {

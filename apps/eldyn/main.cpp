@@ -1,4 +1,5 @@
-// eldyn: the command-line tool. One subcommand per file (info.cpp, eval.cpp, check.cpp).
+// eldyn: the command-line tool. One subcommand per file (info.cpp, eval.cpp, check.cpp,
+// speed.cpp).
 // Exit codes: 0 success, 1 a check failed or a result is not finite, 2 bad input or usage.
 #include <CLI/CLI.hpp>
 #include <eldyn/eldyn.hpp>
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
   eldyn::cli::add_info(app, status);
   eldyn::cli::add_eval(app, status);
   eldyn::cli::add_check(app, status);
+  eldyn::cli::add_speed(app, status);
   if (const std::string bad = unknown_subcommand(app, argc, argv); !bad.empty())
     return fail(bad, 2);
   try {
@@ -61,7 +63,7 @@ int main(int argc, char** argv) {
     return fail(e.what(), 2);
   } catch (const std::invalid_argument& e) {
     return fail(e.what(), 2);
-  } catch (const eldyn::cli::NumericalError& e) {
+  } catch (const eldyn::NumericalError& e) {
     return fail(e.what(), 1);
   } catch (const std::exception& e) {
     return fail(e.what(), 2);

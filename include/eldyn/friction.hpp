@@ -14,6 +14,6 @@ inline double friction_torque(const Friction& f, double qd) {
 
 /// tau_f_i = b_i qd_i + coulomb_i(qd_i) + offset_i for every joint. @param[out] tau_f n.
 ELDYN_API void friction_torque(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& qd,
-                     Eigen::Ref<Eigen::VectorXd> tau_f);
+                               Eigen::Ref<Eigen::VectorXd> tau_f);
 
 }  // namespace eldyn

@@ -26,8 +26,8 @@ ELDYN_API void com_jacobians(const Model& model, Data& data);
 
 /// Geometric Jacobian of the point p_world (root frame) fixed to body `body`.
 /// @pre forward_kinematics. @param[out] J 6 x n.
-ELDYN_API void point_jacobian(const Model& model, const Data& data, int body, const Eigen::Vector3d& p_world,
-                    Eigen::Ref<Matrix6X> J);
+ELDYN_API void point_jacobian(const Model& model, const Data& data, int body,
+                              const Eigen::Vector3d& p_world, Eigen::Ref<Matrix6X> J);
 
 /// Geometric Jacobian [J_v; J_w] of a frame's origin at q (computes forward_kinematics).
 /// @param[out] J 6 x n.
@@ -39,12 +39,13 @@ ELDYN_API void frame_jacobian(const Model& model, Data& data, const VectorRef& q
 ///   j before k:   only the point moves, d col_j = [z_j x v_k; 0] (revolute j), 0 (prismatic).
 /// @pre forward_kinematics. @param[out] dJ 6 x n.
 ELDYN_API void point_jacobian_derivative(const Model& model, const Data& data, int body,
-                               const Eigen::Vector3d& p_world, int k, Eigen::Ref<Matrix6X> dJ);
+                                         const Eigen::Vector3d& p_world, int k,
+                                         Eigen::Ref<Matrix6X> dJ);
 
 /// Time derivative Jdot = sum_k dJ/dq_k qd_k of the point Jacobian. @pre forward_kinematics.
 /// @param[out] Jdot 6 x n. O(n^2).
 ELDYN_API void point_jacobian_dot(const Model& model, const Data& data, int body,
-                        const Eigen::Vector3d& p_world, const VectorRef& qd,
-                        Eigen::Ref<Matrix6X> Jdot);
+                                  const Eigen::Vector3d& p_world, const VectorRef& qd,
+                                  Eigen::Ref<Matrix6X> Jdot);
 
 }  // namespace eldyn

@@ -80,8 +80,7 @@ struct Body {
   std::string joint_name;  ///< name of the joint that moves this body
   int parent = -1;         ///< index of the parent body, -1 for the fixed root
   JointType joint_type = JointType::revolute;
-  Pose placement =
-      Pose::Identity();                ///< body frame in parent frame at q=0
+  Pose placement = Pose::Identity();                ///< body frame in parent frame at q=0
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit joint axis, in the body frame
   RigidInertia inertia;                             ///< lumped mass properties, in the body frame
   double rotor_inertia = 0;  ///< reflected rotor inertia G^2 Jm added to M_ii, kg m^2 (kg)
@@ -92,7 +91,7 @@ struct Body {
 /// A named frame rigidly attached to a body (body = -1: the root frame).
 struct Frame {
   std::string name;
-  int body = -1;                                           ///< attached to this body, -1 = root
+  int body = -1;                 ///< attached to this body, -1 = root
   Pose pose = Pose::Identity();  ///< pose in the body frame
 };
 

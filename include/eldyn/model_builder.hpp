@@ -30,7 +30,7 @@ enum class JointKind { revolute, prismatic, fixed };
 struct JointSpec {
   std::string name;
   JointKind type = JointKind::fixed;
-  Pose placement = Pose::Identity();  ///< child frame in parent, q=0
+  Pose placement = Pose::Identity();                ///< child frame in parent, q=0
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< in the child frame; normalised by build()
   double rotor_inertia = 0;                         ///< reflected G^2 Jm, kg m^2
   Friction friction;
@@ -64,8 +64,7 @@ class ELDYN_API ModelBuilder {
   ModelBuilder& set_root_inertia(const RigidInertia& inertia);
   ModelBuilder& add_link(LinkSpec link);
   /// A massless frame welded to `parent`.
-  ModelBuilder& add_frame(const std::string& name, const std::string& parent,
-                          const Pose& pose);
+  ModelBuilder& add_frame(const std::string& name, const std::string& parent, const Pose& pose);
 
   /// Validates and builds; throws ModelError.
   Model build(const BuildOptions& options = {}) const;

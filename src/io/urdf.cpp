@@ -115,8 +115,7 @@ const char* type_name(int type) {
 
 // Placement of the child frame at q = value: origin * Rot(axis, value) or origin * Trans(axis
 // value).
-Pose locked_placement(const urdf::Joint& j, const Eigen::Vector3d& axis,
-                                   double value) {
+Pose locked_placement(const urdf::Joint& j, const Eigen::Vector3d& axis, double value) {
   Pose X = to_isometry(j.parent_to_joint_origin_transform);
   if (j.type == urdf::Joint::PRISMATIC) return X * Eigen::Translation3d(value * axis.normalized());
   return X * Eigen::AngleAxisd(value, axis.normalized());

@@ -20,15 +20,13 @@ void assemble_christoffel(const Model& model, Data& data) {
                    data.dM[static_cast<size_t>(k)](i, j));
 }
 
-void assemble_coriolis(const Model& model, Data& data,
-                       const VectorRef& qd) {
+void assemble_coriolis(const Model& model, Data& data, const VectorRef& qd) {
   // C_kj = sum_i c_ijk qd_i
   for (int k = 0; k < model.n(); ++k)
     data.C.row(k).noalias() = qd.transpose() * data.christoffel[static_cast<size_t>(k)];
 }
 
-void assemble_mass_matrix_dot(const Model& model, Data& data,
-                              const VectorRef& qd) {
+void assemble_mass_matrix_dot(const Model& model, Data& data, const VectorRef& qd) {
   // Mdot = sum_k dM/dq_k qd_k
   data.Mdot.setZero();
   for (int k = 0; k < model.n(); ++k) data.Mdot += data.dM[static_cast<size_t>(k)] * qd[k];

@@ -19,8 +19,7 @@ void assemble_christoffel(const Model& model, Data& data);
 /// data.C from data.christoffel.
 void assemble_coriolis(const Model& model, Data& data, const VectorRef& qd);
 /// data.Mdot from data.dM.
-void assemble_mass_matrix_dot(const Model& model, Data& data,
-                              const VectorRef& qd);
+void assemble_mass_matrix_dot(const Model& model, Data& data, const VectorRef& qd);
 /// data.g from the Jacobians.
 void assemble_gravity(const Model& model, Data& data);
 /// out = sum of J^T [f; n] over the wrenches (checked), at the current kinematics.

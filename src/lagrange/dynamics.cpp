@@ -50,8 +50,8 @@ void compute_all(const Model& model, Data& data, const VectorRef& q, const Vecto
   friction_torque(model, qd, data.tau_f);
 }
 
-void inverse_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
-                      std::span<const ExternalWrench> wrenches) {
+void inverse_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
+                      const VectorRef& qdd, std::span<const ExternalWrench> wrenches) {
   check_vector("qdd", qdd, model.n());
   compute_all(model, data, q, qd);
   // tau = M qdd + C qd + g + tau_f - sum J^T F
@@ -61,8 +61,8 @@ void inverse_dynamics(const Model& model, Data& data, const VectorRef& q, const 
   data.tau += data.g + data.tau_f - data.tmp_n;
 }
 
-void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
-                      std::span<const ExternalWrench> wrenches) {
+void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
+                      const VectorRef& tau, std::span<const ExternalWrench> wrenches) {
   check_vector("tau", tau, model.n());
   compute_all(model, data, q, qd);
   // qdd = M^-1 (tau + sum J^T F - C qd - g - tau_f)

@@ -1,9 +1,9 @@
 // sin / cos four angles at a time (see sincos.hpp). x = j pi/2 + r with j = round(x 2/pi), |r| <=
 // pi/4; sin x and cos x are +-sin r or +-cos r by the quadrant j mod 4.
+#include "sincos.hpp"
+
 #include <array>
 #include <cmath>
-
-#include "sincos.hpp"
 
 namespace eldyn::math {
 inline namespace ELDYN_ISA {

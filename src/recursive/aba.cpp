@@ -56,8 +56,7 @@ void articulated_pass(const detail::Tree& t, detail::Workspace& w, const double*
 }
 
 // Pass 3: the accelerations, root to leaves.
-void acceleration_pass(const detail::Tree& t, detail::Workspace& w, const double* g0,
-                       double* qdd) {
+void acceleration_pass(const detail::Tree& t, detail::Workspace& w, const double* g0, double* qdd) {
   // a_0 = -a_g
   const Motion a0{Vec{}, -load(g0)};
   for (int i = 0; i < t.n; ++i) {

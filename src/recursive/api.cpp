@@ -33,15 +33,14 @@ void inverse_dynamics(const Model& model, Data& data, const VectorRef& q, const 
   check_state(model, data, q, qd);
   check_vector("qdd", qdd, model.n());
   check_wrenches(model, wrenches);
-  kernels::active().inverse_dynamics(model.tree(), detail::workspace(data),
-                                     model.gravity().data(), q.data(), qd.data(), qdd.data(),
-                                     wrenches, data.tau.data());
+  kernels::active().inverse_dynamics(model.tree(), detail::workspace(data), model.gravity().data(),
+                                     q.data(), qd.data(), qdd.data(), wrenches, data.tau.data());
 }
 
 void gravity(const Model& model, Data& data, const VectorRef& q) {
   check_state(model, data, q);
-  kernels::active().gravity(model.tree(), detail::workspace(data), model.gravity().data(),
-                            q.data(), data.g.data());
+  kernels::active().gravity(model.tree(), detail::workspace(data), model.gravity().data(), q.data(),
+                            data.g.data());
 }
 
 void coriolis_forces(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
@@ -66,9 +65,8 @@ void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const 
   check_state(model, data, q, qd);
   check_vector("tau", tau, model.n());
   check_wrenches(model, wrenches);
-  kernels::active().forward_dynamics(model.tree(), detail::workspace(data),
-                                     model.gravity().data(), q.data(), qd.data(), tau.data(),
-                                     wrenches, data.qdd.data());
+  kernels::active().forward_dynamics(model.tree(), detail::workspace(data), model.gravity().data(),
+                                     q.data(), qd.data(), tau.data(), wrenches, data.qdd.data());
 }
 
 void mass_matrix_inverse(const Model& model, Data& data, const VectorRef& q) {

@@ -41,8 +41,8 @@ void body_pass(const detail::Tree& t, detail::Workspace& w, const double* qd) {
 
 }  // namespace
 
-void coriolis_matrix(const detail::Tree& t, detail::Workspace& w, const double* q,
-                     const double* qd, double* C) {
+void coriolis_matrix(const detail::Tree& t, detail::Workspace& w, const double* q, const double* qd,
+                     double* C) {
   const int n = t.n;
   const auto Cij = [C, n](int i, int j) -> double& { return C[i + j * n]; };
   joint_transforms(t, w, q);

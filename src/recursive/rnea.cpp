@@ -1,8 +1,8 @@
 // Recursive Newton-Euler algorithm (Featherstone, RBDA 2008, Table 5.1), and gravity, C qd
 // and C qd + g as special cases of it; a kernel (kernels.hpp).
-#include "../algebra/joint.hpp"
 #include <eldyn/friction.hpp>
 
+#include "../algebra/joint.hpp"
 #include "transforms.hpp"
 
 namespace eldyn::kernels {
@@ -74,8 +74,8 @@ void gravity(const detail::Tree& t, detail::Workspace& w, const double* g0, cons
   backward_pass(t, w, g);
 }
 
-void coriolis_forces(const detail::Tree& t, detail::Workspace& w, const double* q,
-                     const double* qd, double* Cqd) {
+void coriolis_forces(const detail::Tree& t, detail::Workspace& w, const double* q, const double* qd,
+                     double* Cqd) {
   forward_pass<true, false, false>(t, w, nullptr, q, qd, qd);
   backward_pass(t, w, Cqd);
 }

@@ -22,8 +22,9 @@ struct Tree {
   std::vector<Friction> friction;     ///< joint friction (n)
   bool has_joint_terms = false;       ///< some joint has rotor inertia or friction
   bool single_chain = true;           ///< parent(i) = i - 1 for every i
-  std::vector<packed::Transform> X_tree;  ///< parent aligned frame -> aligned joint frame, q = 0 (n)
-  std::vector<packed::Inertia> I;         ///< spatial inertia in the aligned joint frame (n)
+  std::vector<packed::Transform>
+      X_tree;                      ///< parent aligned frame -> aligned joint frame, q = 0 (n)
+  std::vector<packed::Inertia> I;  ///< spatial inertia in the aligned joint frame (n)
   /// I as a 6-column articulated inertia, where ABA and M^-1 start (n)
   std::vector<packed::ArticulatedInertia> I_articulated_start;
   /// body frame -> aligned joint frame: the rotation R_align^T, r = 0 (n)

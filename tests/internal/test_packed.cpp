@@ -1,5 +1,5 @@
-// The packed spatial algebra (src/algebra/packed.hpp, joint.hpp's packed overloads) against the plain
-// spatial.hpp operations it replaces in the hot loops, on random transforms, inertias and
+// The packed spatial algebra (src/algebra/packed.hpp, joint.hpp's packed overloads) against the
+// plain spatial.hpp operations it replaces in the hot loops, on random transforms, inertias and
 // vectors. Both are exact formulas for the same quantities, so they agree to rounding.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,6 @@
 #include "algebra/packed.hpp"
 #include "algebra/packed_convert.hpp"
 #include "algebra/spatial.hpp"
-
 #include "random_robot.hpp"
 
 namespace {
@@ -92,14 +91,17 @@ TEST(Packed, TransformsAndProductsMatchSpatial) {
     const packed::Transform XC = packed::compose(packed::load(s2.X), X);
     EXPECT_LT((six(packed::apply(XC, m)) - six(s2.X.apply(s.X.apply(s.m)))).norm(), kTol);
     EXPECT_LT(
-        (six(packed::apply_transpose(XC, f)) - six(s.X.apply_transpose(s2.X.apply_transpose(s.f)))).norm(),
+        (six(packed::apply_transpose(XC, f)) - six(s.X.apply_transpose(s2.X.apply_transpose(s.f))))
+            .norm(),
         kTol);
     // the back part of the composition, composed on its own
     const packed::BackTransform BC = packed::compose(packed::load(s2.X), packed::back(X));
     EXPECT_LT(
-        (six(packed::apply_transpose(BC, f)) - six(s.X.apply_transpose(s2.X.apply_transpose(s.f)))).norm(),
+        (six(packed::apply_transpose(BC, f)) - six(s.X.apply_transpose(s2.X.apply_transpose(s.f))))
+            .norm(),
         kTol);
-    EXPECT_LT((six(packed::apply_inverse(BC, m)) - six(s.X.apply_inverse(s2.X.apply_inverse(s.m)))).norm(),
+    EXPECT_LT((six(packed::apply_inverse(BC, m)) - six(s.X.apply_inverse(s2.X.apply_inverse(s.m))))
+                  .norm(),
               kTol);
     // cross products and the dot product
     const packed::Motion m2 = packed::load(s2.m);
@@ -139,7 +141,8 @@ TEST(Packed, JointOperationsMatchSpatial) {
     joint::transform(type, q, std::sin(q), std::cos(q), packed::load(s.X), X);
     const packed::Motion m = packed::load(s.m);
     EXPECT_LT((six(packed::apply(X, m)) - six(X_ref.apply(s.m))).norm(), kTol);
-    EXPECT_LT((six(packed::apply_transpose(X, packed::load(s.f))) - six(X_ref.apply_transpose(s.f))).norm(),
+    EXPECT_LT((six(packed::apply_transpose(X, packed::load(s.f))) - six(X_ref.apply_transpose(s.f)))
+                  .norm(),
               kTol);
     // S x added, S^T f, m x (S x), I S, IA S, 0X_i S
     packed::Motion mS = m;
@@ -152,8 +155,7 @@ TEST(Packed, JointOperationsMatchSpatial) {
     EXPECT_LT((six(joint::I_S(type, I)) - six(joint::I_S(type, s.I))).norm(), kTol);
     const spatial::ArticulatedInertia A_ref = spatial::ArticulatedInertia::from(s.I);
     EXPECT_LT(
-        (six(joint::I_S(type, packed::as_articulated(I))) - six(joint::I_S(type, A_ref)))
-            .norm(),
+        (six(joint::I_S(type, packed::as_articulated(I))) - six(joint::I_S(type, A_ref))).norm(),
         kTol);
     EXPECT_LT((six(joint::S_transformed_back(type, packed::back(X))) -
                six(joint::S_transformed_back(type, X_ref)))

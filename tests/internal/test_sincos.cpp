@@ -3,10 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include "math/sincos.hpp"
 #include <limits>
 #include <random>
 #include <vector>
+
+#include "math/sincos.hpp"
 
 namespace {
 

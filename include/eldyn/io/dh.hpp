@@ -53,6 +53,6 @@ ELDYN_API Model load_dh_yaml(const std::string& path, const DhOptions& options =
 
 /// Loads YAML text; `source` names it in error messages.
 ELDYN_API Model load_dh_yaml_string(const std::string& yaml, const DhOptions& options = {},
-                          const std::string& source = "<yaml string>");
+                                    const std::string& source = "<yaml string>");
 
 }  // namespace eldyn

@@ -50,6 +50,6 @@ ELDYN_API Model load_urdf(const std::string& path, const UrdfOptions& options = 
 
 /// Loads URDF text; `source` names it in error messages.
 ELDYN_API Model load_urdf_string(const std::string& xml, const UrdfOptions& options = {},
-                       const std::string& source = "<urdf string>");
+                                 const std::string& source = "<urdf string>");
 
 }  // namespace eldyn

@@ -38,7 +38,6 @@ ELDYN_API void forward_dynamics(const Model& model, Data& data, const VectorRef&
                                 std::span<const ExternalWrench> wrenches = {});
 
 /// M, dM, christoffel, C, Mdot, g and tau_f at (q, qd), kinematics computed once.
-ELDYN_API void compute_all(const Model& model, Data& data, const VectorRef& q,
-                           const VectorRef& qd);
+ELDYN_API void compute_all(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd);
 
 }  // namespace eldyn::lagrange

@@ -28,17 +28,19 @@ namespace eldyn::recursive {
 /// data.C = C(q, qd), the Coriolis matrix made of the Christoffel symbols of the first kind,
 /// C_kj = sum_i c_ijk qd_i (n x n). Allocation-free.
 /// @warning O(N d), d the depth of the tree.
-ELDYN_API void coriolis_matrix(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd);
+ELDYN_API void coriolis_matrix(const Model& model, Data& data, const VectorRef& q,
+                               const VectorRef& qd);
 
 /// data.Mdot = dM/dt = C + C^T (n x n), and data.C.
 /// @warning O(N d) + O(n^2).
-ELDYN_API void mass_matrix_dot(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd);
+ELDYN_API void mass_matrix_dot(const Model& model, Data& data, const VectorRef& q,
+                               const VectorRef& qd);
 
 /// data.CTqd = C(q, qd)^T qd (n). Since B(I, v)^T v = 0, C^T qd = sum_b Jdot_b^T I_b v_b, so
 /// (C^T qd)_j = Sdot_j^T hC_j = -S_j^T (v_j x* hC_j) with hC_j the momentum of the subtree of j,
 /// here in the aligned joint frames. Equals Mdot qd - C qd.
 /// @warning O(n).
 ELDYN_API void coriolis_transpose_forces(const Model& model, Data& data, const VectorRef& q,
-                               const VectorRef& qd);
+                                         const VectorRef& qd);
 
 }  // namespace eldyn::recursive

@@ -25,8 +25,7 @@ ELDYN_API void coriolis_forces(const Model& model, Data& data, const VectorRef& 
                                const VectorRef& qd);
 
 /// data.b = C(q, qd) qd + g(q). O(n).
-ELDYN_API void bias_forces(const Model& model, Data& data, const VectorRef& q,
-                           const VectorRef& qd);
+ELDYN_API void bias_forces(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd);
 
 }  // namespace eldyn::recursive
 
