@@ -55,9 +55,8 @@ foreach(v IN LISTS ELDYN_VARIANTS)
 endforeach()
 add_subdirectory(kdl)  # eldyn_kdl_tests: cross-check against Orocos KDL, when it is found (ELDYN_TEST_KDL)
 
-# a consumer compiled with AVX2 against the plain x86-64 library (tests/simd/consumer.cpp),
-# where the compiler and this machine can run AVX2
-include(CheckCXXSourceRuns)
+# a user's program against the installed library (find_package), built with plain flags, with
+# AVX2 and with the sanitizers, where this machine runs AVX2: the same results, bit for bit
 set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
 check_cxx_source_runs("
   #include <immintrin.h>
@@ -65,10 +64,8 @@ check_cxx_source_runs("
                return __builtin_cpu_supports(\"avx2\") && _mm256_cvtsd_f64(a) == 2.0 ? 0 : 1; }"
   ELDYN_CAN_RUN_AVX2)
 unset(CMAKE_REQUIRED_FLAGS)
-if(ELDYN_CAN_RUN_AVX2 AND NOT CMAKE_CXX_FLAGS MATCHES "-march")
-  add_executable(eldyn_simd_consumer simd/consumer.cpp)
-  target_link_libraries(eldyn_simd_consumer PRIVATE eldyn)
-  target_compile_options(eldyn_simd_consumer PRIVATE -Wall -Wextra -mavx2 -mfma)
-  target_compile_definitions(eldyn_simd_consumer PRIVATE ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-  add_test(NAME SimdConsumer.Avx2AgainstPlainLibrary COMMAND eldyn_simd_consumer)
+if(ELDYN_CAN_RUN_AVX2)
+  add_test(NAME Consumer.InstalledLibraryAnyFlags
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/consumer)
 endif()
