@@ -96,7 +96,7 @@ ELDYN_PACKED void transform(JointType type, double q, double sin_q, double cos_q
     const packed::Vec c{cos_q, cos_q, 1.0, 0.0}, s{sin_q, -sin_q, 0.0, 0.0};
     for (int k = 0; k < 3; ++k)
       Xup.col[k] =
-          c * X_tree.col[k] + s * __builtin_shufflevector(X_tree.col[k], X_tree.col[k], 1, 0, 2, 3);
+          c * X_tree.col[k] + s * packed::shuffle<1, 0, 2, 3>(X_tree.col[k]);
     Xup.r = X_tree.r;
   } else {
     Xup = X_tree;
@@ -118,8 +118,8 @@ ELDYN_PACKED double S_transpose(JointType type, const packed::Force& f) {
 /// m x (S x), packed: with w x e_z = [w_y, -w_x, 0].
 ELDYN_PACKED packed::Motion cross_S(JointType type, const packed::Motion& m, double x) {
   const packed::Vec sx{x, -x, 0.0, 0.0};
-  const packed::Vec wz = sx * __builtin_shufflevector(m.w, m.w, 1, 0, 3, 3);
-  if (type == JointType::revolute) return {wz, sx * __builtin_shufflevector(m.v, m.v, 1, 0, 3, 3)};
+  const packed::Vec wz = sx * packed::shuffle<1, 0, 3, 3>(m.w);
+  if (type == JointType::revolute) return {wz, sx * packed::shuffle<1, 0, 3, 3>(m.v)};
   return {packed::Vec{}, wz};
 }
 
@@ -133,7 +133,7 @@ ELDYN_PACKED packed::Motion S_transformed_back(JointType type, const packed::Bac
 /// I S, packed: [Ibar e_z; -h x e_z] (revolute), [h x e_z; m e_z] (prismatic).
 ELDYN_PACKED packed::Force I_S(JointType type, const packed::Inertia& I) {
   const packed::Vec hz =
-      packed::Vec{1.0, -1.0, 0.0, 0.0} * __builtin_shufflevector(I.h, I.h, 1, 0, 3, 3);
+      packed::Vec{1.0, -1.0, 0.0, 0.0} * packed::shuffle<1, 0, 3, 3>(I.h);
   if (type == JointType::revolute) return {I.Ibar[2], -hz};
   return {hz, packed::Vec{0.0, 0.0, I.m, 0.0}};
 }

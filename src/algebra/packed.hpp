@@ -78,14 +78,29 @@ inline namespace ELDYN_ISA {
 ELDYN_PACKED Vec load(const double* p) {
   return Vec{p[0], p[1], p[2], 0.0};
 }
+/// [a_i0, a_i1, a_i2, a_i3]. Without AVX a Vec is two 2-lane halves, and GCC lowers a 4-lane
+/// shuffle across them through memory (two 8-byte stores and a 16-byte load: a stalled
+/// store-to-load forwarding); shuffling the halves as 2-lane vectors keeps it in registers.
+template <int i0, int i1, int i2, int i3>
+ELDYN_PACKED Vec shuffle(const Vec& a) {
+#ifdef __AVX__
+  return __builtin_shufflevector(a, a, i0, i1, i2, i3);
+#else
+  typedef double Half __attribute__((vector_size(16)));
+  const Half lo = __builtin_shufflevector(a, a, 0, 1), hi = __builtin_shufflevector(a, a, 2, 3);
+  const Half out_lo = __builtin_shufflevector(lo, hi, i0, i1);
+  const Half out_hi = __builtin_shufflevector(lo, hi, i2, i3);
+  return __builtin_shufflevector(out_lo, out_hi, 0, 1, 2, 3);
+#endif
+}
 /// [y, z, x, 0]
 ELDYN_PACKED Vec yzx(const Vec& a) {
-  return __builtin_shufflevector(a, a, 1, 2, 0, 3);
+  return shuffle<1, 2, 0, 3>(a);
 }
 /// [a_k, a_k, a_k, a_k]
 template <int k>
 ELDYN_PACKED Vec broadcast(const Vec& a) {
-  return __builtin_shufflevector(a, a, k, k, k, k);
+  return shuffle<k, k, k, k>(a);
 }
 /// a x b = yzx(a * yzx(b) - yzx(a) * b).
 ELDYN_PACKED Vec cross(const Vec& a, const Vec& b) {
