@@ -2,21 +2,22 @@
 #include <eldyn/error.hpp>
 #include <eldyn/kinematics.hpp>
 
+#include "algebra/joint.hpp"
+
 namespace eldyn {
 namespace {
 
 // Linear part of column k of the Jacobian of point p: z_k x (p - o_k) or z_k.
 Eigen::Vector3d linear_column(const Model& model, const Data& data, int k,
                               const Eigen::Vector3d& p) {
-  const Eigen::Vector3d& z = data.axis_world[static_cast<size_t>(k)];
-  if (model.body(k).joint_type == JointType::prismatic) return z;
-  return z.cross(p - data.X_world[static_cast<size_t>(k)].translation());
+  const size_t s = static_cast<size_t>(k);
+  return joint::linear_rate(model.body(k).joint_type, data.axis_world[s],
+                            data.X_world[s].translation(), p);
 }
 
 // Angular part of column k: z_k or 0.
 Eigen::Vector3d angular_column(const Model& model, const Data& data, int k) {
-  if (model.body(k).joint_type == JointType::prismatic) return Eigen::Vector3d::Zero();
-  return data.axis_world[static_cast<size_t>(k)];
+  return joint::angular_rate(model.body(k).joint_type, data.axis_world[static_cast<size_t>(k)]);
 }
 
 // The checks of a point Jacobian query: data of this model, body index, J of 6 x n.
@@ -38,11 +39,9 @@ void forward_kinematics(const Model& model, Data& data, const VectorRef& q) {
     const Body& b = model.body(i);
     const size_t s = static_cast<size_t>(i);
     // X_0i = X_0,parent * X_tree,i * X_J(q_i)
-    Pose X = b.parent < 0 ? b.placement : data.X_world[static_cast<size_t>(b.parent)] * b.placement;
-    if (b.joint_type == JointType::revolute)
-      X.linear() = X.linear() * Eigen::AngleAxisd(q[i], b.axis).toRotationMatrix();
-    else
-      X.translation() += X.linear() * (b.axis * q[i]);
+    const Pose X = (b.parent < 0 ? b.placement
+                                 : data.X_world[static_cast<size_t>(b.parent)] * b.placement) *
+                   joint::joint_motion(b.joint_type, b.axis, q[i]);
     data.X_world[s] = X;
     // z_i = R_i a_i,  p_c,i = X_0i c_i,  R_i I_i R_i^T
     data.axis_world[s] = X.linear() * b.axis;
@@ -103,18 +102,17 @@ void point_jacobian_derivative(const Model& model, const Data& data, int body,
   check_index("k", k, model.n());
   dJ.setZero();
   if (!model.supports(k, body)) return;
-  const bool k_revolute = model.body(k).joint_type == JointType::revolute;
-  const Eigen::Vector3d& z_k = data.axis_world[static_cast<size_t>(k)];
+  // w_k: the angular velocity of joint k per unit rate (0 for a prismatic joint)
+  const Eigen::Vector3d w_k = angular_column(model, data, k);
   const Eigen::Vector3d v_k = linear_column(model, data, k, p_world);
   for (int j = body; j >= 0; j = model.parent(j)) {
     if (model.supports(k, j)) {
-      // joint k turns column j rigidly: d col_j = z_k x col_j
-      if (!k_revolute) continue;
-      dJ.col(j).head<3>() = z_k.cross(linear_column(model, data, j, p_world));
-      dJ.col(j).tail<3>() = z_k.cross(angular_column(model, data, j));
-    } else if (model.body(j).joint_type == JointType::revolute) {
-      // joint k only moves the point: d(z_j x (p - o_j)) = z_j x dp/dq_k
-      dJ.col(j).head<3>() = data.axis_world[static_cast<size_t>(j)].cross(v_k);
+      // joint k turns column j rigidly: d col_j = w_k x col_j
+      dJ.col(j).head<3>() = w_k.cross(linear_column(model, data, j, p_world));
+      dJ.col(j).tail<3>() = w_k.cross(angular_column(model, data, j));
+    } else {
+      // joint k only moves the point: d(w_j x (p - o_j)) = w_j x dp/dq_k
+      dJ.col(j).head<3>() = angular_column(model, data, j).cross(v_k);
     }
   }
 }
@@ -126,21 +124,17 @@ void point_jacobian_dot(const Model& model, const Data& data, int body,
   check_vector("qd", qd, model.n());
   Jdot.setZero();
   // point velocity pdot = sum_k J_k qd_k, relative velocities accumulated from the tip
-  // d/dt col_j = w_j x col_j + [z_j x (pdot - odot_j)] for revolute j, where
-  // pdot - odot_j = sum over joints k after j of v_k(p) qd_k (the part that moves p w.r.t. o_j),
-  // and w_j = sum over revolute k supporting j of z_k qd_k
+  // d/dt col_j = w_j x col_j + [a_j x (pdot - odot_j)], where a_j is joint j's angular column
+  // (z_j revolute, 0 prismatic), pdot - odot_j = sum over joints k after j of v_k(p) qd_k (the
+  // part that moves p w.r.t. o_j), and w_j = sum over k supporting j of a_k qd_k
   Eigen::Vector3d rel = Eigen::Vector3d::Zero();
   for (int j = body; j >= 0; j = model.parent(j)) {
     Eigen::Vector3d w_j = Eigen::Vector3d::Zero();
-    for (int k = j; k >= 0; k = model.parent(k))
-      if (model.body(k).joint_type == JointType::revolute)
-        w_j += data.axis_world[static_cast<size_t>(k)] * qd[k];
+    for (int k = j; k >= 0; k = model.parent(k)) w_j += angular_column(model, data, k) * qd[k];
     const Eigen::Vector3d lin = linear_column(model, data, j, p_world);
     const Eigen::Vector3d ang = angular_column(model, data, j);
-    Jdot.col(j).head<3>() = w_j.cross(lin);
+    Jdot.col(j).head<3>() = w_j.cross(lin) + ang.cross(rel);
     Jdot.col(j).tail<3>() = w_j.cross(ang);
-    if (model.body(j).joint_type == JointType::revolute)
-      Jdot.col(j).head<3>() += data.axis_world[static_cast<size_t>(j)].cross(rel);
     rel += lin * qd[j];
   }
 }

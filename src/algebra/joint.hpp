@@ -1,5 +1,6 @@
-// The joint calculation (Featherstone, RBDA 2008, Sec. 4.4 "jcalc"): the only place in eldyn
-// that looks at the joint type. In the recursive algorithms every joint frame is chosen so that
+// The joint calculation (Featherstone, RBDA 2008, Sec. 4.4 "jcalc"): the only place in eldyn's
+// algorithms that looks at the joint type, for the recursive path (spatial and packed) and for
+// the textbook path (the Jacobian columns of kinematics.cpp). In the recursive algorithms every joint frame is chosen so that
 // the joint axis is its z axis (Model::tree()), so a revolute joint has S = [e_z; 0] and a
 // prismatic joint S = [0; e_z]: each costs what its one axis costs.
 #pragma once
@@ -79,6 +80,33 @@ inline Motion S_transformed_back(JointType type, const Transform& X) {
   const Eigen::Vector3d z = X.E.row(2).transpose();
   if (type == JointType::revolute) return {z, X.r.cross(z)};
   return {Eigen::Vector3d::Zero(), z};
+}
+
+// --- the textbook path (src/kinematics.cpp): with z the joint axis and o a point on it, both
+//     in the root frame ---
+
+/// The joint's motion X_J(q) in its own frame: a rotation by q about `axis` (revolute), a
+/// translation by q along it (prismatic).
+inline Pose joint_motion(JointType type, const Eigen::Vector3d& axis, double q) {
+  Pose X = Pose::Identity();
+  if (type == JointType::revolute)
+    X.linear() = Eigen::AngleAxisd(q, axis).toRotationMatrix();
+  else
+    X.translation() = axis * q;
+  return X;
+}
+
+/// Angular velocity per unit joint rate, the angular column of a geometric Jacobian: z
+/// (revolute), 0 (prismatic).
+inline Eigen::Vector3d angular_rate(JointType type, const Eigen::Vector3d& z) {
+  return type == JointType::revolute ? z : Eigen::Vector3d::Zero();
+}
+
+/// Velocity of the point p per unit joint rate, the linear column of a geometric Jacobian:
+/// z x (p - o) (revolute), z (prismatic).
+inline Eigen::Vector3d linear_rate(JointType type, const Eigen::Vector3d& z,
+                                   const Eigen::Vector3d& o, const Eigen::Vector3d& p) {
+  return type == JointType::revolute ? Eigen::Vector3d(z.cross(p - o)) : z;
 }
 
 // --- the same on packed vectors (packed.hpp), for the hot loops; in the namespace of the

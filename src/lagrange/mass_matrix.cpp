@@ -48,15 +48,14 @@ void assemble_mass_matrix_derivatives(const Model& model, Data& data) {
       Eigen::MatrixXd& D = data.dM[static_cast<size_t>(k)];
       // dJ_v,i/dq_k and dJ_w,i/dq_k
       point_jacobian_derivative(model, data, i, data.com_world[s], k, data.J6);
-      const bool k_revolute = model.body(k).joint_type == JointType::revolute;
-      const Eigen::Vector3d& z_k = data.axis_world[static_cast<size_t>(k)];
+      // w_k: joint k's angular velocity per unit rate (its Jacobian's angular column; 0 for a
+      // prismatic joint, whose motion does not turn the world inertia)
+      const Eigen::Vector3d w_k = Jw.col(k);
       for (int b = i; b >= 0; b = model.parent(b)) {
         const Eigen::Vector3d IJb = Iw * Jw.col(b);
         const Eigen::Vector3d IdJb = Iw * data.J6.col(b).tail<3>();
-        // d(I_w)/dq_k J_w,b = z_k x (I_w J_w,b) - I_w (z_k x J_w,b) for revolute k
-        const Eigen::Vector3d dIJb =
-            k_revolute ? Eigen::Vector3d(z_k.cross(IJb) - Iw * z_k.cross(Jw.col(b)))
-                       : Eigen::Vector3d::Zero();
+        // d(I_w)/dq_k J_w,b = w_k x (I_w J_w,b) - I_w (w_k x J_w,b)
+        const Eigen::Vector3d dIJb = w_k.cross(IJb) - Iw * w_k.cross(Jw.col(b));
         for (int a = i; a >= 0; a = model.parent(a)) {
           // dM_ab/dq_k = m (dJv_a.Jv_b + Jv_a.dJv_b) + dJw_a.I Jw_b + Jw_a.I dJw_b + Jw_a.dI Jw_b
           D(a, b) += m * (data.J6.col(a).head<3>().dot(Jv.col(b)) +
