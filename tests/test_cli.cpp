@@ -254,7 +254,14 @@ TEST_F(Cli, EveryBadInputGivesOneLineAndExitCode2) {
       R"(<robot name="x"><link name="a"/><link name="b"><inertial><mass value="1"/>)"
       R"(<inertia ixx="1" iyy="1" izz="5" ixy="0" ixz="0" iyz="0"/></inertial></link>)"
       R"(<joint name="j1" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint></robot>)");
+  const std::string device = (scratch() / "zero.urdf").string();
+  fs::remove(device);
+  fs::create_symlink("/dev/zero", device);  // read without limit, it would never end
+  const std::string directory = (scratch() / "dir.urdf").string();
+  fs::create_directories(directory);
   const std::vector<BadInput> cases{
+      {{"info", device}, {"zero.urdf", "is not a regular file"}},
+      {{"info", directory}, {"dir.urdf", "is a directory"}},
       {{"eval", two, "--q", "1,2,3"}, {"--q", "expected 2 values, got 3"}},
       {{"eval", two, "--qd", "abc,1"}, {"--qd", "'abc' is not a number"}},
       {{"eval", two, "--qdd", "1.2.3,0"}, {"--qdd", "'1.2.3'", "not a number"}},

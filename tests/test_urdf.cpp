@@ -258,7 +258,7 @@ TEST(UrdfLumping, FixedChildEqualsPreLumpedLink) {
 
 TEST(UrdfErrors, MissingFile) {
   const std::string path = bad + "/no_such_file.urdf";
-  expect_contains(error_of([&] { eldyn::load_urdf(path); }), {path.c_str(), ": cannot open file"});
+  expect_contains(error_of([&] { eldyn::load_urdf(path); }), {path.c_str(), ": no such file"});
 }
 
 TEST(UrdfErrors, MalformedXml) {

@@ -25,13 +25,6 @@ std::string which(int pos, const std::string& text) {
   return pos > 0 ? "value " + std::to_string(pos) : "value '" + text + "'";
 }
 
-// true for .yaml / .yml files (DH tables), which take no URDF options
-bool is_dh_file(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".yaml" || ext == ".yml";
-}
-
 }  // namespace
 
 double parse_number(const std::string& arg, const std::string& text, int pos) {
@@ -99,13 +92,32 @@ void add_model_options(CLI::App& sub, ModelOptions& opts) {
                "accept non-physical inertia (warning on stderr) instead of an error");
 }
 
+void add_method_option(CLI::App& sub, std::string& method, const std::string& help) {
+  static const std::vector<std::string> methods{"recursive", "lagrange"};
+  std::string list;
+  for (const std::string& m : methods) list += (list.empty() ? "" : ", ") + m;
+  // an unknown method names the valid ones
+  const CLI::Validator known(
+      [list](std::string& m) -> std::string {
+        if (std::find(methods.begin(), methods.end(), m) != methods.end()) return "";
+        return "unknown method '" + m + "' (valid: " + list + ")";
+      },
+      "{recursive,lagrange}");
+  sub.add_option("--method", method, help)
+      ->type_name("METHOD")
+      ->check(known)
+      ->capture_default_str();
+}
+
 Model load(const ModelOptions& opts) {
   LoadOptions lo;
   lo.urdf.root = opts.root;
   lo.urdf.tips = opts.tips;
   lo.urdf.locked_joints = parse_locks(opts.locks);
   lo.build.allow_nonphysical_inertia = opts.allow_nonphysical;
-  if (is_dh_file(opts.path) && (!opts.root.empty() || !opts.tips.empty() || !opts.locks.empty()))
+  // DH tables take no URDF options
+  if (model_format(opts.path) == ModelFormat::dh_yaml &&
+      (!opts.root.empty() || !opts.tips.empty() || !opts.locks.empty()))
     throw std::invalid_argument(opts.path + ": --root, --tip and --lock apply to URDF models only");
   // parse --gravity first: a bad argument is reported before the file is read
   const bool own_gravity = !opts.gravity.empty();

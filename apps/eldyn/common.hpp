@@ -37,6 +37,9 @@ struct ModelOptions {
 /// Registers MODEL, --root, --tip, --lock, --gravity and --allow-nonphysical on `sub`.
 void add_model_options(CLI::App& sub, ModelOptions& opts);
 
+/// Registers --method METHOD (recursive or lagrange; an unknown one names both) on `sub`.
+void add_method_option(CLI::App& sub, std::string& method, const std::string& help);
+
 /// Loads the model the options describe; prints every model warning to stderr as
 /// "warning: ...". Throws ModelError / std::invalid_argument on bad input.
 Model load(const ModelOptions& opts);

@@ -12,10 +12,6 @@
 namespace eldyn::cli {
 namespace {
 
-/// The algorithms that can compute the dynamics: the recursive (spatial-algebra) path and the
-/// textbook Euler-Lagrange path.
-const std::vector<std::string> kMethods{"recursive", "lagrange"};
-
 struct EvalOptions {
   ModelOptions model;
   std::string q, qd, qdd;  ///< comma-separated vectors; omitted: zero
@@ -32,23 +28,6 @@ struct Result {
   std::vector<Eigen::MatrixXd> christoffel;  ///< christoffel[k](i, j) = c_ijk
   double K = 0, P = 0;
 };
-
-// the valid methods, joined by `sep`
-std::string method_list(const std::string& sep) {
-  std::string v;
-  for (const std::string& k : kMethods) v += (v.empty() ? "" : sep) + k;
-  return v;
-}
-
-// a validator that names the valid methods when the given one is unknown
-CLI::Validator method_validator() {
-  return CLI::Validator(
-      [](std::string& m) -> std::string {
-        if (std::find(kMethods.begin(), kMethods.end(), m) != kMethods.end()) return "";
-        return "unknown method '" + m + "' (valid: " + method_list(", ") + ")";
-      },
-      "{" + method_list(",") + "}");
-}
 
 // parses the state (omitted vectors are zero) and computes every quantity
 Result compute(const Model& model, const EvalOptions& o) {
@@ -183,11 +162,9 @@ void add_eval(CLI::App& app, int& status) {
       sub->add_option("--qd", o->qd, "joint velocities (default 0)")->type_name("V1,V2,...");
   o->qdd_opt =
       sub->add_option("--qdd", o->qdd, "joint accelerations (default 0)")->type_name("V1,V2,...");
-  sub->add_option("--method", o->method,
-                  "algorithm: recursive (spatial algebra, default) or lagrange (the textbook path)")
-      ->type_name("METHOD")
-      ->check(method_validator())
-      ->capture_default_str();
+  add_method_option(*sub, o->method,
+                    "algorithm: recursive (spatial algebra, default) or lagrange (the textbook "
+                    "path)");
   sub->add_flag("--json", o->json, "print JSON instead of text");
   sub->add_flag("--christoffel", o->christoffel, "also print the Christoffel symbols c_ijk");
   sub->add_flag("--friction", o->friction, "also print the friction torque tau_f");

@@ -14,6 +14,8 @@
 #include <numbers>
 #include <set>
 
+#include "file.hpp"
+
 namespace eldyn {
 namespace {
 
@@ -460,15 +462,7 @@ Model load_dh_yaml_string(const std::string& yaml, const DhOptions& options,
 }
 
 Model load_dh_yaml(const std::string& path, const DhOptions& options) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw ModelError(path + ": no such file");
-  if (fs::is_directory(path, ec)) throw ModelError(path + ": is a directory, not a DH table");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError(path + ": cannot be read");
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw ModelError(path + ": cannot be read");
-  return load_dh_yaml_string(text, options, path);
+  return load_dh_yaml_string(detail::read_model_file(path), options, path);
 }
 
 }  // namespace eldyn

@@ -17,6 +17,8 @@
 #include <set>
 #include <sstream>
 
+#include "file.hpp"
+
 namespace eldyn {
 namespace {
 
@@ -264,15 +266,7 @@ Model load_urdf_string(const std::string& xml, const UrdfOptions& options,
 }
 
 Model load_urdf(const std::string& path, const UrdfOptions& options) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw ModelError(path + ": is a directory, not a URDF file");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw ModelError(path + ": cannot open file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw ModelError(path + ": cannot read file");
-  return load_urdf_string(text.str(), options, path);
+  return load_urdf_string(detail::read_model_file(path), options, path);
 }
 
 }  // namespace eldyn
