@@ -39,9 +39,9 @@ void forward_kinematics(const Model& model, Data& data, const VectorRef& q) {
     const Body& b = model.body(i);
     const size_t s = static_cast<size_t>(i);
     // X_0i = X_0,parent * X_tree,i * X_J(q_i)
-    const Pose X = (b.parent < 0 ? b.placement
-                                 : data.X_world[static_cast<size_t>(b.parent)] * b.placement) *
-                   joint::joint_motion(b.joint_type, b.axis, q[i]);
+    const Pose X =
+        (b.parent < 0 ? b.placement : data.X_world[static_cast<size_t>(b.parent)] * b.placement) *
+        joint::joint_motion(b.joint_type, b.axis, q[i]);
     data.X_world[s] = X;
     // z_i = R_i a_i,  p_c,i = X_0i c_i,  R_i I_i R_i^T
     data.axis_world[s] = X.linear() * b.axis;
@@ -83,7 +83,7 @@ void point_jacobian(const Model& model, const Data& data, int body, const Eigen:
 }
 
 void frame_jacobian(const Model& model, Data& data, const VectorRef& q, int frame,
-                    Eigen::Ref<Matrix6X> J) {
+                    Eigen::Ref<Matrix6X> J, ReferenceFrame rf) {
   check_index("frame", frame, static_cast<long>(model.frames().size()));
   forward_kinematics(model, data, q);
   const Frame& f = model.frames()[static_cast<size_t>(frame)];
@@ -92,8 +92,21 @@ void frame_jacobian(const Model& model, Data& data, const VectorRef& q, int fram
     J.setZero();
     return;
   }
-  point_jacobian(model, data, f.body,
-                 (data.X_world[static_cast<size_t>(f.body)] * f.pose).translation(), J);
+  // the velocity of the frame's origin o in the root axes
+  const Pose X = data.X_world[static_cast<size_t>(f.body)] * f.pose;
+  point_jacobian(model, data, f.body, X.translation(), J);
+  if (rf == ReferenceFrame::world) {
+    // the point at the root origin moving with the frame: v_0 = v_o - w x o
+    for (int j = 0; j < model.n(); ++j)
+      J.col(j).head<3>() -= J.col(j).tail<3>().cross(X.translation());
+  } else if (rf == ReferenceFrame::local) {
+    // both in the frame's axes: R^T v_o, R^T w
+    const Eigen::Matrix3d Rt = X.linear().transpose();
+    for (int j = 0; j < model.n(); ++j) {
+      const Eigen::Vector3d v = Rt * J.col(j).head<3>(), w = Rt * J.col(j).tail<3>();
+      J.col(j) << v, w;
+    }
+  }
 }
 
 void point_jacobian_derivative(const Model& model, const Data& data, int body,

@@ -29,10 +29,19 @@ ELDYN_API void com_jacobians(const Model& model, Data& data);
 ELDYN_API void point_jacobian(const Model& model, const Data& data, int body,
                               const Eigen::Vector3d& p_world, Eigen::Ref<Matrix6X> J);
 
-/// Geometric Jacobian [J_v; J_w] of a frame's origin at q (computes forward_kinematics).
+/// Where a frame's velocity [v; w] = J qd is measured and in which axes (Pinocchio's names).
+enum class ReferenceFrame {
+  local_world_aligned,  ///< v of the frame's origin, v and w in the root frame's axes
+  local,                ///< v of the frame's origin, v and w in the frame's own axes
+  world,  ///< v of the point at the root origin moving with the frame (the spatial velocity)
+};
+
+/// Geometric Jacobian [J_v; J_w] (6 x n) of a frame at q (computes forward_kinematics), in the
+/// reference frame `rf`; the columns of joints that do not move the frame are zero.
 /// @param[out] J 6 x n.
 ELDYN_API void frame_jacobian(const Model& model, Data& data, const VectorRef& q, int frame,
-                              Eigen::Ref<Matrix6X> J);
+                              Eigen::Ref<Matrix6X> J,
+                              ReferenceFrame rf = ReferenceFrame::local_world_aligned);
 
 /// Partial derivative dJ/dq_k of the point Jacobian above, analytically:
 ///   k supports j: column j turns with joint k, d col_j = z_k x col_j (revolute k), 0 (prismatic);
