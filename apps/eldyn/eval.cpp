@@ -37,30 +37,21 @@ Result compute(const Model& model, const EvalOptions& o) {
   r.qd = parse_vector("--qd", o.qd, model.n(), o.qd_opt->count() == 0);
   r.qdd = parse_vector("--qdd", o.qdd, model.n(), o.qdd_opt->count() == 0);
   Data data(model);
+  // M, C, Mdot, g, c_ijk and tau_f at (q, qd), and tau = M qdd + C qd + g + tau_f, on one path
   if (o.method == "lagrange") {
-    // tau = M qdd + C qd + g + tau_f, and M, C, g, tau_f, Mdot, christoffel on the way
     lagrange::inverse_dynamics(model, data, r.q, r.qd, r.qdd);
-    r.M = data.M;
-    r.C = data.C;
-    r.Mdot = data.Mdot;
-    r.g = data.g;
-    r.tau = data.tau;
-    r.tau_f = data.tau_f;
-    r.christoffel = data.christoffel;
-    r.K = lagrange::kinetic_energy(model, data, r.q, r.qd);
   } else {
-    // RNEA; CRBA, gravity, the O(N d) C and Mdot, the O(N d^2) Christoffel symbols, tau_f
-    rnea(model, data, r.q, r.qd, r.qdd);
-    r.tau = data.tau;
     recursive::compute_all(model, data, r.q, r.qd);
-    r.M = data.M;
-    r.C = data.C;
-    r.Mdot = data.Mdot;
-    r.g = data.g;
-    r.christoffel = data.christoffel;
-    r.tau_f = data.tau_f;
-    r.K = 0.5 * r.qd.dot(r.M * r.qd);
+    rnea(model, data, r.q, r.qd, r.qdd);
   }
+  r.M = data.M;
+  r.C = data.C;
+  r.Mdot = data.Mdot;
+  r.g = data.g;
+  r.christoffel = data.christoffel;
+  r.tau_f = data.tau_f;
+  r.tau = data.tau;
+  r.K = 0.5 * r.qd.dot(r.M * r.qd);
   r.P = lagrange::potential_energy(model, data, r.q);
   return r;
 }
