@@ -5,8 +5,7 @@
 
 namespace eldyn::detail {
 
-void throw_bad_vector(const char* name, const Eigen::Ref<const Eigen::VectorXd>& v,
-                      Eigen::Index expected) {
+void throw_bad_vector(const char* name, const VectorRef& v, Eigen::Index expected) {
   if (v.size() != expected) {
     throw ArgumentError(std::string(name) + ": expected " + std::to_string(expected) +
                         " values, got " + std::to_string(v.size()));

@@ -3,8 +3,7 @@
 
 namespace eldyn {
 
-void friction_torque(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& qd,
-                     Eigen::Ref<Eigen::VectorXd> tau_f) {
+void friction_torque(const Model& model, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> tau_f) {
   check_vector("qd", qd, model.n());
   for (int i = 0; i < model.n(); ++i) {
     tau_f[i] = friction_torque(model.body(i).friction, qd[i]);

@@ -13,6 +13,7 @@
 #include <bit>
 #include <cstdint>
 #include <eldyn/export.hpp>
+#include <eldyn/types.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -50,8 +51,7 @@ inline bool all_finite(const double* x, Eigen::Index n) {
   return (any >> 63) == 0;
 }
 /// Throws the ArgumentError that check_vector describes.
-[[noreturn]] ELDYN_API void throw_bad_vector(const char* name,
-                                             const Eigen::Ref<const Eigen::VectorXd>& v,
+[[noreturn]] ELDYN_API void throw_bad_vector(const char* name, const VectorRef& v,
                                              Eigen::Index expected);
 /// Throws the ArgumentError that check_index describes.
 [[noreturn]] ELDYN_API void throw_bad_index(const char* name, long index, long size);
@@ -61,8 +61,7 @@ inline bool all_finite(const double* x, Eigen::Index n) {
 
 /// Throws ArgumentError unless v has `expected` entries, all finite.
 /// `name` is the argument's name as the user knows it ("q", "qd", "tau").
-inline void check_vector(const char* name, const Eigen::Ref<const Eigen::VectorXd>& v,
-                         Eigen::Index expected) {
+inline void check_vector(const char* name, const VectorRef& v, Eigen::Index expected) {
   if (v.size() == expected && detail::all_finite(v.data(), v.size())) [[likely]]
     return;
   detail::throw_bad_vector(name, v, expected);

@@ -13,7 +13,7 @@ inline double friction_torque(const Friction& f, double qd) {
 }
 
 /// tau_f_i = b_i qd_i + coulomb_i(qd_i) + offset_i for every joint. @param[out] tau_f n.
-ELDYN_API void friction_torque(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& qd,
+ELDYN_API void friction_torque(const Model& model, const VectorRef& qd,
                                Eigen::Ref<Eigen::VectorXd> tau_f);
 
 }  // namespace eldyn
