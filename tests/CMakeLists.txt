@@ -34,6 +34,23 @@ foreach(v IN LISTS ELDYN_VARIANTS)
   endif()
 endforeach()
 
+# The hot path allocates nothing: its own executable, since it replaces the global operator new
+# and delete; run, like eldyn_tests, once per kernel variant this machine runs.
+add_executable(eldyn_alloc_tests allocations/test_allocations.cpp)
+target_include_directories(eldyn_alloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eldyn_alloc_tests PRIVATE eldyn GTest::gtest_main)
+target_compile_options(eldyn_alloc_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(eldyn_alloc_tests PRIVATE
+  ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+gtest_discover_tests(eldyn_alloc_tests DISCOVERY_TIMEOUT 60)
+foreach(v IN LISTS ELDYN_VARIANTS)
+  eldyn_variant_traits(${v} tag flags runs)
+  if(ELDYN_CPU_RUNS_${tag})
+    gtest_discover_tests(eldyn_alloc_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "isa_${v}/"
+                         PROPERTIES ENVIRONMENT ELDYN_ISA=${v})
+  endif()
+endforeach()
+
 # The library's private pieces against their references: the packed algebra against
 # spatial.hpp, the vectorized sin/cos against libm (compiled here, with the test's flags).
 add_executable(eldyn_internal_tests internal/test_packed.cpp internal/test_sincos.cpp

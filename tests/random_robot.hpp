@@ -3,6 +3,7 @@
 // and friction.
 #pragma once
 
+#include <eldyn/identities.hpp>
 #include <eldyn/model_builder.hpp>
 #include <random>
 #include <string>
@@ -98,11 +99,10 @@ inline Model random_robot(std::mt19937_64& rng, const RandomRobotOptions& opt = 
   return b.build();
 }
 
-/// A random state: q in the joint limits (or [-pi, pi]), qd and qdd in [-2, 2].
-struct State {
-  Eigen::VectorXd q, qd, qdd;
-};
+/// A state of the robot (the states the identities are measured at).
+using State = identities::State;
 
+/// A random state: q in the joint limits (or [-pi, pi]), qd and qdd in [-2, 2].
 inline State random_state(const Model& model, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> U(-1, 1);
   State s{Eigen::VectorXd(model.n()), Eigen::VectorXd(model.n()), Eigen::VectorXd(model.n())};

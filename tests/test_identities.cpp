@@ -1,268 +1,327 @@
-// Identities of the Euler-Lagrange model on random robots (chains and trees, revolute and
-// prismatic, fixed joints, rotor inertia, friction), and the analytic derivatives against
-// five-point finite differences.
+// The identities of the Euler-Lagrange model: every property `eldyn check` verifies
+// (eldyn/identities.hpp), through the same functions and to the tolerance each documents, on
+// the bundled models and on random robots (chains and trees, revolute and prismatic, fixed
+// joints, rotor inertia, friction), on both paths; and identities `eldyn check` does not verify,
+// against finite differences of the kinematics and the energies alone.
 #include <gtest/gtest.h>
 
 #include <eldyn/eldyn.hpp>
+#include <sstream>
 
-#include "random_robot.hpp"
+#include "expect.hpp"
 
 namespace {
 
 using eldyn::Data;
 using eldyn::Model;
-using eldyn::testing::relative_error;
+using eldyn::identities::five_point;
+using eldyn::identities::Path;
+using eldyn::identities::Property;
+using eldyn::testing::agree;
+using eldyn::testing::State;
+using eldyn::testing::TestRobot;
 namespace lagrange = eldyn::lagrange;
 
-// Five-point central difference of f along t at 0: (f(-2h) - 8 f(-h) + 8 f(h) - f(2h)) / 12h.
-template <class F>
-Eigen::MatrixXd five_point(F f, double h) {
-  return (f(-2 * h) - 8 * f(-h) + 8 * f(h) - f(2 * h)) / (12 * h);
+constexpr Path kPaths[] = {Path::recursive, Path::lagrange};
+
+// finite-difference step; truncation ~h^4, rounding ~eps/h
+constexpr double kFd = 1e-3;
+// relative tolerance of a quantity against its 5-point finite difference
+constexpr double kFdTolerance = 1e-8;
+
+// "<where>, <path> path"
+std::string on(const std::string& where, Path path) {
+  std::string s = where;
+  s += ", ";
+  s += eldyn::identities::to_string(path);
+  s += " path";
+  return s;
 }
 
-constexpr double kFd = 1e-3;  // finite-difference step; truncation ~h^4, rounding ~eps/h
-
-class RandomRobots : public ::testing::Test {
- protected:
-  std::mt19937_64 rng{20261213};
-};
-
-TEST_F(RandomRobots, SkewSymmetryAndMdotEqualsCPlusCTranspose) {
-  double worst_skew = 0, worst_mdot = 0;
-  for (int r = 0; r < 100; ++r) {
-    const Model model = eldyn::testing::random_robot(rng);
-    Data data(model);
-    for (int s = 0; s < 10; ++s) {
-      const auto x = eldyn::testing::random_state(model, rng);
-      lagrange::compute_all(model, data, x.q, x.qd);
-      const Eigen::MatrixXd N = data.Mdot - 2 * data.C;
-      const double scale = data.Mdot.norm() + data.C.norm() + 1e-12;
-      worst_skew = std::max(worst_skew, (N + N.transpose()).norm() / scale);
-      worst_mdot = std::max(worst_mdot, relative_error(data.C + data.C.transpose(), data.Mdot));
-      // x^T N x = 0 for any x
-      const Eigen::VectorXd v = Eigen::VectorXd::Random(model.n());
-      EXPECT_LT(std::abs(v.dot(N * v)), 1e-9 * scale * v.squaredNorm());
-    }
-  }
-  EXPECT_LT(worst_skew, 1e-9);
-  EXPECT_LT(worst_mdot, 1e-9);
+// Success when `value` passes p; the failure names where, the property, the value, the
+// tolerance and the measure.
+::testing::AssertionResult holds(const std::string& where, const Property& p, double value) {
+  if (eldyn::identities::passes(p, value)) return ::testing::AssertionSuccess();
+  std::ostringstream os;
+  os.precision(3);
+  os << where << ": " << p.name << ": " << value << (p.lower_bound ? " <= " : " > ") << "tolerance "
+     << p.tolerance << " (" << p.measure << ")";
+  return ::testing::AssertionFailure() << os.str();
 }
 
-TEST_F(RandomRobots, MassMatrixIsSymmetricPositiveDefinite) {
-  for (int r = 0; r < 100; ++r) {
-    const Model model = eldyn::testing::random_robot(rng);
-    Data data(model);
-    const auto x = eldyn::testing::random_state(model, rng);
-    lagrange::mass_matrix(model, data, x.q);
-    EXPECT_LT((data.M - data.M.transpose()).norm(), 1e-14 * data.M.norm());
-    EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(data.M).info(), Eigen::Success);
+// every property of `eldyn check` at x, on both paths
+void expect_properties_hold(TestRobot& robot, const State& x, const std::string& at) {
+  Data data(robot.model);
+  for (const Property& p : eldyn::identities::properties()) {
+    // M symmetric holds by construction on both paths (crba and lagrange::mass_matrix write M_ij
+    // and M_ji from one value); test_crba.cpp compares both triangles with the textbook path
+    if (p.name == "M symmetric") continue;
+    for (Path path : kPaths)
+      EXPECT_TRUE(holds(on(at, path), p, p.error(robot.model, data, x, path)));
   }
 }
 
-TEST_F(RandomRobots, MassMatrixDerivativesMatchFiniteDifferences) {
-  double worst = 0;
-  for (int r = 0; r < 50; ++r) {
-    const Model model = eldyn::testing::random_robot(rng);
+TEST(Identities, HoldOnTheBundledModelsOnBothPaths) {
+  auto robots = eldyn::testing::bundled_robots(2000);
+  ASSERT_GE(robots.size(), 7u);
+  eldyn::testing::for_each_state(robots, 200, expect_properties_hold);
+}
+
+TEST(Identities, HoldOnRandomRobotsOnBothPaths) {
+  auto robots = eldyn::testing::random_robots(40000, 100);
+  eldyn::testing::for_each_state(robots, 5, expect_properties_hold);
+}
+
+// M(q) on `path`
+const Eigen::MatrixXd& mass(const Model& model, Data& data, const Eigen::VectorXd& q, Path path) {
+  if (path == Path::recursive)
+    eldyn::crba(model, data, q);
+  else
+    lagrange::mass_matrix(model, data, q);
+  return data.M;
+}
+
+// q with q_k moved by t
+Eigen::VectorXd moved(const Eigen::VectorXd& q, int k, double t) {
+  Eigen::VectorXd out = q;
+  out[k] += t;
+  return out;
+}
+
+// the analytic dM/dq_k (lagrange::mass_matrix_derivatives) against finite differences of M
+TEST(Identities, MassMatrixDerivativesMatchFiniteDifferences) {
+  auto robots = eldyn::testing::random_robots(41000, 50);
+  eldyn::testing::for_each_state(
+      robots, 1, [](TestRobot& robot, const State& x, const std::string& at) {
+        const Model& model = robot.model;
+        Data data(model), fd(model);
+        lagrange::mass_matrix_derivatives(model, data, x.q);
+        for (int k = 0; k < model.n(); ++k) {
+          const Eigen::MatrixXd dM_fd = five_point(
+              [&](double t) { return mass(model, fd, moved(x.q, k, t), Path::lagrange); }, kFd);
+          EXPECT_TRUE(agree(at, "dM/dq_" + std::to_string(k), data.dM[static_cast<size_t>(k)],
+                            dM_fd, data.M.norm(), kFdTolerance));
+        }
+      });
+}
+
+// C = 1/2 (Mdot + A - A^T), A's column j = dM/dq_j qd: the Christoffel form of C, with Mdot
+// and every dM/dq_j by finite differences of M alone
+void expect_coriolis_from_mass_matrix(TestRobot& robot, const State& x, const std::string& at) {
+  const Model& model = robot.model;
+  const int n = model.n();
+  for (Path path : kPaths) {
     Data data(model), fd(model);
-    const auto x = eldyn::testing::random_state(model, rng);
-    lagrange::mass_matrix_derivatives(model, data, x.q);
-    for (int k = 0; k < model.n(); ++k) {
-      const Eigen::MatrixXd dM_fd = five_point(
-          [&](double t) {
-            Eigen::VectorXd q = x.q;
-            q[k] += t;
-            lagrange::mass_matrix(model, fd, q);
-            return Eigen::MatrixXd(fd.M);
-          },
-          kFd);
-      worst = std::max(
-          worst, (data.dM[static_cast<size_t>(k)] - dM_fd).norm() / std::max(data.M.norm(), 1e-12));
-    }
-  }
-  EXPECT_LT(worst, 1e-8);
-}
-
-TEST_F(RandomRobots, ChristoffelSymbolsAreSymmetricAndGiveC) {
-  for (int r = 0; r < 50; ++r) {
-    const Model model = eldyn::testing::random_robot(rng);
-    Data data(model);
-    const auto x = eldyn::testing::random_state(model, rng);
-    lagrange::coriolis_matrix(model, data, x.q, x.qd);
-    const int n = model.n();
-    const double scale = data.M.norm();
-    for (int k = 0; k < n; ++k) {
-      const Eigen::MatrixXd& G = data.christoffel[static_cast<size_t>(k)];
-      // c_ijk = c_jik
-      EXPECT_LT((G - G.transpose()).norm(), 1e-12 * scale);
-      // sum_i c_ijk qd_i = C_kj
-      for (int j = 0; j < n; ++j) {
-        double Ckj = 0;
-        for (int i = 0; i < n; ++i) Ckj += G(i, j) * x.qd[i];
-        EXPECT_NEAR(Ckj, data.C(k, j), 1e-12 * scale);
-      }
-    }
-    // C(q, 0) = 0
-    lagrange::coriolis_matrix(model, data, x.q, Eigen::VectorXd::Zero(n));
-    EXPECT_EQ(data.C.norm(), 0.0);
+    const double h = kFd / std::max(1.0, x.qd.lpNorm<Eigen::Infinity>());
+    const Eigen::MatrixXd Mdot =
+        five_point([&](double t) { return mass(model, fd, x.q + t * x.qd, path); }, h);
+    Eigen::MatrixXd A(n, n);
+    for (int j = 0; j < n; ++j)
+      A.col(j) =
+          five_point([&](double t) { return mass(model, fd, moved(x.q, j, t), path); }, kFd) * x.qd;
+    if (path == Path::recursive)
+      eldyn::recursive::coriolis_matrix(model, data, x.q, x.qd);
+    else
+      lagrange::coriolis_matrix(model, data, x.q, x.qd);
+    EXPECT_TRUE(agree(on(at, path), "C against 1/2 (Mdot + A - A^T) by finite differences of M",
+                      data.C, 0.5 * (Mdot + A - A.transpose()),
+                      mass(model, fd, x.q, path).norm() * x.qd.norm(), kFdTolerance));
   }
 }
 
-TEST_F(RandomRobots, JacobiansMatchFiniteDifferencesOfPositionsAndOrientations) {
-  double worst_v = 0, worst_w = 0, worst_dot = 0;
-  for (int r = 0; r < 50; ++r) {
-    const Model model = eldyn::testing::random_robot(rng);
-    const int n = model.n();
-    Data data(model), fd(model);
-    const auto x = eldyn::testing::random_state(model, rng);
-    eldyn::forward_kinematics(model, data, x.q);
-    eldyn::com_jacobians(model, data);
-    for (int i = 0; i < n; ++i) {
-      const size_t s = static_cast<size_t>(i);
-      const Eigen::Matrix3d R = data.X_world[s].linear();
-      for (int k = 0; k < n; ++k) {
-        auto at = [&](double t) {
-          Eigen::VectorXd q = x.q;
-          q[k] += t;
-          eldyn::forward_kinematics(model, fd, q);
-          Eigen::MatrixXd out(3, 4);
-          out << fd.com_world[s], fd.X_world[s].linear();
-          return out;
-        };
-        const Eigen::MatrixXd d = five_point(at, kFd);
-        // J_v,i col k = dp_c,i/dq_k;  [J_w,i col k]x = dR_i/dq_k R_i^T
-        const Eigen::Matrix3d W = d.rightCols<3>() * R.transpose();
-        const Eigen::Vector3d w(W(2, 1), W(0, 2), W(1, 0));
-        worst_v = std::max(worst_v, (data.Jv[s].col(k) - d.col(0)).norm());
-        worst_w = std::max(worst_w, (data.Jw[s].col(k) - w).norm());
-      }
-      // Jdot of the centre of mass point = dJ/dt along qd
-      eldyn::Matrix6X Jdot(6, n);
-      eldyn::point_jacobian_dot(model, data, i, data.com_world[s], x.qd, Jdot);
-      const Eigen::MatrixXd Jdot_fd = five_point(
-          [&](double t) {
-            eldyn::forward_kinematics(model, fd, x.q + t * x.qd);
-            eldyn::Matrix6X J(6, n);
-            // the same material point: the centre of mass of body i
-            eldyn::point_jacobian(model, fd, i, fd.com_world[s], J);
-            return Eigen::MatrixXd(J);
-          },
-          kFd);
-      worst_dot = std::max(worst_dot, (Jdot - Jdot_fd).norm() / std::max(1.0, Jdot.norm()));
-    }
-  }
-  EXPECT_LT(worst_v, 1e-9);
-  EXPECT_LT(worst_w, 1e-9);
-  EXPECT_LT(worst_dot, 1e-8);
+TEST(Identities, CoriolisMatrixIsTheChristoffelFormOfFiniteDifferencesOfM) {
+  auto robots = eldyn::testing::random_robots(42000, 50);
+  eldyn::testing::for_each_state(robots, 1, expect_coriolis_from_mass_matrix);
 }
 
-TEST_F(RandomRobots, GravityIsTheGradientOfPotentialEnergy) {
-  double worst = 0;
-  for (int r = 0; r < 50; ++r) {
-    const Model model = eldyn::testing::random_robot(rng);
-    Data data(model), fd(model);
-    const auto x = eldyn::testing::random_state(model, rng);
-    lagrange::gravity(model, data, x.q);
-    Eigen::VectorXd g_fd(model.n());
-    for (int k = 0; k < model.n(); ++k)
-      g_fd[k] = five_point(
-          [&](double t) {
-            Eigen::VectorXd q = x.q;
-            q[k] += t;
-            return Eigen::MatrixXd::Constant(1, 1, lagrange::potential_energy(model, fd, q));
-          },
-          kFd)(0, 0);
-    worst = std::max(worst, relative_error(data.g, g_fd, 1e-6));
-  }
-  EXPECT_LT(worst, 1e-8);
-}
-
-// d/dt (dL/dqd) - dL/dq = tau - tau_f, every derivative of the Lagrangian L = K - P taken by
-// finite differences of the energies alone: this checks M, C and g together.
-TEST_F(RandomRobots, EulerLagrangeEquationsHoldByFiniteDifferencesOfTheEnergy) {
-  double worst = 0;
-  for (int r = 0; r < 50; ++r) {
-    const Model model = eldyn::testing::random_robot(rng);
-    const int n = model.n();
-    Data data(model), fd(model);
-    const auto x = eldyn::testing::random_state(model, rng);
-    lagrange::inverse_dynamics(model, data, x.q, x.qd, x.qdd);
-    const Eigen::VectorXd rigid = data.tau - data.tau_f;
-    // d/dt (M qd) along q(t) = q + qd t + qdd t^2 / 2
-    const Eigen::VectorXd ddt = five_point(
-        [&](double t) {
-          const Eigen::VectorXd qt = x.q + t * x.qd + 0.5 * t * t * x.qdd;
-          const Eigen::VectorXd qdt = x.qd + t * x.qdd;
-          lagrange::mass_matrix(model, fd, qt);
-          return Eigen::MatrixXd(fd.M * qdt);
-        },
-        kFd);
-    // dL/dq_k = dK/dq_k - dP/dq_k
-    Eigen::VectorXd dLdq(n);
-    for (int k = 0; k < n; ++k)
-      dLdq[k] = five_point(
-          [&](double t) {
-            Eigen::VectorXd q = x.q;
-            q[k] += t;
-            const double L = lagrange::kinetic_energy(model, fd, q, x.qd) -
-                             lagrange::potential_energy(model, fd, q);
-            return Eigen::MatrixXd::Constant(1, 1, L);
-          },
-          kFd)(0, 0);
-    worst = std::max(worst, relative_error(ddt - dLdq, rigid, 1e-6));
-  }
-  EXPECT_LT(worst, 1e-8);
-}
-
-TEST_F(RandomRobots, ForwardDynamicsInvertsInverseDynamics) {
-  double worst = 0;
-  for (int r = 0; r < 100; ++r) {
-    const Model model = eldyn::testing::random_robot(rng);
-    Data data(model);
-    const auto x = eldyn::testing::random_state(model, rng);
-    eldyn::ExternalWrench w{static_cast<int>(rng() % static_cast<unsigned>(model.n())),
-                            eldyn::testing::random_vector(rng, 0.2),
-                            eldyn::testing::random_vector(rng, 10),
-                            eldyn::testing::random_vector(rng, 2)};
-    lagrange::inverse_dynamics(model, data, x.q, x.qd, x.qdd, {&w, 1});
-    const Eigen::VectorXd tau = data.tau;
-    lagrange::forward_dynamics(model, data, x.q, x.qd, tau, {&w, 1});
-    worst = std::max(worst, relative_error(data.qdd, x.qdd));
-  }
-  EXPECT_LT(worst, 1e-9);
-}
-
-// An external wrench's generalized force is its virtual work: tau_k = f . dx/dq_k + n . w_k.
-TEST_F(RandomRobots, ExternalWrenchGeneralizedForceIsVirtualWork) {
-  for (int r = 0; r < 30; ++r) {
-    const Model model = eldyn::testing::random_robot(rng);
-    const int n = model.n();
-    Data data(model), fd(model);
-    const auto x = eldyn::testing::random_state(model, rng);
-    const int body = static_cast<int>(rng() % static_cast<unsigned>(n));
-    eldyn::ExternalWrench w{body, eldyn::testing::random_vector(rng, 0.2),
-                            eldyn::testing::random_vector(rng, 10),
-                            eldyn::testing::random_vector(rng, 2)};
-    Eigen::VectorXd tau(n);
-    lagrange::generalized_forces(model, data, x.q, {&w, 1}, tau);
-    const Eigen::Matrix3d R = data.X_world[static_cast<size_t>(body)].linear();
+// [J_v,i col k, dR_i/dq_k R_i^T as a vector] against finite differences of p_c,i and R_i, and
+// Jdot of the centre of mass against finite differences of its Jacobian along qd
+void expect_jacobians_match_finite_differences(TestRobot& robot, const State& x,
+                                               const std::string& at) {
+  const Model& model = robot.model;
+  const int n = model.n();
+  Data data(model), fd(model);
+  eldyn::forward_kinematics(model, data, x.q);
+  eldyn::com_jacobians(model, data);
+  for (int i = 0; i < n; ++i) {
+    const size_t s = static_cast<size_t>(i);
+    const Eigen::Matrix3d R = data.X_world[s].linear();
     for (int k = 0; k < n; ++k) {
       const Eigen::MatrixXd d = five_point(
           [&](double t) {
-            Eigen::VectorXd q = x.q;
-            q[k] += t;
-            eldyn::forward_kinematics(model, fd, q);
-            const Eigen::Isometry3d X = fd.X_world[static_cast<size_t>(body)];
+            eldyn::forward_kinematics(model, fd, moved(x.q, k, t));
             Eigen::MatrixXd out(3, 4);
-            out << X * w.point, X.linear();
+            out << fd.com_world[s], fd.X_world[s].linear();
             return out;
           },
           kFd);
+      // J_v,i col k = dp_c,i/dq_k;  [J_w,i col k]x = dR_i/dq_k R_i^T
       const Eigen::Matrix3d W = d.rightCols<3>() * R.transpose();
-      const double work =
-          w.force.dot(d.col(0)) + w.moment.dot(Eigen::Vector3d(W(2, 1), W(0, 2), W(1, 0)));
-      EXPECT_NEAR(tau[k], work, 1e-8 * (1 + std::abs(work)));
+      const std::string jk = std::to_string(i) + " col " + std::to_string(k);
+      EXPECT_TRUE(agree(at, "J_v," + jk, data.Jv[s].col(k), d.col(0), 1, kFdTolerance));
+      EXPECT_TRUE(agree(at, "J_w," + jk, data.Jw[s].col(k),
+                        Eigen::Vector3d(W(2, 1), W(0, 2), W(1, 0)), 1, kFdTolerance));
     }
+    // Jdot of the centre of mass = dJ/dt along qd, of the same material point
+    eldyn::Matrix6X Jdot(6, n);
+    eldyn::point_jacobian_dot(model, data, i, data.com_world[s], x.qd, Jdot);
+    const Eigen::MatrixXd Jdot_fd = five_point(
+        [&](double t) {
+          eldyn::forward_kinematics(model, fd, x.q + t * x.qd);
+          eldyn::Matrix6X J(6, n);
+          eldyn::point_jacobian(model, fd, i, fd.com_world[s], J);
+          return Eigen::MatrixXd(J);
+        },
+        kFd);
+    EXPECT_TRUE(agree(at, "Jdot of the centre of mass of body " + std::to_string(i), Jdot, Jdot_fd,
+                      1, kFdTolerance));
   }
+}
+
+TEST(Identities, JacobiansMatchFiniteDifferencesOfPositionsAndOrientations) {
+  auto robots = eldyn::testing::random_robots(43000, 50);
+  eldyn::testing::for_each_state(robots, 1, expect_jacobians_match_finite_differences);
+}
+
+// g = dP/dq on both paths, P = lagrange::potential_energy by finite differences
+void expect_gravity_is_gradient(TestRobot& robot, const State& x, const std::string& at) {
+  const Model& model = robot.model;
+  Data data(model), fd(model);
+  Eigen::VectorXd g_fd(model.n());
+  for (int k = 0; k < model.n(); ++k)
+    g_fd[k] = five_point(
+        [&](double t) { return lagrange::potential_energy(model, fd, moved(x.q, k, t)); }, kFd);
+  // the natural size of g: the weight of the robot times a metre
+  double weight = 0;
+  for (const eldyn::Body& b : model.bodies()) weight += b.inertia.mass * model.gravity().norm();
+  lagrange::gravity(model, data, x.q);
+  EXPECT_TRUE(agree(on(at, Path::lagrange), "g against dP/dq", data.g, g_fd, weight, kFdTolerance));
+  eldyn::recursive::gravity(model, data, x.q);
+  EXPECT_TRUE(
+      agree(on(at, Path::recursive), "g against dP/dq", data.g, g_fd, weight, kFdTolerance));
+}
+
+TEST(Identities, GravityIsTheGradientOfPotentialEnergy) {
+  auto robots = eldyn::testing::random_robots(44000, 50);
+  eldyn::testing::for_each_state(robots, 1, expect_gravity_is_gradient);
+}
+
+// d/dt (dL/dqd) - dL/dq = tau - tau_f on `path`, every derivative of the Lagrangian
+// L = 1/2 qd^T M qd - P taken by finite differences: this checks M, C and g together
+void expect_euler_lagrange(const Model& model, const State& x, const std::string& at, Path path) {
+  const int n = model.n();
+  Data data(model), fd(model);
+  if (path == Path::recursive)
+    eldyn::rnea(model, data, x.q, x.qd, x.qdd);
+  else
+    lagrange::inverse_dynamics(model, data, x.q, x.qd, x.qdd);
+  Eigen::VectorXd tau_f(n);
+  eldyn::friction_torque(model, x.qd, tau_f);
+  // d/dt (M qd) along q(t) = q + qd t + qdd t^2 / 2
+  const Eigen::VectorXd ddt = five_point(
+      [&](double t) -> Eigen::VectorXd {
+        return mass(model, fd, x.q + t * x.qd + 0.5 * t * t * x.qdd, path) * (x.qd + t * x.qdd);
+      },
+      kFd);
+  // dL/dq_k
+  Eigen::VectorXd dLdq(n);
+  for (int k = 0; k < n; ++k)
+    dLdq[k] = five_point(
+        [&](double t) {
+          const Eigen::VectorXd q = moved(x.q, k, t);
+          return 0.5 * x.qd.dot(mass(model, fd, q, path) * x.qd) -
+                 lagrange::potential_energy(model, fd, q);
+        },
+        kFd);
+  EXPECT_TRUE(agree(on(at, path), "tau - tau_f against d/dt dL/dqd - dL/dq", data.tau - tau_f,
+                    ddt - dLdq, 1e-6, kFdTolerance));
+}
+
+TEST(Identities, EulerLagrangeEquationsHoldByFiniteDifferencesOfTheEnergy) {
+  auto robots = eldyn::testing::random_robots(45000, 50);
+  eldyn::testing::for_each_state(robots, 1,
+                                 [](TestRobot& robot, const State& x, const std::string& at) {
+                                   for (Path path : kPaths)
+                                     expect_euler_lagrange(robot.model, x, at, path);
+                                 });
+}
+
+// A random wrench on a random body of `model`.
+eldyn::ExternalWrench random_wrench(const Model& model, std::mt19937_64& rng) {
+  return {static_cast<int>(rng() % static_cast<unsigned>(model.n())),
+          eldyn::testing::random_vector(rng, 0.2), eldyn::testing::random_vector(rng, 10),
+          eldyn::testing::random_vector(rng, 2)};
+}
+
+// forward dynamics of the inverse dynamics gives back qdd, with a wrench, on both paths
+void expect_forward_inverts_inverse(TestRobot& robot, const State& x, const std::string& at) {
+  const Model& model = robot.model;
+  Data data(model);
+  const eldyn::ExternalWrench w = random_wrench(model, robot.rng);
+  lagrange::inverse_dynamics(model, data, x.q, x.qd, x.qdd, {&w, 1});
+  lagrange::forward_dynamics(model, data, x.q, x.qd, Eigen::VectorXd(data.tau), {&w, 1});
+  EXPECT_TRUE(agree(on(at, Path::lagrange), "qdd of forward_dynamics(inverse_dynamics)", data.qdd,
+                    x.qdd, 1e-9, eldyn::testing::kExactSolve));
+  eldyn::rnea(model, data, x.q, x.qd, x.qdd, {&w, 1});
+  eldyn::aba(model, data, x.q, x.qd, Eigen::VectorXd(data.tau), {&w, 1});
+  EXPECT_TRUE(agree(on(at, Path::recursive), "qdd of aba(rnea)", data.qdd, x.qdd, 1e-9,
+                    eldyn::testing::kExactSolve));
+}
+
+TEST(Identities, ForwardDynamicsInvertsInverseDynamics) {
+  auto robots = eldyn::testing::random_robots(46000, 100);
+  eldyn::testing::for_each_state(robots, 1, expect_forward_inverts_inverse);
+}
+
+// the virtual work of wrench w along q_k: f . dx/dq_k + n . w_k, x its point, w_k the angular
+// velocity of its body for unit qd_k, by finite differences
+Eigen::VectorXd virtual_work(const Model& model, const State& x, const eldyn::ExternalWrench& w) {
+  Data data(model), fd(model);
+  eldyn::forward_kinematics(model, data, x.q);
+  const Eigen::Matrix3d R = data.X_world[static_cast<size_t>(w.body)].linear();
+  Eigen::VectorXd work(model.n());
+  for (int k = 0; k < model.n(); ++k) {
+    const Eigen::MatrixXd d = five_point(
+        [&](double t) {
+          eldyn::forward_kinematics(model, fd, moved(x.q, k, t));
+          const Eigen::Isometry3d X = fd.X_world[static_cast<size_t>(w.body)];
+          Eigen::MatrixXd out(3, 4);
+          out << X * w.point, X.linear();
+          return out;
+        },
+        kFd);
+    const Eigen::Matrix3d W = d.rightCols<3>() * R.transpose();
+    work[k] = w.force.dot(d.col(0)) + w.moment.dot(Eigen::Vector3d(W(2, 1), W(0, 2), W(1, 0)));
+  }
+  return work;
+}
+
+// the generalized force of a wrench is its virtual work: lagrange::generalized_forces, and the
+// change of rnea's tau when the wrench is applied
+void expect_wrench_does_virtual_work(TestRobot& robot, const State& x, const std::string& at) {
+  const Model& model = robot.model;
+  Data data(model);
+  const eldyn::ExternalWrench w = random_wrench(model, robot.rng);
+  const Eigen::VectorXd work = virtual_work(model, x, w);
+  const double size = w.force.norm() + w.moment.norm();
+  Eigen::VectorXd tau(model.n());
+  lagrange::generalized_forces(model, data, x.q, {&w, 1}, tau);
+  EXPECT_TRUE(agree(on(at, Path::lagrange),
+                    "generalized force of a wrench against its virtual "
+                    "work",
+                    tau, work, size, kFdTolerance));
+  eldyn::rnea(model, data, x.q, x.qd, x.qdd);
+  const Eigen::VectorXd without = data.tau;
+  eldyn::rnea(model, data, x.q, x.qd, x.qdd, {&w, 1});
+  EXPECT_TRUE(agree(on(at, Path::recursive),
+                    "tau without - tau with a wrench against its "
+                    "virtual work",
+                    without - data.tau, work, size, kFdTolerance));
+}
+
+TEST(Identities, ExternalWrenchGeneralizedForceIsVirtualWork) {
+  auto robots = eldyn::testing::random_robots(47000, 30);
+  eldyn::testing::for_each_state(robots, 1, expect_wrench_does_virtual_work);
 }
 
 TEST(Friction, ViscousCoulombAndOffsetWithSignedDirections) {

@@ -1,5 +1,6 @@
-// eldyn check MODEL [--samples N] [--seed S]: verifies the identities of check.hpp at N random
-// states and prints one line per property with the worst error found; exit 1 if one fails.
+// eldyn check MODEL [--samples N] [--seed S]: verifies the identities of eldyn/identities.hpp at
+// N random states and prints one line per property with the worst error found; exit 1 if one
+// fails.
 #include "check.hpp"
 
 #include <algorithm>
@@ -16,6 +17,8 @@
 namespace eldyn::cli {
 namespace {
 
+using identities::Property;
+
 struct CheckOptions {
   ModelOptions model;
   int samples = 20;
@@ -30,9 +33,19 @@ struct Worst {
   bool finite = true;
 };
 
+// the error measure of every property at state s, on the path `method` names
+std::vector<double> property_errors(const Model& model, Data& data, const State& s,
+                                    const std::string& method) {
+  const identities::Path path =
+      method == "recursive" ? identities::Path::recursive : identities::Path::lagrange;
+  std::vector<double> e;
+  for (const Property& p : identities::properties()) e.push_back(p.error(model, data, s, path));
+  return e;
+}
+
 // folds the errors of one sample into the worst values so far
 void update(std::vector<Worst>& worst, const std::vector<double>& e, int sample) {
-  const auto& props = properties();
+  const auto& props = identities::properties();
   for (size_t p = 0; p < e.size(); ++p) {
     Worst& w = worst[p];
     if (!std::isfinite(e[p]) && !(props[p].lower_bound && e[p] < 0)) {
@@ -46,8 +59,7 @@ void update(std::vector<Worst>& worst, const std::vector<double>& e, int sample)
 
 // whether a worst value passes its property's tolerance
 bool passes(const Property& p, const Worst& w) {
-  if (!w.finite) return false;
-  return p.lower_bound ? w.value > p.tolerance : w.value <= p.tolerance;
+  return w.finite && identities::passes(p, w.value);
 }
 
 // the report; returns the number of failed properties through `failed`
@@ -56,7 +68,7 @@ std::string report(const Model& model, const CheckOptions& o, const std::vector<
   Table t({"property", "worst", "at sample", "tolerance", "result", "error measure"},
           {false, true, true, true, false, false});
   failed = 0;
-  const auto& props = properties();
+  const auto& props = identities::properties();
   for (size_t p = 0; p < props.size(); ++p) {
     const bool ok = passes(props[p], worst[p]);
     failed += ok ? 0 : 1;
@@ -133,11 +145,11 @@ void add_check(CLI::App& app, int& status) {
     const Model model = load(o->model);
     Data data(model);
     std::mt19937_64 rng(o->seed);
-    std::vector<Worst> worst(properties().size());
+    std::vector<Worst> worst(identities::properties().size());
     // every sample: a random state, the error of each property
     for (int k = 0; k < o->samples; ++k) {
       const State s = random_state(model, rng);
-      update(worst, property_errors(model, data, s, o->method == "recursive"), k);
+      update(worst, property_errors(model, data, s, o->method), k);
     }
     int failed = 0;
     std::cout << report(model, *o, worst, failed);

@@ -20,6 +20,7 @@
 #include <eldyn/data.hpp>
 #include <eldyn/error.hpp>
 #include <eldyn/friction.hpp>
+#include <eldyn/identities.hpp>
 #include <eldyn/io/dh.hpp>
 #include <eldyn/io/load.hpp>
 #include <eldyn/io/urdf.hpp>

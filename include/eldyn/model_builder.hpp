@@ -4,8 +4,16 @@
 //   b.set_gravity({0, -9.81, 0});
 //   b.add_link({.name = "link1", .parent = "base",
 //               .joint = {.name = "joint1", .type = eldyn::JointKind::revolute},
-//               .inertia = {2.0, {0.5, 0, 0}, eldyn::Matrix3d::Identity() * 0.2}});
+//               .inertia = {2.0, {0.5, 0, 0}, Eigen::Matrix3d::Identity() * 0.2}});
+//   b.add_link({.name = "link2", .parent = "link1",
+//               .joint = {.name = "joint2", .type = eldyn::JointKind::revolute,
+//                         .placement = eldyn::Pose(Eigen::Translation3d(1, 0, 0))},
+//               .inertia = {1.0, {0.4, 0, 0}, Eigen::Matrix3d::Identity() * 0.1}});
 //   eldyn::Model model = b.build();
+//
+// (a planar arm in the x-y plane, both joints about z; tests/test_model_builder_example.cpp
+// compiles this code. The members a designated initializer leaves out keep their defaults, on
+// which g++ -Wextra warns: -Wno-missing-field-initializers.)
 //
 // Links welded by a fixed joint are merged into their parent body: mass, centre of mass and
 // inertia are lumped (parallel-axis theorem) and the link stays reachable as a Frame.

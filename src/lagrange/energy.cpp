@@ -37,7 +37,9 @@ double potential_energy(const Model& model, Data& data, const VectorRef& q) {
 double kinetic_energy(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
   check_vector("qd", qd, model.n());
   mass_matrix(model, data, q);
-  return 0.5 * qd.dot(data.M * qd);
+  // M qd into a Data buffer: no heap temporary
+  data.tmp_n.noalias() = data.M * qd;
+  return 0.5 * qd.dot(data.tmp_n);
 }
 
 }  // namespace eldyn::lagrange

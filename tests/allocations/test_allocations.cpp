@@ -1,0 +1,354 @@
+// The hot path allocates nothing: every algorithm of both paths, run on a Data built
+// beforehand, makes no heap allocation. Its own executable, because it replaces the global
+// allocation functions: malloc and its family (Eigen allocates with malloc, not with operator
+// new), forwarded to glibc's own, and every form of operator new and delete (plain, array,
+// nothrow, aligned, sized), all on malloc / aligned_alloc and free, so that the sanitizers see
+// no alloc-dealloc mismatch. Under AddressSanitizer, which owns malloc, only operator new is
+// counted.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <eldyn/eldyn.hpp>
+#include <functional>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "expect.hpp"
+
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kCountsMalloc = false;
+#else
+constexpr bool kCountsMalloc = true;
+#endif
+
+std::atomic<long> g_allocations{0};
+thread_local bool g_counting = false;
+
+// one more allocation, while counting
+void count() {
+  if (g_counting) ++g_allocations;
+}
+
+}  // namespace
+
+#if !defined(__SANITIZE_ADDRESS__)
+// --- malloc and its family: counted, then glibc's allocator ---
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void* __libc_memalign(std::size_t align, std::size_t size);
+void __libc_free(void* p);
+
+void* malloc(std::size_t size) noexcept {
+  count();
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size) noexcept {
+  count();
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) noexcept {
+  count();
+  return __libc_realloc(p, size);
+}
+void* aligned_alloc(std::size_t align, std::size_t size) noexcept {
+  count();
+  return __libc_memalign(align, size);
+}
+void* memalign(std::size_t align, std::size_t size) noexcept {
+  count();
+  return __libc_memalign(align, size);
+}
+int posix_memalign(void** out, std::size_t align, std::size_t size) noexcept {
+  count();
+  void* p = __libc_memalign(align, size);
+  if (p == nullptr) return ENOMEM;
+  *out = p;
+  return 0;
+}
+void free(void* p) noexcept {
+  __libc_free(p);
+}
+}  // extern "C"
+#endif
+
+namespace {
+
+// malloc of at least one byte, counted here unless malloc counts it; nullptr when out of memory
+void* allocate(std::size_t size) {
+  if (!kCountsMalloc) count();
+  return std::malloc(std::max<std::size_t>(size, 1));
+}
+
+// aligned_alloc of at least one byte, the size rounded up to the alignment, counted here unless
+// aligned_alloc counts it; nullptr when out of memory
+void* allocate(std::size_t size, std::align_val_t align) {
+  if (!kCountsMalloc) count();
+  const std::size_t a = static_cast<std::size_t>(align);
+  return std::aligned_alloc(a, (std::max<std::size_t>(size, 1) + a - 1) / a * a);
+}
+
+// p, or std::bad_alloc when it is null
+void* or_throw(void* p) {
+  if (p == nullptr) throw std::bad_alloc();
+  return p;
+}
+
+}  // namespace
+
+// --- every replaceable allocation function: plain, array, nothrow, aligned (out of line: g++
+// would see operator new's pointer reach free() after inlining, -Wmismatched-new-delete) ---
+[[gnu::noinline]] void* operator new(std::size_t size) {
+  return or_throw(allocate(size));
+}
+[[gnu::noinline]] void* operator new[](std::size_t size) {
+  return or_throw(allocate(size));
+}
+[[gnu::noinline]] void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  return allocate(size);
+}
+[[gnu::noinline]] void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  return allocate(size);
+}
+[[gnu::noinline]] void* operator new(std::size_t size, std::align_val_t align) {
+  return or_throw(allocate(size, align));
+}
+[[gnu::noinline]] void* operator new[](std::size_t size, std::align_val_t align) {
+  return or_throw(allocate(size, align));
+}
+[[gnu::noinline]] void* operator new(std::size_t size, std::align_val_t align,
+                                     const std::nothrow_t&) noexcept {
+  return allocate(size, align);
+}
+[[gnu::noinline]] void* operator new[](std::size_t size, std::align_val_t align,
+                                       const std::nothrow_t&) noexcept {
+  return allocate(size, align);
+}
+
+// --- every replaceable deallocation function: plain, array, sized, nothrow, aligned ---
+[[gnu::noinline]] void operator delete(void* p) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete(void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete[](void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete[](void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete[](void* p, std::align_val_t,
+                                         const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+
+namespace {
+
+using eldyn::testing::State;
+using eldyn::testing::TestRobot;
+namespace lagrange = eldyn::lagrange;
+namespace recursive = eldyn::recursive;
+
+// Heap allocations made by f().
+template <class F>
+long allocations_in(F&& f) {
+  g_allocations = 0;
+  g_counting = true;
+  f();
+  g_counting = false;
+  return g_allocations.load();
+}
+
+/// One algorithm call, named for the failure message.
+struct Op {
+  std::string name;
+  std::function<void()> call;
+};
+
+/// What the calls work on: the model, its Data, a state, a wrench and output buffers, all
+/// made before any call is counted.
+struct Bench {
+  const eldyn::Model& model;
+  eldyn::Data data;
+  State x;
+  eldyn::ExternalWrench w;
+  eldyn::Matrix6X J;
+  Eigen::VectorXd out, tau;
+  int last;  // the last body
+
+  Bench(const eldyn::Model& m, State s)
+      : model(m),
+        data(m),
+        x(std::move(s)),
+        w{m.n() - 1, {0.1, 0, 0}, {1, 2, 3}, {0.1, 0.2, 0.3}},
+        J(6, m.n()),
+        out(m.n()),
+        tau(Eigen::VectorXd::Ones(m.n())),
+        last(m.n() - 1) {}
+};
+
+// every algorithm of the kinematics and of the textbook path
+std::vector<Op> textbook_ops(Bench& b) {
+  const eldyn::Model& m = b.model;
+  eldyn::Data& d = b.data;
+  const State& x = b.x;
+  const int frame = static_cast<int>(m.frames().size()) - 1;
+  return {
+      {"forward_kinematics", [&] { eldyn::forward_kinematics(m, d, x.q); }},
+      {"frame_pose", [&, frame] { (void)eldyn::frame_pose(m, d, x.q, frame); }},
+      {"com_jacobians", [&] { eldyn::com_jacobians(m, d); }},
+      {"point_jacobian", [&] { eldyn::point_jacobian(m, d, b.last, d.com_world.back(), b.J); }},
+      {"frame_jacobian", [&, frame] { eldyn::frame_jacobian(m, d, x.q, frame, b.J); }},
+      {"frame_jacobian local",
+       [&, frame] { eldyn::frame_jacobian(m, d, x.q, frame, b.J, eldyn::ReferenceFrame::local); }},
+      {"frame_jacobian world",
+       [&, frame] { eldyn::frame_jacobian(m, d, x.q, frame, b.J, eldyn::ReferenceFrame::world); }},
+      {"point_jacobian_derivative",
+       [&] { eldyn::point_jacobian_derivative(m, d, b.last, d.com_world.back(), 0, b.J); }},
+      {"point_jacobian_dot",
+       [&] { eldyn::point_jacobian_dot(m, d, b.last, d.com_world.back(), x.qd, b.J); }},
+      {"friction_torque", [&] { eldyn::friction_torque(m, x.qd, b.out); }},
+      {"lagrange::mass_matrix", [&] { lagrange::mass_matrix(m, d, x.q); }},
+      {"lagrange::mass_matrix_derivatives", [&] { lagrange::mass_matrix_derivatives(m, d, x.q); }},
+      {"lagrange::christoffel", [&] { lagrange::christoffel(m, d, x.q); }},
+      {"lagrange::coriolis_matrix", [&] { lagrange::coriolis_matrix(m, d, x.q, x.qd); }},
+      {"lagrange::mass_matrix_dot", [&] { lagrange::mass_matrix_dot(m, d, x.q, x.qd); }},
+      {"lagrange::gravity", [&] { lagrange::gravity(m, d, x.q); }},
+      {"lagrange::kinetic_energy", [&] { (void)lagrange::kinetic_energy(m, d, x.q, x.qd); }},
+      {"lagrange::potential_energy", [&] { (void)lagrange::potential_energy(m, d, x.q); }},
+      {"lagrange::generalized_forces",
+       [&] {
+         lagrange::generalized_forces(m, d, x.q, {&b.w, 1}, b.out);
+       }},
+      {"lagrange::inverse_dynamics", [&] { lagrange::inverse_dynamics(m, d, x.q, x.qd, x.qdd); }},
+      {"lagrange::inverse_dynamics with a wrench",
+       [&] {
+         lagrange::inverse_dynamics(m, d, x.q, x.qd, x.qdd, {&b.w, 1});
+       }},
+      {"lagrange::forward_dynamics", [&] { lagrange::forward_dynamics(m, d, x.q, x.qd, b.tau); }},
+      {"lagrange::forward_dynamics with a wrench",
+       [&] {
+         lagrange::forward_dynamics(m, d, x.q, x.qd, b.tau, {&b.w, 1});
+       }},
+      {"lagrange::compute_all", [&] { lagrange::compute_all(m, d, x.q, x.qd); }},
+  };
+}
+
+// every algorithm of the recursive path
+std::vector<Op> recursive_ops(Bench& b) {
+  const eldyn::Model& m = b.model;
+  eldyn::Data& d = b.data;
+  const State& x = b.x;
+  const Eigen::Vector3d p(0.1, 0.2, 0.3);
+  return {
+      {"rnea", [&] { eldyn::rnea(m, d, x.q, x.qd, x.qdd); }},
+      {"rnea with a wrench",
+       [&] {
+         eldyn::rnea(m, d, x.q, x.qd, x.qdd, {&b.w, 1});
+       }},
+      {"crba", [&] { eldyn::crba(m, d, x.q); }},
+      {"aba", [&] { eldyn::aba(m, d, x.q, x.qd, b.tau); }},
+      {"aba with a wrench",
+       [&] {
+         eldyn::aba(m, d, x.q, x.qd, b.tau, {&b.w, 1});
+       }},
+      {"recursive::gravity", [&] { recursive::gravity(m, d, x.q); }},
+      {"recursive::coriolis_forces", [&] { recursive::coriolis_forces(m, d, x.q, x.qd); }},
+      {"recursive::bias_forces", [&] { recursive::bias_forces(m, d, x.q, x.qd); }},
+      {"recursive::coriolis_matrix", [&] { recursive::coriolis_matrix(m, d, x.q, x.qd); }},
+      {"recursive::mass_matrix_dot", [&] { recursive::mass_matrix_dot(m, d, x.q, x.qd); }},
+      {"recursive::coriolis_transpose_forces",
+       [&] { recursive::coriolis_transpose_forces(m, d, x.q, x.qd); }},
+      {"recursive::christoffel", [&] { recursive::christoffel(m, d, x.q); }},
+      {"recursive::mass_matrix_inverse", [&] { recursive::mass_matrix_inverse(m, d, x.q); }},
+      {"recursive::jacobians", [&] { recursive::jacobians(m, d, x.q); }},
+      {"recursive::point_jacobian",
+       [&, p] { recursive::point_jacobian(m, d, x.q, b.last, p, b.J); }},
+      {"recursive::compute_all", [&] { recursive::compute_all(m, d, x.q, x.qd); }},
+  };
+}
+
+// every algorithm of both paths at one state of `robot` makes no heap allocation
+void expect_no_allocation(TestRobot& robot, const State& x, const std::string& at) {
+  Bench b(robot.model, x);
+  // the textbook kinematics first: point_jacobian and the derivatives read them
+  eldyn::forward_kinematics(b.model, b.data, b.x.q);
+  for (const auto& ops : {textbook_ops(b), recursive_ops(b)})
+    for (const Op& op : ops)
+      EXPECT_EQ(allocations_in(op.call), 0) << at << ": " << op.name;
+}
+
+TEST(Allocations, NoAlgorithmAllocatesAfterDataIsBuiltOnTheBundledModels) {
+  auto robots = eldyn::testing::bundled_robots(7);
+  ASSERT_GE(robots.size(), 7u);
+  eldyn::testing::for_each_state(robots, 1, expect_no_allocation);
+}
+
+TEST(Allocations, NoAlgorithmAllocatesAfterDataIsBuiltOnLargeRandomRobots) {
+  eldyn::testing::RandomRobotOptions opt;
+  opt.min_joints = 12;
+  opt.max_joints = 30;  // large enough that Eigen would use its heap-blocked products
+  auto robots = eldyn::testing::random_robots(7000, 5, opt);
+  eldyn::testing::for_each_state(robots, 1, expect_no_allocation);
+}
+
+// p escapes to memory the compiler cannot see: the allocation that made it cannot be elided
+template <class T>
+T* escape(T* p) {
+  asm volatile("" : : "g"(p) : "memory");
+  return p;
+}
+
+// the counter sees every form of operator new, and malloc: the tests above can fail
+TEST(Allocations, TheCounterSeesEveryFormOfNewAndMalloc) {
+  struct alignas(64) Wide {
+    double x[8];
+  };
+  EXPECT_EQ(allocations_in([] { delete escape(new int(1)); }), 1);
+  EXPECT_EQ(allocations_in([] { delete[] escape(new int[3]); }), 1);
+  EXPECT_EQ(allocations_in([] { delete escape(new (std::nothrow) int(1)); }), 1);
+  EXPECT_EQ(allocations_in([] { delete[] escape(new (std::nothrow) int[3]); }), 1);
+  EXPECT_EQ(allocations_in([] { delete escape(new Wide); }), 1);
+  EXPECT_EQ(allocations_in([] { delete[] escape(new Wide[2]); }), 1);
+  EXPECT_EQ(allocations_in([] { delete escape(new (std::nothrow) Wide); }), 1);
+  EXPECT_EQ(allocations_in([] { delete[] escape(new (std::nothrow) Wide[2]); }), 1);
+  if (kCountsMalloc) {
+    EXPECT_EQ(allocations_in([] { std::free(escape(std::malloc(8))); }), 1);
+    EXPECT_EQ(allocations_in([] {
+                Eigen::VectorXd v(100);
+                escape(v.data());
+              }),
+              1);
+  }
+}
+
+}  // namespace
