@@ -277,6 +277,7 @@ TEST_F(Cli, EveryBadInputGivesOneLineAndExitCode2) {
       {{"eval", two, "--bogus"}, {"--bogus"}},
       {{"check", two, "--samples", "0"}, {"--samples"}},
       {{"check", two, "--seed", "-3"}, {"--seed"}},
+      {{"check", two, "--method", "newton"}, {"--method", "newton", "recursive", "lagrange"}},
       {{"speed", two, "--seconds", "0"}, {"--seconds"}},
       {{"speed", two, "--seconds", "abc"}, {"--seconds"}},
       {{"speed", "/nonexistent/robot.urdf"}, {"/nonexistent/robot.urdf", "no such file"}},

@@ -136,11 +136,9 @@ void add_check(CLI::App& app, int& status) {
           },
           "UINT"))
       ->capture_default_str();
-  sub->add_option("--method", o->method,
-                  "path whose identities are checked: recursive (default) or lagrange; both are "
-                  "always compared")
-      ->check(CLI::IsMember({"recursive", "lagrange"}))
-      ->capture_default_str();
+  add_method_option(*sub, o->method,
+                    "path whose identities are checked: recursive (default) or lagrange; both are "
+                    "always compared");
   sub->callback([o, &status] {
     const Model model = load(o->model);
     Data data(model);

@@ -13,7 +13,8 @@
 //   lagrange::   inverse_dynamics, mass_matrix, forward_dynamics, gravity, coriolis_matrix,
 //                mass_matrix_dot, christoffel, compute_all, and the textbook-only
 //                mass_matrix_derivatives, kinetic_energy, potential_energy,
-//                generalized_forces.
+//                generalized_forces;
+//   identities:: the physical identities as error measures (what `eldyn check` reports).
 #pragma once
 
 #include <eldyn/build_info.hpp>

@@ -303,8 +303,7 @@ void expect_no_allocation(TestRobot& robot, const State& x, const std::string& a
   // the textbook kinematics first: point_jacobian and the derivatives read them
   eldyn::forward_kinematics(b.model, b.data, b.x.q);
   for (const auto& ops : {textbook_ops(b), recursive_ops(b)})
-    for (const Op& op : ops)
-      EXPECT_EQ(allocations_in(op.call), 0) << at << ": " << op.name;
+    for (const Op& op : ops) EXPECT_EQ(allocations_in(op.call), 0) << at << ": " << op.name;
 }
 
 TEST(Allocations, NoAlgorithmAllocatesAfterDataIsBuiltOnTheBundledModels) {
