@@ -3,6 +3,7 @@
 #include <eldyn/kinematics.hpp>
 
 #include "algebra/joint.hpp"
+#include "kinematics_detail.hpp"
 
 namespace eldyn {
 namespace {
@@ -58,8 +59,9 @@ Pose frame_pose(const Model& model, Data& data, const VectorRef& q, int frame) {
   return data.X_world[static_cast<size_t>(f.body)] * f.pose;
 }
 
+namespace detail {
+
 void com_jacobians(const Model& model, Data& data) {
-  check_data(model, data);
   for (int i = 0; i < model.n(); ++i) {
     const size_t s = static_cast<size_t>(i);
     data.Jv[s].setZero();
@@ -74,13 +76,14 @@ void com_jacobians(const Model& model, Data& data) {
 
 void point_jacobian(const Model& model, const Data& data, int body, const Eigen::Vector3d& p_world,
                     Eigen::Ref<Matrix6X> J) {
-  check_point_query(model, data, body, J);
   J.setZero();
   for (int k = body; k >= 0; k = model.parent(k)) {
     J.col(k).head<3>() = linear_column(model, data, k, p_world);
     J.col(k).tail<3>() = angular_column(model, data, k);
   }
 }
+
+}  // namespace detail
 
 void frame_jacobian(const Model& model, Data& data, const VectorRef& q, int frame,
                     Eigen::Ref<Matrix6X> J, ReferenceFrame rf) {
@@ -94,7 +97,7 @@ void frame_jacobian(const Model& model, Data& data, const VectorRef& q, int fram
   }
   // the velocity of the frame's origin o in the root axes
   const Pose X = data.X_world[static_cast<size_t>(f.body)] * f.pose;
-  point_jacobian(model, data, f.body, X.translation(), J);
+  detail::point_jacobian(model, data, f.body, X.translation(), J);
   if (rf == ReferenceFrame::world) {
     // the point at the root origin moving with the frame: v_0 = v_o - w x o
     for (int j = 0; j < model.n(); ++j)
@@ -109,10 +112,10 @@ void frame_jacobian(const Model& model, Data& data, const VectorRef& q, int fram
   }
 }
 
+namespace detail {
+
 void point_jacobian_derivative(const Model& model, const Data& data, int body,
                                const Eigen::Vector3d& p_world, int k, Eigen::Ref<Matrix6X> dJ) {
-  check_point_query(model, data, body, dJ);
-  check_index("k", k, model.n());
   dJ.setZero();
   if (!model.supports(k, body)) return;
   // w_k: the angular velocity of joint k per unit rate (0 for a prismatic joint)
@@ -133,8 +136,6 @@ void point_jacobian_derivative(const Model& model, const Data& data, int body,
 void point_jacobian_dot(const Model& model, const Data& data, int body,
                         const Eigen::Vector3d& p_world, const VectorRef& qd,
                         Eigen::Ref<Matrix6X> Jdot) {
-  check_point_query(model, data, body, Jdot);
-  check_vector("qd", qd, model.n());
   Jdot.setZero();
   // point velocity pdot = sum_k J_k qd_k, relative velocities accumulated from the tip
   // d/dt col_j = w_j x col_j + [a_j x (pdot - odot_j)], where a_j is joint j's angular column
@@ -150,6 +151,38 @@ void point_jacobian_dot(const Model& model, const Data& data, int body,
     Jdot.col(j).tail<3>() = w_j.cross(ang);
     rel += lin * qd[j];
   }
+}
+
+}  // namespace detail
+
+// --- the public queries: the checks, the kinematics at q, then the step ---
+
+void com_jacobians(const Model& model, Data& data, const VectorRef& q) {
+  forward_kinematics(model, data, q);
+  detail::com_jacobians(model, data);
+}
+
+void point_jacobian(const Model& model, Data& data, const VectorRef& q, int body,
+                    const Eigen::Vector3d& p_world, Eigen::Ref<Matrix6X> J) {
+  check_point_query(model, data, body, J);
+  forward_kinematics(model, data, q);
+  detail::point_jacobian(model, data, body, p_world, J);
+}
+
+void point_jacobian_derivative(const Model& model, Data& data, const VectorRef& q, int body,
+                               const Eigen::Vector3d& p_world, int k, Eigen::Ref<Matrix6X> dJ) {
+  check_point_query(model, data, body, dJ);
+  check_index("k", k, model.n());
+  forward_kinematics(model, data, q);
+  detail::point_jacobian_derivative(model, data, body, p_world, k, dJ);
+}
+
+void point_jacobian_dot(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
+                        int body, const Eigen::Vector3d& p_world, Eigen::Ref<Matrix6X> Jdot) {
+  check_point_query(model, data, body, Jdot);
+  check_vector("qd", qd, model.n());
+  forward_kinematics(model, data, q);
+  detail::point_jacobian_dot(model, data, body, p_world, qd, Jdot);
 }
 
 }  // namespace eldyn

@@ -110,13 +110,12 @@ TEST(Arguments, IndicesAndSizesAreNamed) {
   EXPECT_EQ(message_of([&] { frame_jacobian(model, data, q, static_cast<int>(frames), J); }),
             "frame: expected an index in [0, " + std::to_string(frames) + "), got " +
                 std::to_string(frames));
-  forward_kinematics(model, data, q);
   EXPECT_EQ(message_of([&] {
-              eldyn::point_jacobian(model, data, -2, {0, 0, 0}, J);
+              eldyn::point_jacobian(model, data, q, -2, {0, 0, 0}, J);
             }),
             "body: expected an index in [0, 4), got -2");
   EXPECT_EQ(message_of([&] {
-              point_jacobian_derivative(model, data, 1, {0, 0, 0}, 9, J);
+              point_jacobian_derivative(model, data, q, 1, {0, 0, 0}, 9, J);
             }),
             "k: expected an index in [0, 4), got 9");
   EXPECT_EQ(message_of([&] { (void)model.body(5); }), "body: expected an index in [0, 4), got 5");

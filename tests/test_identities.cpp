@@ -141,8 +141,7 @@ void expect_jacobians_match_finite_differences(TestRobot& robot, const State& x,
   const Model& model = robot.model;
   const int n = model.n();
   Data data(model), fd(model);
-  eldyn::forward_kinematics(model, data, x.q);
-  eldyn::com_jacobians(model, data);
+  eldyn::com_jacobians(model, data, x.q);
   for (int i = 0; i < n; ++i) {
     const size_t s = static_cast<size_t>(i);
     const Eigen::Matrix3d R = data.X_world[s].linear();
@@ -164,12 +163,15 @@ void expect_jacobians_match_finite_differences(TestRobot& robot, const State& x,
     }
     // Jdot of the centre of mass = dJ/dt along qd, of the same material point
     eldyn::Matrix6X Jdot(6, n);
-    eldyn::point_jacobian_dot(model, data, i, data.com_world[s], x.qd, Jdot);
+    const Eigen::Vector3d com = data.com_world[s];
+    eldyn::point_jacobian_dot(model, data, x.q, x.qd, i, com, Jdot);
     const Eigen::MatrixXd Jdot_fd = five_point(
         [&](double t) {
-          eldyn::forward_kinematics(model, fd, x.q + t * x.qd);
+          const Eigen::VectorXd q = x.q + t * x.qd;
+          eldyn::forward_kinematics(model, fd, q);
+          const Eigen::Vector3d p = fd.com_world[s];  // the same material point, moved
           eldyn::Matrix6X J(6, n);
-          eldyn::point_jacobian(model, fd, i, fd.com_world[s], J);
+          eldyn::point_jacobian(model, fd, q, i, p, J);
           return Eigen::MatrixXd(J);
         },
         kFd);

@@ -26,11 +26,10 @@ std::string of_body(const char* what, int i) {
 void expect_joint_axes_agree(const eldyn::Model& model, const State& x, const std::string& at) {
   const int n = model.n();
   eldyn::Data ref(model), data(model);
-  eldyn::forward_kinematics(model, ref, x.q);
   eldyn::recursive::jacobians(model, data, x.q);
   eldyn::Matrix6X J_ref(6, n);
   for (int j = 0; j < n; ++j) {
-    eldyn::point_jacobian(model, ref, j, Eigen::Vector3d::Zero(), J_ref);
+    eldyn::point_jacobian(model, ref, x.q, j, Eigen::Vector3d::Zero(), J_ref);
     EXPECT_TRUE(agree(at, of_body("J column (recursive::jacobians)", j), data.J.col(j),
                       J_ref.col(j), 1, kExact));
   }
@@ -49,7 +48,7 @@ void expect_point_jacobians_agree(TestRobot& robot, const State& x, const std::s
     const Eigen::Vector3d p = com + eldyn::testing::random_vector(robot.rng, 0.5);
     for (const Eigen::Vector3d& point : {com, p}) {
       eldyn::recursive::point_jacobian(model, data, x.q, i, point, J);
-      eldyn::point_jacobian(model, ref, i, point, J_ref);
+      eldyn::point_jacobian(model, ref, x.q, i, point, J_ref);
       EXPECT_TRUE(
           agree(at, of_body("point Jacobian (recursive::point_jacobian)", i), J, J_ref, 1, kExact));
     }

@@ -5,6 +5,7 @@
 //   revolute:  [z_k x (x - o_k); z_k]        prismatic: [z_k; 0]
 // with z_k the joint axis and o_k the origin of body frame k, both in the root frame; columns
 // of joints that do not support b are zero (Spong, Hutchinson & Vidyasagar 2006, Sec. 4.6).
+// Every query takes the state it is for: no result depends on an earlier call.
 #pragma once
 
 #include <eldyn/data.hpp>
@@ -20,13 +21,13 @@ ELDYN_API void forward_kinematics(const Model& model, Data& data, const VectorRe
 /// Pose of a frame in the root frame at q (computes forward_kinematics).
 ELDYN_API Pose frame_pose(const Model& model, Data& data, const VectorRef& q, int frame);
 
-/// Centre-of-mass Jacobians J_v,i and J_w,i of every body into data.Jv, data.Jw.
-/// @pre forward_kinematics. O(n^2).
-ELDYN_API void com_jacobians(const Model& model, Data& data);
+/// Centre-of-mass Jacobians J_v,i and J_w,i of every body at q into data.Jv, data.Jw (computes
+/// forward_kinematics). O(n^2).
+ELDYN_API void com_jacobians(const Model& model, Data& data, const VectorRef& q);
 
-/// Geometric Jacobian of the point p_world (root frame) fixed to body `body`.
-/// @pre forward_kinematics. @param[out] J 6 x n.
-ELDYN_API void point_jacobian(const Model& model, const Data& data, int body,
+/// Geometric Jacobian of the point p_world (root frame, at q) fixed to body `body` (computes
+/// forward_kinematics). @param[out] J 6 x n.
+ELDYN_API void point_jacobian(const Model& model, Data& data, const VectorRef& q, int body,
                               const Eigen::Vector3d& p_world, Eigen::Ref<Matrix6X> J);
 
 /// Where a frame's velocity [v; w] = J qd is measured and in which axes (Pinocchio's names).
@@ -46,15 +47,15 @@ ELDYN_API void frame_jacobian(const Model& model, Data& data, const VectorRef& q
 /// Partial derivative dJ/dq_k of the point Jacobian above, analytically:
 ///   k supports j: column j turns with joint k, d col_j = z_k x col_j (revolute k), 0 (prismatic);
 ///   j before k:   only the point moves, d col_j = [z_j x v_k; 0] (revolute j), 0 (prismatic).
-/// @pre forward_kinematics. @param[out] dJ 6 x n.
-ELDYN_API void point_jacobian_derivative(const Model& model, const Data& data, int body,
-                                         const Eigen::Vector3d& p_world, int k,
+/// At q (computes forward_kinematics). @param[out] dJ 6 x n.
+ELDYN_API void point_jacobian_derivative(const Model& model, Data& data, const VectorRef& q,
+                                         int body, const Eigen::Vector3d& p_world, int k,
                                          Eigen::Ref<Matrix6X> dJ);
 
-/// Time derivative Jdot = sum_k dJ/dq_k qd_k of the point Jacobian. @pre forward_kinematics.
-/// @param[out] Jdot 6 x n. O(n^2).
-ELDYN_API void point_jacobian_dot(const Model& model, const Data& data, int body,
-                                  const Eigen::Vector3d& p_world, const VectorRef& qd,
+/// Time derivative Jdot = sum_k dJ/dq_k qd_k of the point Jacobian at (q, qd) (computes
+/// forward_kinematics). @param[out] Jdot 6 x n. O(n^2).
+ELDYN_API void point_jacobian_dot(const Model& model, Data& data, const VectorRef& q,
+                                  const VectorRef& qd, int body, const Eigen::Vector3d& p_world,
                                   Eigen::Ref<Matrix6X> Jdot);
 
 }  // namespace eldyn

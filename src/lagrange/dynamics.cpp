@@ -5,6 +5,7 @@
 #include <eldyn/kinematics.hpp>
 #include <eldyn/lagrange/dynamics.hpp>
 
+#include "../kinematics_detail.hpp"
 #include "detail.hpp"
 
 namespace eldyn::lagrange {
@@ -19,7 +20,7 @@ void assemble_generalized_forces(const Model& model, Data& data,
   for (const ExternalWrench& w : wrenches) {
     // tau_ext += J^T [f; n] at the point of application
     const Eigen::Vector3d p = data.X_world[static_cast<size_t>(w.body)] * w.point;
-    point_jacobian(model, data, w.body, p, data.J6);
+    eldyn::detail::point_jacobian(model, data, w.body, p, data.J6);
     out.noalias() += data.J6.topRows<3>().transpose() * w.force;
     out.noalias() += data.J6.bottomRows<3>().transpose() * w.moment;
   }

@@ -5,6 +5,7 @@
 #include <eldyn/kinematics.hpp>
 #include <eldyn/lagrange/mass_matrix.hpp>
 
+#include "../kinematics_detail.hpp"
 #include "detail.hpp"
 
 namespace eldyn::lagrange {
@@ -13,7 +14,7 @@ namespace detail {
 void kinematics(const Model& model, Data& data, const VectorRef& q) {
   check_data(model, data);
   forward_kinematics(model, data, q);
-  com_jacobians(model, data);
+  eldyn::detail::com_jacobians(model, data);
 }
 
 void assemble_mass_matrix(const Model& model, Data& data) {
@@ -47,7 +48,7 @@ void assemble_mass_matrix_derivatives(const Model& model, Data& data) {
     for (int k = i; k >= 0; k = model.parent(k)) {
       Eigen::MatrixXd& D = data.dM[static_cast<size_t>(k)];
       // dJ_v,i/dq_k and dJ_w,i/dq_k
-      point_jacobian_derivative(model, data, i, data.com_world[s], k, data.J6);
+      eldyn::detail::point_jacobian_derivative(model, data, i, data.com_world[s], k, data.J6);
       // w_k: joint k's angular velocity per unit rate (its Jacobian's angular column; 0 for a
       // prismatic joint, whose motion does not turn the world inertia)
       const Eigen::Vector3d w_k = Jw.col(k);

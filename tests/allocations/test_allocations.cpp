@@ -203,7 +203,8 @@ struct Bench {
   eldyn::ExternalWrench w;
   eldyn::Matrix6X J;
   Eigen::VectorXd out, tau;
-  int last;  // the last body
+  int last;               // the last body
+  Eigen::Vector3d point;  // a point of it, root frame
 
   Bench(const eldyn::Model& m, State s)
       : model(m),
@@ -213,7 +214,8 @@ struct Bench {
         J(6, m.n()),
         out(m.n()),
         tau(Eigen::VectorXd::Ones(m.n())),
-        last(m.n() - 1) {}
+        last(m.n() - 1),
+        point(0.1, -0.2, 0.3) {}
 };
 
 // every algorithm of the kinematics and of the textbook path
@@ -225,17 +227,17 @@ std::vector<Op> textbook_ops(Bench& b) {
   return {
       {"forward_kinematics", [&] { eldyn::forward_kinematics(m, d, x.q); }},
       {"frame_pose", [&, frame] { (void)eldyn::frame_pose(m, d, x.q, frame); }},
-      {"com_jacobians", [&] { eldyn::com_jacobians(m, d); }},
-      {"point_jacobian", [&] { eldyn::point_jacobian(m, d, b.last, d.com_world.back(), b.J); }},
+      {"com_jacobians", [&] { eldyn::com_jacobians(m, d, x.q); }},
+      {"point_jacobian", [&] { eldyn::point_jacobian(m, d, x.q, b.last, b.point, b.J); }},
       {"frame_jacobian", [&, frame] { eldyn::frame_jacobian(m, d, x.q, frame, b.J); }},
       {"frame_jacobian local",
        [&, frame] { eldyn::frame_jacobian(m, d, x.q, frame, b.J, eldyn::ReferenceFrame::local); }},
       {"frame_jacobian world",
        [&, frame] { eldyn::frame_jacobian(m, d, x.q, frame, b.J, eldyn::ReferenceFrame::world); }},
       {"point_jacobian_derivative",
-       [&] { eldyn::point_jacobian_derivative(m, d, b.last, d.com_world.back(), 0, b.J); }},
+       [&] { eldyn::point_jacobian_derivative(m, d, x.q, b.last, b.point, 0, b.J); }},
       {"point_jacobian_dot",
-       [&] { eldyn::point_jacobian_dot(m, d, b.last, d.com_world.back(), x.qd, b.J); }},
+       [&] { eldyn::point_jacobian_dot(m, d, x.q, x.qd, b.last, b.point, b.J); }},
       {"friction_torque", [&] { eldyn::friction_torque(m, x.qd, b.out); }},
       {"lagrange::mass_matrix", [&] { lagrange::mass_matrix(m, d, x.q); }},
       {"lagrange::mass_matrix_derivatives", [&] { lagrange::mass_matrix_derivatives(m, d, x.q); }},

@@ -337,7 +337,7 @@ TEST_P(KdlCrossCheck, DynamicsAndKinematicsAgree) {
                          (X_tip.linear() - to_eigen(F.M)).norm()});
     eldyn::frame_jacobian(model, data, qe, tip_frame, Je);
     worst.J = std::max(worst.J, rel_err(cols(Je), J.data));
-    eldyn::point_jacobian_dot(model, data, tip_body, X_tip.translation(), qde, Jde);
+    eldyn::point_jacobian_dot(model, data, qe, qde, tip_body, X_tip.translation(), Jde);
     worst.Jdot = std::max(worst.Jdot, rel_err(cols(Jde), Jd.data));
 
     // --- the rigid bodies: KDL segments welded to each eldyn body, in the root frame ---

@@ -1,0 +1,24 @@
+// The steps of kinematics.cpp at the kinematics already in Data (private to the library: the
+// textbook path runs them after one forward_kinematics). They check nothing.
+#pragma once
+
+#include <eldyn/data.hpp>
+#include <eldyn/model.hpp>
+#include <eldyn/types.hpp>
+
+namespace eldyn::detail {
+
+/// data.Jv, data.Jw of every body. @pre forward_kinematics.
+void com_jacobians(const Model& model, Data& data);
+/// The geometric Jacobian of p_world fixed to `body` (6 x n). @pre forward_kinematics.
+void point_jacobian(const Model& model, const Data& data, int body, const Eigen::Vector3d& p_world,
+                    Eigen::Ref<Matrix6X> J);
+/// dJ/dq_k of that Jacobian. @pre forward_kinematics.
+void point_jacobian_derivative(const Model& model, const Data& data, int body,
+                               const Eigen::Vector3d& p_world, int k, Eigen::Ref<Matrix6X> dJ);
+/// dJ/dt of that Jacobian along qd. @pre forward_kinematics.
+void point_jacobian_dot(const Model& model, const Data& data, int body,
+                        const Eigen::Vector3d& p_world, const VectorRef& qd,
+                        Eigen::Ref<Matrix6X> Jdot);
+
+}  // namespace eldyn::detail
