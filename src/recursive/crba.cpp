@@ -15,8 +15,9 @@ void mass_matrix(const detail::Tree& t, detail::Workspace& w, const double* q, d
   const auto H = [M, n](int i, int j) -> double& { return M[i + j * n]; };
   // Xup_i = XJ(q_i) Xtree_i;  iX_0 = Xup_i pX_0;  S0_i = 0X_i S_i;  IC_i = I_i
   joint_transforms(t, w, q);
-  root_transforms(t, w);
   for (int i = 0; i < n; ++i) {
+    const int p = t.parent[i];
+    w.X0[i] = p < 0 ? back(w.Xup[i]) : compose(w.Xup[i], w.X0[p]);
     w.S0[i] = joint::S_transformed_back(t.type[i], w.X0[i]);
     w.IC[i] = t.I[i];
   }

@@ -10,9 +10,11 @@ using namespace packed;
 
 void jacobians(const detail::Tree& t, detail::Workspace& w, const double* q, double* J) {
   joint_transforms(t, w, q);
-  root_transforms(t, w);
   for (int i = 0; i < t.n; ++i) {
-    // column i = 0X_i S_i as [v; w], v the velocity of the point at the root origin
+    // iX_0 = Xup_i pX_0;  column i = 0X_i S_i as [v; w], v the velocity of the point at the
+    // root origin (one pass: the composition and the column together)
+    const int p = t.parent[i];
+    w.X0[i] = p < 0 ? back(w.Xup[i]) : compose(w.Xup[i], w.X0[p]);
     const Motion S = joint::S_transformed_back(t.type[i], w.X0[i]);
     double* col = J + 6 * i;
     for (int k = 0; k < 3; ++k) {
