@@ -112,7 +112,9 @@ void run(const SpeedOptions& o) {
   std::vector<State> states;
   for (int s = 0; s < kStates; ++s) states.push_back(random_state(model, rng));
   const std::vector<Op> ops = operations(model, data);
-  const double budget = o.seconds / static_cast<double>(ops.size());
+  const double budget = o.seconds / (1.2 * static_cast<double>(ops.size()));
+  // warm-up, untimed: the CPU's clock, the caches and the lazy initialisation settle
+  for (const Op& op : ops) (void)median_ns(op, states, 0.2 * budget);
   nlohmann::json records = nlohmann::json::array();
   Table t({"op", "ns per call", "calls per second"}, {false, true, true});
   for (const Op& op : ops) {
