@@ -1,8 +1,8 @@
 // The joint calculation (Featherstone, RBDA 2008, Sec. 4.4 "jcalc"): the only place in eldyn's
 // algorithms that looks at the joint type, for the recursive path (spatial and packed) and for
-// the textbook path (the Jacobian columns of kinematics.cpp). In the recursive algorithms every joint frame is chosen so that
-// the joint axis is its z axis (Model::tree()), so a revolute joint has S = [e_z; 0] and a
-// prismatic joint S = [0; e_z]: each costs what its one axis costs.
+// the textbook path (the Jacobian columns of kinematics.cpp). In the recursive algorithms every
+// joint frame is chosen so that the joint axis is its z axis (Model::tree()), so a revolute joint
+// has S = [e_z; 0] and a prismatic joint S = [0; e_z]: each costs what its one axis costs.
 #pragma once
 
 #include <cmath>
@@ -123,8 +123,7 @@ ELDYN_PACKED void transform(JointType type, double q, double sin_q, double cos_q
     Xup.row[2] = X_tree.row[2];
     const packed::Vec c{cos_q, cos_q, 1.0, 0.0}, s{sin_q, -sin_q, 0.0, 0.0};
     for (int k = 0; k < 3; ++k)
-      Xup.col[k] =
-          c * X_tree.col[k] + s * packed::shuffle<1, 0, 2, 3>(X_tree.col[k]);
+      Xup.col[k] = c * X_tree.col[k] + s * packed::shuffle<1, 0, 2, 3>(X_tree.col[k]);
     Xup.r = X_tree.r;
   } else {
     Xup = X_tree;
@@ -160,8 +159,7 @@ ELDYN_PACKED packed::Motion S_transformed_back(JointType type, const packed::Bac
 
 /// I S, packed: [Ibar e_z; -h x e_z] (revolute), [h x e_z; m e_z] (prismatic).
 ELDYN_PACKED packed::Force I_S(JointType type, const packed::Inertia& I) {
-  const packed::Vec hz =
-      packed::Vec{1.0, -1.0, 0.0, 0.0} * packed::shuffle<1, 0, 3, 3>(I.h);
+  const packed::Vec hz = packed::Vec{1.0, -1.0, 0.0, 0.0} * packed::shuffle<1, 0, 3, 3>(I.h);
   if (type == JointType::revolute) return {I.Ibar[2], -hz};
   return {hz, packed::Vec{0.0, 0.0, I.m, 0.0}};
 }
