@@ -1,8 +1,9 @@
 // The joint calculation (Featherstone, RBDA 2008, Sec. 4.4 "jcalc"): the only place in eldyn's
 // algorithms that looks at the joint type, for the recursive path (spatial and packed) and for
 // the textbook path (the Jacobian columns of kinematics.cpp). In the recursive algorithms every
-// joint frame is chosen so that the joint axis is its z axis (Model::tree()), so a revolute joint
-// has S = [e_z; 0] and a prismatic joint S = [0; e_z]: each costs what its one axis costs.
+// joint frame is chosen so that the joint axis is its z axis (src/recursive/tree.hpp), so a
+// revolute joint has S = [e_z; 0] and a prismatic joint S = [0; e_z]: each costs what its one
+// axis costs.
 #pragma once
 
 #include <cmath>

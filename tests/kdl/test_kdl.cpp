@@ -13,19 +13,21 @@
 //
 // Compared, at 100 random states per model (q within the joint limits, [-pi, pi] for
 // continuous joints, qd and qdd in [-2, 2]):
-//   M(q)                 KDL::ChainDynParam::JntToMass        vs eldyn::lagrange::mass_matrix
-//   C(q, qd) qd          KDL::ChainDynParam::JntToCoriolis    vs data.C qd
-//   (lagrange::coriolis_matrix) g(q)                 KDL::ChainDynParam::JntToGravity     vs
-//   lagrange::gravity_vector tau = M qdd + C qd + g   KDL::ChainIdSolver_RNE           vs
-//   lagrange::inverse_dynamics minus
-//                        data.tau_f (URDF <dynamics> becomes friction in eldyn; KDL has none)
-//   tip pose             KDL::ChainFkSolverPos_recursive      vs eldyn::frame_pose
-//   tip Jacobian         KDL::ChainJntToJacSolver             vs eldyn::frame_jacobian
-//                        (both: reference point at the tip origin, root-frame axes, rows [v; w])
-//   tip Jacobian rate    KDL::ChainJntToJacDotSolver, HYBRID  vs eldyn::point_jacobian_dot at
-//                        (root axes, tip origin as ref point)    the tip origin
-//   lumped bodies        sum of KDL segment inertias welded to each joint, in the root frame,
-//                        vs eldyn's body mass, data.com_world, data.I_world
+// clang-format off
+//   M(q)               KDL::ChainDynParam::JntToMass      vs eldyn::lagrange::mass_matrix
+//   C(q, qd) qd        KDL::ChainDynParam::JntToCoriolis  vs data.C qd (lagrange::coriolis_matrix)
+//   g(q)               KDL::ChainDynParam::JntToGravity   vs lagrange::gravity
+//   tau = M qdd + C qd + g
+//                      KDL::ChainIdSolver_RNE             vs lagrange::inverse_dynamics minus
+//                      data.tau_f (URDF <dynamics> becomes friction in eldyn; KDL has none)
+//   tip pose           KDL::ChainFkSolverPos_recursive    vs eldyn::frame_pose
+//   tip Jacobian       KDL::ChainJntToJacSolver           vs eldyn::frame_jacobian
+//                      (both: reference point at the tip origin, root-frame axes, rows [v; w])
+//   tip Jacobian rate  KDL::ChainJntToJacDotSolver,       vs eldyn::point_jacobian_dot at the
+//                      HYBRID (root axes, tip origin)        tip origin
+//   lumped bodies      sum of KDL segment inertias welded to each joint, in the root frame,
+//                      vs eldyn's body mass, data.com_world, data.I_world
+// clang-format on
 // Gravity (0, 0, -9.81) in the root frame for both.
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
