@@ -261,6 +261,8 @@ TEST_F(Cli, EveryBadInputGivesOneLineAndExitCode2) {
   fs::create_directories(directory);
   const std::vector<BadInput> cases{
       {{"info", device}, {"zero.urdf", "is not a regular file"}},
+      {{"info", std::string(ELDYN_TEST_DATA_DIR) + "/bad/loop.urdf"},
+       {"loop.urdf", "link 'b'", "'j1'", "'j3'", "closed kinematic loop"}},
       {{"info", directory}, {"dir.urdf", "is a directory"}},
       {{"eval", two, "--q", "1,2,3"}, {"--q", "expected 2 values, got 3"}},
       {{"eval", two, "--qd", "abc,1"}, {"--qd", "'abc' is not a number"}},

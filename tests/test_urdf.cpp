@@ -355,6 +355,30 @@ TEST(UrdfErrors, TwoRoots) {
                   {"two_roots.urdf: not a valid URDF: ", "Two root links found: [a] and [c]"});
 }
 
+TEST(UrdfErrors, ClosedLoopsAreNamed) {
+  // reachable from the root: walked without end before
+  expect_contains(error_of([] { eldyn::load_urdf(bad + "/loop.urdf"); }),
+                  {"loop.urdf: link 'b' is the child of 2 joints ('j1', 'j3'): a closed kinematic "
+                   "loop"});
+  expect_contains(error_of([] { eldyn::load_urdf(bad + "/self_loop.urdf"); }),
+                  {"self_loop.urdf: joint 'j2': its parent and its child are the same link 'b'"});
+  // not reachable from the root: dropped without a word before
+  expect_contains(error_of([] { eldyn::load_urdf(bad + "/detached_loop.urdf"); }),
+                  {"detached_loop.urdf: links 'c', 'd' not connected to the root link 'a'"});
+}
+
+TEST(UrdfErrors, DeepNestingIsRefusedBeforeTheParser) {
+  // 50 000 nested elements overflowed the stack of the recursive XML parser
+  std::string xml = "<robot name=\"deep\">";
+  for (int i = 0; i < 50000; ++i) xml += "<a>";
+  for (int i = 0; i < 50000; ++i) xml += "</a>";
+  xml += "</robot>";
+  expect_contains(error_of([&] { eldyn::load_urdf_string(xml, {}, "deep.urdf"); }),
+                  {"deep.urdf: XML elements nested deeper than 1000 levels"});
+  // a real robot is far from the limit: comments and self-closing tags do not nest
+  EXPECT_NO_THROW(eldyn::load_urdf(std::string(ELDYN_MODELS_DIR) + "/panda.urdf"));
+}
+
 TEST(UrdfErrors, UnknownNamesInOptions) {
   const std::string xml = one_joint(inertial("1", unit_tensor));
   eldyn::UrdfOptions tip, root, locked;

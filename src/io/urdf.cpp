@@ -40,10 +40,45 @@ std::string join(const std::vector<std::string>& lines) {
   return s;
 }
 
+// The deepest nesting of XML elements in `xml` (comments, CDATA, declarations and processing
+// instructions skipped), counting at most up to `limit` + 1. TinyXML parses recursively: a file
+// nested tens of thousands of elements deep would overflow the stack inside it.
+int nesting_depth(const std::string& xml, int limit) {
+  int depth = 0, deepest = 0;
+  for (size_t i = xml.find('<'); i != std::string::npos && deepest <= limit;
+       i = xml.find('<', i + 1)) {
+    const auto skip_to = [&](const char* end) {
+      const size_t e = xml.find(end, i);
+      i = e == std::string::npos ? xml.size() - 1 : e;
+    };
+    if (xml.compare(i, 4, "<!--") == 0) {
+      skip_to("-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      skip_to("]]>");
+    } else if (xml.compare(i, 2, "<?") == 0 || xml.compare(i, 2, "<!") == 0) {
+      skip_to(">");
+    } else if (xml.compare(i, 2, "</") == 0) {
+      --depth;
+    } else {
+      // an opening tag, unless it closes itself (<link name="a"/>)
+      const size_t e = xml.find('>', i);
+      if (e == std::string::npos) break;
+      if (xml[e - 1] != '/') deepest = std::max(deepest, ++depth);
+      i = e;
+    }
+  }
+  return deepest;
+}
+
+constexpr int kMaxXmlDepth = 1000;
+
 // urdfdom's model, or ModelError "<source>: not a valid URDF: <urdfdom's errors>". urdfdom
 // ignores some failures it logs (a bad <inertial> leaves the link massless), so any logged
 // error rejects the file.
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
+  if (nesting_depth(xml, kMaxXmlDepth) > kMaxXmlDepth)
+    throw ModelError(source + ": XML elements nested deeper than " + std::to_string(kMaxXmlDepth) +
+                     " levels: not a robot description");
   std::lock_guard<std::mutex> lock(parse_mutex);
   ErrorCollector collector;
   console_bridge::useOutputHandler(&collector);
@@ -59,6 +94,56 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
                      (collector.errors.empty() ? "urdfdom rejected it" : join(collector.errors)));
   return model;
 }
+
+// Every place where the links and joints do not form one tree below the root, all at once:
+// a joint whose parent is its child, a link that is the child of two joints (a closed loop),
+// links that no chain of joints connects to the root.
+std::vector<std::string> structure_problems(const urdf::ModelInterface& m) {
+  std::vector<std::string> problems;
+  std::map<std::string, std::vector<std::string>> parents;  // link -> joints it is the child of
+  for (const auto& [name, j] : m.joints_) {
+    if (j->parent_link_name == j->child_link_name)
+      problems.push_back("joint '" + name + "': its parent and its child are the same link '" +
+                         j->child_link_name + "'");
+    else
+      parents[j->child_link_name].push_back(name);
+  }
+  for (const auto& [link, joints] : parents)
+    if (joints.size() > 1)
+      problems.push_back("link '" + link + "' is the child of " + std::to_string(joints.size()) +
+                         " joints ('" + joints[0] + "', '" + joints[1] +
+                         "'): a closed kinematic loop (eldyn reads tree-shaped robots)");
+  if (!problems.empty()) return problems;
+  // reachable from the root, through child joints
+  std::set<std::string> reached;
+  std::vector<urdf::LinkConstSharedPtr> stack{m.getRoot()};
+  while (!stack.empty()) {
+    const urdf::LinkConstSharedPtr l = stack.back();
+    stack.pop_back();
+    if (!l || !reached.insert(l->name).second) continue;
+    for (const urdf::LinkSharedPtr& c : l->child_links) stack.push_back(c);
+  }
+  std::string lost;
+  for (const auto& [name, link] : m.links_)
+    if (!reached.count(name)) lost += (lost.empty() ? "'" : ", '") + name + "'";
+  if (!lost.empty())
+    problems.push_back("link" + std::string(lost.find(',') == std::string::npos ? " " : "s ") +
+                       lost + " not connected to the root link '" + m.getRoot()->name +
+                       "' (a closed loop of joints, or a second root)");
+  return problems;
+}
+
+// Breaks the shared-pointer cycles that a closed loop leaves in urdfdom's model (each link of
+// the loop owns the next as a child), which would otherwise leak the whole model.
+struct CycleBreaker {
+  const urdf::ModelInterface& m;
+  ~CycleBreaker() {
+    for (const auto& [name, link] : m.links_) {
+      link->child_links.clear();
+      link->child_joints.clear();
+    }
+  }
+};
 
 // Position of each <joint> element of <robot> in the file.
 std::map<std::string, int> joint_file_order(const std::string& xml) {
@@ -254,6 +339,9 @@ class Walker {
 Model load_urdf_string(const std::string& xml, const UrdfOptions& options,
                        const std::string& source) {
   const urdf::ModelInterfaceSharedPtr m = parse(xml, source);
+  const CycleBreaker breaker{*m};
+  if (const std::vector<std::string> problems = structure_problems(*m); !problems.empty())
+    throw ModelError(source + ": " + join(problems));
   check_option_names(*m, options, source);
   const std::string root = options.root.empty() ? m->getRoot()->name : options.root;
   // builder: name, root, source, gravity; the root's own inertia is reported only
