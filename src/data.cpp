@@ -1,12 +1,51 @@
 #include <eldyn/data.hpp>
 
+#include <cstdio>
+#include <fstream>
+#include <string>
+
 #include "recursive/workspace.hpp"
 
 namespace eldyn {
 namespace {
 
-std::vector<Eigen::MatrixXd> zero_tensor(int n) {
-  return std::vector<Eigen::MatrixXd>(static_cast<size_t>(n), Eigen::MatrixXd::Zero(n, n));
+// The memory the machine has available, in bytes (Linux: MemAvailable of /proc/meminfo), or -1
+// when it cannot be told.
+double available_bytes() {
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string key; meminfo >> key;) {
+    double kib = 0;
+    if (key == "MemAvailable:" && meminfo >> kib) return kib * 1024;
+    meminfo.ignore(1 << 10, '\n');
+  }
+  return -1;
+}
+
+// "8.0 GB", "512 MB"
+std::string size_text(double bytes) {
+  char buf[32];
+  if (bytes >= 1e9)
+    std::snprintf(buf, sizeof buf, "%.1f GB", bytes / 1e9);
+  else
+    std::snprintf(buf, sizeof buf, "%.0f MB", bytes / 1e6);
+  return buf;
+}
+
+// Throws ResourceError unless `bytes` more fit in the available memory.
+void check_fits(const std::string& what, int n, double bytes) {
+  const double available = available_bytes();
+  if (available >= 0 && bytes > available)
+    throw ResourceError(what + ": needs " + size_text(bytes) + " for this " + std::to_string(n) +
+                        "-joint model, more than the " + size_text(available) +
+                        " of memory available");
+}
+
+// n zero n x n matrices, unless they exist already (no string is made on that path: a call
+// after the first allocates nothing)
+void reserve_tensor(std::vector<Eigen::MatrixXd>& t, int n, const char* what) {
+  if (static_cast<int>(t.size()) == n) return;
+  check_fits(std::string(what) + " (n x n x n doubles)", n, 8.0 * n * n * n);
+  t.assign(static_cast<size_t>(n), Eigen::MatrixXd::Zero(n, n));
 }
 
 }  // namespace
@@ -16,7 +55,7 @@ Data::Data(const Model& model)
       M(Eigen::MatrixXd::Zero(n, n)),
       C(Eigen::MatrixXd::Zero(n, n)),
       Mdot(Eigen::MatrixXd::Zero(n, n)),
-      christoffel(zero_tensor(n)),
+
       g(Eigen::VectorXd::Zero(n)),
       tau_f(Eigen::VectorXd::Zero(n)),
       tau(Eigen::VectorXd::Zero(n)),
@@ -32,12 +71,34 @@ Data::Data(const Model& model)
       I_world(static_cast<size_t>(n), Eigen::Matrix3d::Zero()),
       Jv(static_cast<size_t>(n), Matrix3X::Zero(3, n)),
       Jw(static_cast<size_t>(n), Matrix3X::Zero(3, n)),
-      dM(zero_tensor(n)),
+
       llt(n),
       J6(Matrix6X::Zero(6, n)),
       tmp_n(Eigen::VectorXd::Zero(n)),
       structure_(model.tree_),
       work_(std::make_unique<detail::Workspace>(n)) {}
+
+void Data::reserve_christoffel() {
+  reserve_tensor(christoffel, n, "the Christoffel symbols");
+}
+
+void Data::reserve_mass_matrix_derivatives() {
+  reserve_tensor(dM, n, "dM/dq");
+}
+
+void Data::reserve_mass_matrix_inverse() {
+  const size_t s = static_cast<size_t>(n) * static_cast<size_t>(n);
+  if (work_->F.size() == s) return;
+  check_fits("M^-1 (the articulated-body recursions on n unit torques)", n, 128.0 * n * n);
+  work_->F.resize(s);
+  work_->P.resize(s);
+}
+
+void Data::reserve_all() {
+  reserve_christoffel();
+  reserve_mass_matrix_derivatives();
+  reserve_mass_matrix_inverse();
+}
 
 Data::~Data() = default;
 Data::Data(const Data& o)

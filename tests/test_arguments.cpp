@@ -5,6 +5,8 @@
 
 #include <eldyn/eldyn.hpp>
 #include <functional>
+#include <cmath>
+#include <fstream>
 #include <limits>
 
 #include "random_robot.hpp"
@@ -131,6 +133,55 @@ TEST(Arguments, IndicesAndSizesAreNamed) {
             "wrenches[1].force: not a finite vector");
   EXPECT_EQ(message_of([&] { lagrange::inverse_dynamics(model, data, q, q, q, two); }),
             "wrenches[1].force: not a finite vector");
+}
+
+// The bytes of memory this machine has (MemTotal), 0 when it cannot be told.
+double total_memory_bytes() {
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string key; meminfo >> key;) {
+    double kib = 0;
+    if (key == "MemTotal:" && meminfo >> kib) return kib * 1024;
+    meminfo.ignore(1 << 10, '\n');
+  }
+  return 0;
+}
+
+TEST(Arguments, ATensorThatCannotFitIsRefusedBeforeItIsAllocated) {
+  const double total = total_memory_bytes();
+  if (total <= 0) GTEST_SKIP() << "no /proc/meminfo";
+  // a chain whose n^3 Christoffel tensor needs twice the machine's memory
+  const int n = static_cast<int>(std::ceil(std::cbrt(2 * total / 8)));
+  ModelBuilder b("long_chain");
+  for (int i = 0; i < n; ++i) {
+    LinkSpec l;
+    l.name = "link" + std::to_string(i + 1);
+    l.parent = i == 0 ? "world" : "link" + std::to_string(i);
+    l.joint.name = "joint" + std::to_string(i + 1);
+    l.joint.type = JointKind::revolute;
+    l.joint.axis = i % 2 == 0 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
+    l.joint.placement.translation() = Eigen::Vector3d(0, 0, 0.01);
+    l.inertia = {0.1, {0, 0, 0.005}, Eigen::Matrix3d::Identity() * 1e-4};
+    b.add_link(l);
+  }
+  const Model model = b.build();
+  Data data(model);
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 0.1);
+  // tau, M and qdd of the long chain work; the tensor is refused with its size
+  rnea(model, data, q, q, q);
+  crba(model, data, q);
+  aba(model, data, q, q, data.tau);
+  EXPECT_LT((data.qdd - q).norm(), 1e-6 * q.norm());
+  try {
+    recursive::christoffel(model, data, q);
+    ADD_FAILURE() << "no ResourceError";
+  } catch (const ResourceError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("the Christoffel symbols (n x n x n doubles): needs "), std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find(std::to_string(n) + "-joint model, more than the"), std::string::npos)
+        << msg;
+  }
+  EXPECT_TRUE(data.christoffel.empty());
 }
 
 }  // namespace

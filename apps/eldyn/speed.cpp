@@ -32,7 +32,11 @@ struct SpeedOptions {
 struct Op {
   std::string name;
   std::function<void(const State&)> call;
+  int max_n = 1 << 30;  ///< larger models skip it: its cost grows too fast (n^3, n^4)
 };
+
+// the sizes above which the textbook path's O(n^4) and the O(n^3) ops are not timed
+constexpr int kMaxNForN4 = 60, kMaxNForN3 = 300;
 
 // every algorithm, named as scripts/bench names it; the textbook path's with "lagrange_"
 std::vector<Op> operations(const Model& model, Data& data) {
@@ -46,19 +50,24 @@ std::vector<Op> operations(const Model& model, Data& data) {
        [pm, pd](const State& s) { recursive::coriolis_forces(*pm, *pd, s.q, s.qd); }},
       {"coriolis_matrix",
        [pm, pd](const State& s) { recursive::coriolis_matrix(*pm, *pd, s.q, s.qd); }},
-      {"christoffel", [pm, pd](const State& s) { recursive::christoffel(*pm, *pd, s.q); }},
+      {"christoffel", [pm, pd](const State& s) { recursive::christoffel(*pm, *pd, s.q); },
+       kMaxNForN3},
       {"aba", [pm, pd](const State& s) { aba(*pm, *pd, s.q, s.qd, s.qdd); }},
       {"minv", [pm, pd](const State& s) { recursive::mass_matrix_inverse(*pm, *pd, s.q); }},
       {"jacobians", [pm, pd](const State& s) { recursive::jacobians(*pm, *pd, s.q); }},
-      {"lagrange_mass_matrix", [pm, pd](const State& s) { lagrange::mass_matrix(*pm, *pd, s.q); }},
+      {"lagrange_mass_matrix", [pm, pd](const State& s) { lagrange::mass_matrix(*pm, *pd, s.q); },
+       kMaxNForN3},
       {"lagrange_gravity", [pm, pd](const State& s) { lagrange::gravity(*pm, *pd, s.q); }},
       {"lagrange_coriolis_matrix",
-       [pm, pd](const State& s) { lagrange::coriolis_matrix(*pm, *pd, s.q, s.qd); }},
-      {"lagrange_christoffel", [pm, pd](const State& s) { lagrange::christoffel(*pm, *pd, s.q); }},
+       [pm, pd](const State& s) { lagrange::coriolis_matrix(*pm, *pd, s.q, s.qd); }, kMaxNForN4},
+      {"lagrange_christoffel", [pm, pd](const State& s) { lagrange::christoffel(*pm, *pd, s.q); },
+       kMaxNForN4},
       {"lagrange_inverse_dynamics",
-       [pm, pd](const State& s) { lagrange::inverse_dynamics(*pm, *pd, s.q, s.qd, s.qdd); }},
+       [pm, pd](const State& s) { lagrange::inverse_dynamics(*pm, *pd, s.q, s.qd, s.qdd); },
+       kMaxNForN4},
       {"lagrange_forward_dynamics",
-       [pm, pd](const State& s) { lagrange::forward_dynamics(*pm, *pd, s.q, s.qd, s.qdd); }},
+       [pm, pd](const State& s) { lagrange::forward_dynamics(*pm, *pd, s.q, s.qd, s.qdd); },
+       kMaxNForN4},
   };
 }
 
@@ -112,12 +121,18 @@ void run(const SpeedOptions& o) {
   std::vector<State> states;
   for (int s = 0; s < kStates; ++s) states.push_back(random_state(model, rng));
   const std::vector<Op> ops = operations(model, data);
-  const double budget = o.seconds / (1.2 * static_cast<double>(ops.size()));
+  const double budget = o.seconds / (1.2 * static_cast<double>(ops.size()));  // per op
   // warm-up, untimed: the CPU's clock, the caches and the lazy initialisation settle
-  for (const Op& op : ops) (void)median_ns(op, states, 0.2 * budget);
+  for (const Op& op : ops)
+    if (model.n() <= op.max_n) (void)median_ns(op, states, 0.2 * budget);
   nlohmann::json records = nlohmann::json::array();
   Table t({"op", "ns per call", "calls per second"}, {false, true, true});
+  std::string skipped;
   for (const Op& op : ops) {
+    if (model.n() > op.max_n) {
+      skipped += (skipped.empty() ? "" : ", ") + op.name;
+      continue;
+    }
     const double ns = median_ns(op, states, budget);
     records.push_back({{"op", op.name},
                        {"ns_per_call", ns},
@@ -136,6 +151,11 @@ void run(const SpeedOptions& o) {
             << "CPU time per call, median of " << kRepetitions << " repetitions, one thread, "
             << std::thread::hardware_concurrency() << " hardware threads\n\n"
             << t.str("") << "\n"
+            << (skipped.empty() ? ""
+                                : "not timed for n = " + std::to_string(model.n()) +
+                                      " (their cost "
+                                      "grows as n^3 or n^4): " +
+                                      skipped + "\n")
             << "rnea: inverse dynamics; crba: M; aba: forward dynamics; minv: M^-1; lagrange_*: "
                "the textbook path\n";
 }

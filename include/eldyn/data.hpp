@@ -45,7 +45,8 @@ class ELDYN_API Data {
   Eigen::MatrixXd C;     ///< C(q, qd), C_kj = sum_i c_ijk qd_i (n x n): coriolis_matrix
   Eigen::MatrixXd Mdot;  ///< dM/dt = C + C^T (n x n): mass_matrix_dot
   /// christoffel[k](i, j) = c_ijk, Christoffel symbols of the first kind (n x n x n):
-  /// recursive::christoffel, lagrange::christoffel
+  /// recursive::christoffel, lagrange::christoffel. Empty until the first call that fills it
+  /// (or reserve_christoffel): n^3 doubles, 8 GB for 1000 joints.
   std::vector<Eigen::MatrixXd> christoffel;
   Eigen::VectorXd g;      ///< g(q) = dP/dq, the torque that holds the arm still (n): gravity
   Eigen::VectorXd tau_f;  ///< friction torque tau_f(qd) (n): compute_all, lagrange dynamics
@@ -71,10 +72,21 @@ class ELDYN_API Data {
   std::vector<Matrix3X> Jv;                 ///< J_v,i: v_c,i = J_v,i qd (n x 3 x n)
   std::vector<Matrix3X> Jw;                 ///< J_w,i: w_i = J_w,i qd (n x 3 x n)
   // --- textbook path only: the derivation ---
-  std::vector<Eigen::MatrixXd> dM;  ///< dM[k] = dM/dq_k (n x n x n): mass_matrix_derivatives
+  /// dM[k] = dM/dq_k (n x n x n): lagrange::mass_matrix_derivatives and everything of the
+  /// textbook path built on it (C, Mdot, tau, qdd). Empty until the first call that fills it.
+  std::vector<Eigen::MatrixXd> dM;
   Eigen::LLT<Eigen::MatrixXd> llt;  ///< Cholesky factor of M: lagrange::forward_dynamics
   Matrix6X J6;                      ///< scratch: one geometric Jacobian (6 x n)
   Eigen::VectorXd tmp_n;            ///< scratch (n)
+
+  // --- buffers made at their first use (the n^3 tensors, M^-1's n^2 workspace): every later
+  //     call allocates nothing. Each throws ResourceError, naming the size, when the memory
+  //     the machine has available cannot hold it, before allocating. ---
+  void reserve_christoffel();              ///< christoffel, n^3 doubles
+  void reserve_mass_matrix_derivatives();  ///< dM, n^3 doubles
+  void reserve_mass_matrix_inverse();      ///< recursive::mass_matrix_inverse's, 128 n^2 bytes
+  /// All of the above: after it no algorithm allocates (real-time loops).
+  void reserve_all();
 
   /// The identity of the model structure this Data was made for (Model::structure_id).
   const void* structure_id() const { return structure_.get(); }

@@ -7,6 +7,8 @@
 // argument, what was expected and what came.
 // NumericalError (a std::runtime_error): the inputs were valid but the result is not (M(q) not
 // positive definite at that q, a result that is not finite).
+// ResourceError (a std::runtime_error): a buffer the machine's memory cannot hold (the n^3
+// Christoffel tensor of a very large model), refused before it is allocated.
 #pragma once
 
 #include <Eigen/Core>
@@ -32,6 +34,13 @@ class ELDYN_API ModelError : public std::runtime_error {
 class ELDYN_API ArgumentError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
+};
+
+/// A request that the machine's memory cannot hold, refused before allocating: "<quantity>:
+/// needs <size>, more than the <size> of memory available".
+class ELDYN_API ResourceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// Valid inputs without a valid result: "<quantity>: <what is wrong>".

@@ -10,6 +10,7 @@ namespace eldyn::lagrange {
 namespace detail {
 
 void assemble_christoffel(const Model& model, Data& data) {
+  data.reserve_christoffel();
   const int n = model.n();
   // c_ijk = 1/2 (dM_kj/dq_i + dM_ki/dq_j - dM_ij/dq_k),  stored christoffel[k](i, j)
   for (int k = 0; k < n; ++k)

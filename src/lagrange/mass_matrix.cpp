@@ -38,6 +38,7 @@ void assemble_mass_matrix(const Model& model, Data& data) {
 }
 
 void assemble_mass_matrix_derivatives(const Model& model, Data& data) {
+  data.reserve_mass_matrix_derivatives();
   for (auto& D : data.dM) D.setZero();
   for (int i = 0; i < model.n(); ++i) {
     const size_t s = static_cast<size_t>(i);

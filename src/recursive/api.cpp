@@ -71,6 +71,7 @@ void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const 
 
 void mass_matrix_inverse(const Model& model, Data& data, const VectorRef& q) {
   check_state(model, data, q);
+  data.reserve_mass_matrix_inverse();
   kernels::active().mass_matrix_inverse(model.tree(), detail::workspace(data), q.data(),
                                         data.Minv.data());
 }
@@ -96,6 +97,7 @@ void coriolis_transpose_forces(const Model& model, Data& data, const VectorRef& 
 
 void christoffel(const Model& model, Data& data, const VectorRef& q) {
   check_state(model, data, q);
+  data.reserve_christoffel();
   detail::Workspace& w = detail::workspace(data);
   for (int k = 0; k < model.n(); ++k) w.christoffel_k[k] = data.christoffel[k].data();
   kernels::active().christoffel(model.tree(), w, q.data());

@@ -26,8 +26,6 @@ Workspace::Workspace(int n) {
   v0.resize(s);
   ICdot.resize(s);
   hC.resize(s);
-  F.resize(s * s);
-  P.resize(s * s);
   chr_T.resize(s);
   chr_G.resize(s);
   chr_P.resize(s);

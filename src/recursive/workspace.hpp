@@ -32,7 +32,8 @@ struct Workspace {
   std::vector<packed::Inertia> ICdot;  ///< composite inertia rates dIC_i/dt, root frame (n)
   std::vector<packed::Force> hC;       ///< subtree momenta sum I_k v_k (C: root; C^T qd: aligned)
 
-  /// M^-1: articulated forces of body i per unit torque at joint j, F[i n + j] (n x n)
+  /// M^-1: articulated forces of body i per unit torque at joint j, F[i n + j] (n x n; empty
+  /// until Data::reserve_mass_matrix_inverse)
   std::vector<packed::Force> F;
   /// M^-1: accelerations of body i per unit torque at joint j, P[i n + j] (n x n)
   std::vector<packed::Motion> P;

@@ -215,7 +215,9 @@ struct Bench {
         out(m.n()),
         tau(Eigen::VectorXd::Ones(m.n())),
         last(m.n() - 1),
-        point(0.1, -0.2, 0.3) {}
+        point(0.1, -0.2, 0.3) {
+    data.reserve_all();  // the buffers made at first use (the n^3 tensors, M^-1's)
+  }
 };
 
 // every algorithm of the kinematics and of the textbook path
@@ -306,6 +308,25 @@ void expect_no_allocation(TestRobot& robot, const State& x, const std::string& a
   eldyn::forward_kinematics(b.model, b.data, b.x.q);
   for (const auto& ops : {textbook_ops(b), recursive_ops(b)})
     for (const Op& op : ops) EXPECT_EQ(allocations_in(op.call), 0) << at << ": " << op.name;
+}
+
+TEST(Allocations, TheTensorsAreMadeAtTheirFirstUseOnly) {
+  std::mt19937_64 rng(8);
+  const eldyn::Model model = eldyn::testing::random_robot(rng);
+  const auto x = eldyn::testing::random_state(model, rng);
+  eldyn::Data data(model);
+  // a fresh Data holds no n^3 tensor; the first call makes its own, the second makes nothing
+  EXPECT_TRUE(data.christoffel.empty() && data.dM.empty());
+  EXPECT_GT(allocations_in([&] { eldyn::recursive::christoffel(model, data, x.q); }), 0);
+  EXPECT_EQ(data.christoffel.size(), static_cast<size_t>(model.n()));
+  EXPECT_TRUE(data.dM.empty());
+  EXPECT_EQ(allocations_in([&] { eldyn::recursive::christoffel(model, data, x.q); }), 0);
+  EXPECT_GT(allocations_in([&] { eldyn::lagrange::mass_matrix_derivatives(model, data, x.q); }),
+            0);
+  EXPECT_EQ(data.dM.size(), static_cast<size_t>(model.n()));
+  EXPECT_EQ(allocations_in([&] { eldyn::lagrange::compute_all(model, data, x.q, x.qd); }), 0);
+  EXPECT_GT(allocations_in([&] { eldyn::recursive::mass_matrix_inverse(model, data, x.q); }), 0);
+  EXPECT_EQ(allocations_in([&] { eldyn::recursive::mass_matrix_inverse(model, data, x.q); }), 0);
 }
 
 TEST(Allocations, NoAlgorithmAllocatesAfterDataIsBuiltOnTheBundledModels) {
