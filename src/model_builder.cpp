@@ -63,7 +63,7 @@ void check_joint(const std::string& where, const JointSpec& j) {
     throw ModelError(where + ": origin rotation is not orthonormal");
   if (j.type == JointKind::fixed) return;
   if (!j.axis.allFinite()) throw ModelError(where + ": axis contains a non-finite number");
-  if (j.axis.norm() < 1e-12) throw ModelError(where + ": axis is the zero vector");
+  if (j.axis.stableNorm() < 1e-12) throw ModelError(where + ": axis is the zero vector");
   if (!std::isfinite(j.rotor_inertia) || j.rotor_inertia < 0)
     throw ModelError(where + ": rotor inertia must be a finite number >= 0, got " +
                      fmt(j.rotor_inertia));
@@ -83,13 +83,15 @@ void check_joint(const std::string& where, const JointSpec& j) {
 
 // Index j of the first joint whose Cholesky pivot of M vanishes, or -1 when M is positive
 // definite.
-int singular_joint(const Eigen::MatrixXd& M) {
-  const Eigen::Index n = M.rows();
-  const double scale = std::max(M.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+int singular_joint(const Eigen::MatrixXd& M_raw) {
+  const Eigen::Index n = M_raw.rows();
+  // on M / max|M_ii|: the squares of the factorization cannot overflow, whatever the units
+  const double scale = std::max(M_raw.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+  const Eigen::MatrixXd M = M_raw / scale;
   Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n, n);
   for (Eigen::Index j = 0; j < n; ++j) {
     double d = M(j, j) - L.row(j).head(j).squaredNorm();
-    if (!(d > 1e-12 * scale)) return static_cast<int>(j);
+    if (!(d > 1e-12)) return static_cast<int>(j);
     L(j, j) = std::sqrt(d);
     for (Eigen::Index i = j + 1; i < n; ++i)
       L(i, j) = (M(i, j) - L.row(i).head(j).dot(L.row(j).head(j))) / L(j, j);
@@ -106,7 +108,7 @@ Body body_of(const LinkSpec& link, int parent, const Pose& X) {
   b.joint_type =
       link.joint.type == JointKind::revolute ? JointType::revolute : JointType::prismatic;
   b.placement = X;
-  b.axis = link.joint.axis.normalized();
+  b.axis = link.joint.axis.stableNormalized();  // no overflow for an axis of 1e200
   b.inertia = link.inertia;
   b.rotor_inertia = link.joint.rotor_inertia;
   b.friction = link.joint.friction;
@@ -275,6 +277,10 @@ void ModelBuilder::check_nonsingular(const Model& model) const {
   detail::Workspace w(n);
   Eigen::MatrixXd M(n, n);
   kernels::active().mass_matrix(model.tree(), w, q.data(), M.data());
+  if (!M.allFinite())
+    throw ModelError(source_ +
+                     ": M(q) overflows double precision: a mass, an inertia or a "
+                     "distance of the model is too large (M(q) is not finite)");
   const int j = singular_joint(M);
   if (j >= 0)
     throw ModelError(source_ + ": joint '" + model.bodies_[static_cast<size_t>(j)].joint_name +

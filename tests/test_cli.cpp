@@ -307,6 +307,77 @@ TEST_F(Cli, EveryBadInputGivesOneLineAndExitCode2) {
   }
 }
 
+// a one-joint URDF: joint attributes and body mass as given
+std::string one_joint_urdf(const std::string& joint_name, const std::string& limit,
+                           const std::string& axis, const std::string& mass) {
+  return R"(<robot name="x"><link name="a"/><link name="b"><inertial><origin xyz="0.1 0 0"/>)"
+         R"(<mass value=")" +
+         mass +
+         R"("/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/>)"
+         R"(</inertial></link><joint name=")" +
+         joint_name + R"(" type="revolute"><parent link="a"/><child link="b"/><axis xyz=")" + axis +
+         R"("/>)" + limit + "</joint></robot>";
+}
+
+TEST_F(Cli, ExtremeButValidInputIsHandled) {
+  // limits of +-1e308: no limits to sample from, not q = inf
+  const std::string wide =
+      scratch_file("wide.urdf", one_joint_urdf("j",
+                                               R"(<limit lower="-1e308" upper="1e308" effort="1" )"
+                                               R"(velocity="1"/>)",
+                                               "0 0 1", "1"));
+  const Outcome c = run({"check", wide, "--samples", "20"});
+  EXPECT_EQ(c.code, 0) << c.out << c.err;
+  // an axis of 1e200 is a direction like any other
+  const std::string long_axis = scratch_file(
+      "axis.urdf", one_joint_urdf("j", R"(<limit lower="-1" upper="1" effort="1" velocity="1"/>)",
+                                  "0 0 1e200", "1"));
+  EXPECT_EQ(run({"eval", long_axis, "--q", "0.5"}).code, 0);
+  // a joint name that is not UTF-8 still gives valid JSON (the bytes replaced by U+FFFD)
+  const std::string latin1 =
+      scratch_file("latin1.urdf", one_joint_urdf("gel\xe9nk",
+                                                 R"(<limit lower="-1" upper="1" effort="1" )"
+                                                 R"(velocity="1"/>)",
+                                                 "0 0 1", "1"));
+  const Outcome j = run({"eval", latin1, "--json"});
+  ASSERT_EQ(j.code, 0) << j.err;
+  EXPECT_TRUE(nlohmann::json::accept(j.out)) << j.out;
+}
+
+TEST_F(Cli, OverflowAndOutOfRangeArgumentsAreNamed) {
+  // huge but finite: a mass of 1e300 kg on two joints loads (the factorization is scaled)
+  const auto link = [](const std::string& name, const std::string& com) {
+    return R"(<link name=")" + name + R"("><inertial><origin xyz=")" + com +
+           R"("/><mass value="1e300"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" )"
+           R"(ixz="0" iyz="0"/></inertial></link>)";
+  };
+  const auto joint = [](const std::string& name, const std::string& parent,
+                        const std::string& child, const std::string& axis) {
+    return R"(<joint name=")" + name + R"(" type="continuous"><parent link=")" + parent +
+           R"("/><child link=")" + child + R"("/><origin xyz="0 0 0.2"/><axis xyz=")" + axis +
+           R"("/></joint>)";
+  };
+  const auto two = [&](const std::string& com) {
+    return R"(<robot name="x"><link name="a"/>)" + link("b", "0.1 0 0") + link("c", com) +
+           joint("j1", "a", "b", "0 0 1") + joint("j2", "b", "c", "0 1 0") + "</robot>";
+  };
+  EXPECT_EQ(run({"info", scratch_file("huge.urdf", two("0.1 0 0"))}).code, 0);
+  // a mass of 1e300 kg 1e10 m away overflows M: said so, not "singular"
+  const std::string heavy = scratch_file("heavy.urdf", two("1e10 0 0"));
+  const Outcome h = run({"info", heavy});
+  EXPECT_EQ(h.code, 2) << slurp(heavy);
+  EXPECT_NE(h.err.find("heavy.urdf: M(q) overflows double precision"), std::string::npos) << h.err;
+  // 2^64 does not fit a 64-bit seed: refused, not clamped
+  const Outcome s = run({"check", model("two_link.urdf"), "--seed", "18446744073709551616"});
+  EXPECT_EQ(s.code, 2);
+  EXPECT_NE(s.err.find("--seed"), std::string::npos) << s.err;
+  EXPECT_NE(s.err.find("18446744073709551615"), std::string::npos) << s.err;
+  EXPECT_EQ(
+      run({"check", model("two_link.urdf"), "--seed", "18446744073709551615", "--samples", "2"})
+          .code,
+      0);
+}
+
 TEST_F(Cli, SpeedJsonTimesEveryOpOfBothPaths) {
   const Outcome r = run({"speed", model("two_link.urdf"), "--json", "--seconds", "0.1"});
   ASSERT_EQ(r.code, 0) << r.err;

@@ -4,6 +4,7 @@
 #include "check.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
@@ -96,8 +97,11 @@ std::pair<double, double> position_range(const Body& b) {
   const bool prismatic = b.joint_type == JointType::prismatic;
   const double d = prismatic ? 0.5 : std::numbers::pi;
   if (!b.limits.has_position) return {-d, d};
-  return {std::isfinite(b.limits.lower) ? b.limits.lower : -d,
-          std::isfinite(b.limits.upper) ? b.limits.upper : d};
+  const double lo = std::isfinite(b.limits.lower) ? b.limits.lower : -d;
+  const double hi = std::isfinite(b.limits.upper) ? b.limits.upper : d;
+  // limits so wide that their span overflows (+-1e308) are no limits
+  if (!std::isfinite(hi - lo)) return {-d, d};
+  return {lo, hi};
 }
 
 // uniform in [lo, hi] (lo when the range is a point)
@@ -131,8 +135,13 @@ void add_check(CLI::App& app, int& status) {
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "seed of the std::mt19937_64 generator")
       ->check(CLI::Validator(
-          [](std::string& v) {
-            return v.find('-') == std::string::npos ? "" : "must be >= 0, got " + v;
+          [](std::string& v) -> std::string {
+            // a whole number in [0, 2^64 - 1]: nothing clamped or wrapped
+            std::uint64_t x = 0;
+            const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+            if (v.empty() || ec != std::errc() || end != v.data() + v.size())
+              return "must be a whole number from 0 to 18446744073709551615, got " + v;
+            return "";
           },
           "UINT"))
       ->capture_default_str();

@@ -107,7 +107,8 @@ std::string json_report(const Result& r, const EvalOptions& o) {
   j["kinetic_energy"] = r.K, j["potential_energy"] = r.P;
   if (o.friction) j["tau_f"] = to_json(r.tau_f);
   if (o.christoffel) j["christoffel"] = christoffel_json(r.christoffel);
-  return j.dump(2) + "\n";
+  // names that are not valid UTF-8 (a file may hold any bytes) are printed with U+FFFD
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 // the readable report: matrices aligned, joint names as row labels

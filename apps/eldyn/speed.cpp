@@ -143,7 +143,7 @@ void run(const SpeedOptions& o) {
     t.add_row({op.name, ns_text(ns), ns_text(1e9 / ns)});
   }
   if (o.json) {
-    std::cout << records.dump(1) << "\n";
+    std::cout << records.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return;
   }
   std::cout << "eldyn speed: " << model.name() << " (n = " << model.n() << "), kernel variant "
