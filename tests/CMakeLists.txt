@@ -7,7 +7,9 @@ include(GoogleTest)
 # live in their own executables (below)
 file(GLOB ELDYN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(eldyn_tests ${ELDYN_TEST_SOURCES})
-target_link_libraries(eldyn_tests PRIVATE eldyn GTest::gtest_main nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(eldyn_tests PRIVATE eldyn GTest::gtest_main nlohmann_json::nlohmann_json
+                      Threads::Threads)
 # designated initializers of the builder API leave members defaulted on purpose
 target_compile_options(eldyn_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_compile_definitions(eldyn_tests PRIVATE
