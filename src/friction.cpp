@@ -1,3 +1,4 @@
+#include <cmath>
 #include <eldyn/error.hpp>
 #include <eldyn/friction.hpp>
 
@@ -8,6 +9,31 @@ void friction_torque(const Model& model, const VectorRef& qd, Eigen::Ref<Eigen::
   for (int i = 0; i < model.n(); ++i) {
     tau_f[i] = friction_torque(model.body(i).friction, qd[i]);
   }
+}
+
+const char* to_string(CoulombLaw law) {
+  switch (law) {
+    case CoulombLaw::sign:
+      return "sign";
+    case CoulombLaw::tanh:
+      return "tanh";
+    case CoulombLaw::stribeck:
+      return "stribeck";
+  }
+  return "?";
+}
+
+double friction_torque(const Friction& f, double qd, const FrictionRegularization& reg) {
+  if (reg.law == CoulombLaw::sign) return friction_torque(f, qd);
+  // s = tanh(qd / v_s) in (-1, 1); the Coulomb torque is (coulomb_pos or coulomb_neg) |s|
+  const double s = std::tanh(qd / reg.velocity_scale);
+  double coulomb = (s > 0 ? f.coulomb_pos : f.coulomb_neg) * std::abs(s);
+  // Stribeck: the breakaway bump [1 + (r - 1) exp(-(qd / v_b)^2)]
+  if (reg.law == CoulombLaw::stribeck) {
+    const double x = qd / reg.stribeck_velocity;
+    coulomb *= 1 + (reg.stribeck_ratio - 1) * std::exp(-x * x);
+  }
+  return f.viscous * qd + coulomb + f.offset;
 }
 
 }  // namespace eldyn

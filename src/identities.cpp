@@ -6,10 +6,12 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <eldyn/error.hpp>
 #include <eldyn/identities.hpp>
 #include <eldyn/lagrange/christoffel.hpp>
 #include <eldyn/lagrange/dynamics.hpp>
 #include <eldyn/lagrange/energy.hpp>
+#include <eldyn/lagrange/factorization.hpp>
 #include <eldyn/lagrange/mass_matrix.hpp>
 #include <eldyn/recursive/aba.hpp>
 #include <eldyn/recursive/compute_all.hpp>
@@ -23,6 +25,7 @@ namespace {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+using lagrange::Factorization;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -37,21 +40,43 @@ struct Quantities {
   MatrixXd M, C, Mdot;
   std::vector<MatrixXd> christoffel;
   VectorXd g, tau, tau_f;
+  MatrixXd C_christoffel;  ///< the Christoffel C; C is the chosen factorization's
 
   bool finite() const {
-    return M.allFinite() && C.allFinite() && Mdot.allFinite() && tau.allFinite();
+    return M.allFinite() && C.allFinite() && Mdot.allFinite() && tau.allFinite() &&
+           C_christoffel.allFinite();
   }
 };
 
-// tau by inverse dynamics, with M, C, Mdot, c_ijk, g and tau_f at (q, qd), on `path`
-Quantities evaluate(const Model& model, Data& data, const StateRef& s, Path path) {
+// throws ArgumentError unless f is a Factorization that `path` computes
+void check_factorization(Path path, Factorization f) {
+  if (f != Factorization::christoffel && f != Factorization::alternative)
+    throw ArgumentError("factorization: not a Factorization (" +
+                        std::to_string(static_cast<int>(f)) + ")");
+  if (path == Path::recursive && f != Factorization::christoffel)
+    throw ArgumentError(std::string("factorization: ") + lagrange::to_string(f) +
+                        " is on the textbook path only (Path::lagrange); the recursive path "
+                        "computes the Christoffel C");
+}
+
+// tau by inverse dynamics, with M, C, Mdot, c_ijk, g and tau_f at (q, qd), on `path`; C and
+// tau = M qdd + C qd + g + tau_f from factorization f
+Quantities evaluate(const Model& model, Data& data, const StateRef& s, Path path,
+                    Factorization f = Factorization::christoffel) {
+  check_factorization(path, f);
   if (path == Path::recursive) {
     rnea(model, data, s.q, s.qd, s.qdd);
     recursive::compute_all(model, data, s.q, s.qd);
   } else {
     lagrange::inverse_dynamics(model, data, s.q, s.qd, s.qdd);
   }
-  return {data.M, data.C, data.Mdot, data.christoffel, data.g, data.tau, data.tau_f};
+  Quantities x{data.M, data.C, data.Mdot, data.christoffel, data.g, data.tau, data.tau_f, data.C};
+  if (f == Factorization::alternative) {
+    lagrange::alternative_coriolis_matrix(model, data, s.q, s.qd);
+    x.C = data.C;
+    x.tau = x.M * s.qdd + x.C * s.qd + x.g + x.tau_f;
+  }
+  return x;
 }
 
 // err / scale, 0 when err = 0 (scale floored so that a zero scale cannot divide)
@@ -91,14 +116,14 @@ double energy(const Model& model, Data& data, const VectorRef& q, const VectorRe
   return 0.5 * qd.dot(mass(model, data, q, path) * qd) + lagrange::potential_energy(model, data, q);
 }
 
-// C(q, 0) on `path`
+// C(q, 0) on `path`, factorization f
 const MatrixXd& coriolis_at_zero_velocity(const Model& model, Data& data, const VectorRef& q,
-                                          Path path) {
+                                          Path path, Factorization f) {
   const VectorXd zero = VectorXd::Zero(model.n());
   if (path == Path::recursive)
     recursive::coriolis_matrix(model, data, q, zero);
   else
-    lagrange::coriolis_matrix(model, data, q, zero);
+    lagrange::coriolis_matrix(model, data, q, zero, f);
   return data.C;
 }
 
@@ -134,30 +159,47 @@ double mass_matrix_smallest_eigenvalue(const Model& model, Data& data, const Sta
 }
 
 double skew_symmetry_error(const Model& model, Data& data, const State& state, Path path) {
+  return skew_symmetry_error(model, data, state, path, Factorization::christoffel);
+}
+
+double skew_symmetry_error(const Model& model, Data& data, const State& state, Path path,
+                           Factorization f) {
   const StateRef s(state);
-  const Quantities x = evaluate(model, data, s, path);
+  const Quantities x = evaluate(model, data, s, path, f);
   if (!x.finite()) return kNaN;
   const MatrixXd N = x.Mdot - 2 * x.C;
   return relative(max_abs(N + N.transpose()), mdot_scale(x, s));
 }
 
 double mass_matrix_dot_error(const Model& model, Data& data, const State& state, Path path) {
+  return mass_matrix_dot_error(model, data, state, path, Factorization::christoffel);
+}
+
+double mass_matrix_dot_error(const Model& model, Data& data, const State& state, Path path,
+                             Factorization f) {
   const StateRef s(state);
-  const Quantities x = evaluate(model, data, s, path);
+  const Quantities x = evaluate(model, data, s, path, f);
   if (!x.finite()) return kNaN;
   // dM/dt along qd by finite differences of M
   const double h = mass_matrix_step / std::max(1.0, s.qd.lpNorm<Eigen::Infinity>());
   const MatrixXd fd =
       five_point([&](double t) -> MatrixXd { return mass(model, data, s.q + t * s.qd, path); }, h);
-  const double err = std::max(max_abs(fd - x.C - x.C.transpose()), max_abs(fd - x.Mdot));
+  // C + C^T = Mdot is the Christoffel factorization's (the alternative C' breaks it)
+  double err = max_abs(fd - x.Mdot);
+  if (f == Factorization::christoffel) err = std::max(max_abs(fd - x.C - x.C.transpose()), err);
   return relative(err, mdot_scale(x, s));
 }
 
 double coriolis_at_rest(const Model& model, Data& data, const State& state, Path path) {
+  return coriolis_at_rest(model, data, state, path, Factorization::christoffel);
+}
+
+double coriolis_at_rest(const Model& model, Data& data, const State& state, Path path,
+                        Factorization f) {
   const StateRef s(state);
-  const Quantities x = evaluate(model, data, s, path);
+  const Quantities x = evaluate(model, data, s, path, f);
   if (!x.finite()) return kNaN;
-  return relative(max_abs(coriolis_at_zero_velocity(model, data, s.q, path)),
+  return relative(max_abs(coriolis_at_zero_velocity(model, data, s.q, path, f)),
                   max_abs(x.christoffel));
 }
 
@@ -170,8 +212,13 @@ double christoffel_asymmetry(const Model& model, Data& data, const State& state,
 }
 
 double power_balance_error(const Model& model, Data& data, const State& state, Path path) {
+  return power_balance_error(model, data, state, path, Factorization::christoffel);
+}
+
+double power_balance_error(const Model& model, Data& data, const State& state, Path path,
+                           Factorization f) {
   const StateRef s(state);
-  const Quantities x = evaluate(model, data, s, path);
+  const Quantities x = evaluate(model, data, s, path, f);
   if (!x.finite()) return kNaN;
   const double power_scale =
       s.qd.cwiseAbs().dot((x.M * s.qdd).cwiseAbs() + (x.C * s.qd).cwiseAbs() + x.g.cwiseAbs());
@@ -185,6 +232,24 @@ double power_balance_error(const Model& model, Data& data, const State& state, P
       },
       h);
   return relative(std::abs(dE - s.qd.dot(x.tau - x.tau_f)), power_scale);
+}
+
+double factorization_product_error(const Model& model, Data& data, const State& state, Path path,
+                                   Factorization f) {
+  const StateRef s(state);
+  const Quantities x = evaluate(model, data, s, path, f);
+  if (!x.finite()) return kNaN;
+  const double err = max_abs(x.C * s.qd - x.C_christoffel * s.qd);
+  return relative(err, mdot_scale(x, s) * s.qd.lpNorm<Eigen::Infinity>());
+}
+
+double velocity_quadratic_form_error(const Model& model, Data& data, const State& state, Path path,
+                                     Factorization f) {
+  const StateRef s(state);
+  const Quantities x = evaluate(model, data, s, path, f);
+  if (!x.finite()) return kNaN;
+  const MatrixXd N = x.Mdot - 2 * x.C;
+  return relative(std::abs(s.qd.dot(N * s.qd)), s.qd.squaredNorm() * mdot_scale(x, s));
 }
 
 double paths_difference(const Model& model, Data& data, const State& state, Path) {
@@ -224,6 +289,53 @@ const std::vector<Property>& properties() {
       {"recursive = textbook path (tau, M, C, Mdot, g, c_ijk, ABA qdd)",
        "max ||recursive - textbook|| / (||M|| (1 + |qd|^2) + ||g||)", 1e-10, false,
        paths_difference},
+  };
+  return p;
+}
+
+const std::vector<Property>& properties(Factorization f) {
+  if (f == Factorization::christoffel) return properties();
+  check_factorization(Path::lagrange, f);
+  // the measures of C' (captureless lambdas: Measure is a plain function pointer)
+  constexpr Factorization a = Factorization::alternative;
+  static const std::vector<Property> p{
+      properties()[0],
+      properties()[1],
+      {"N' = Mdot - 2C' skew-symmetric (or Mdot = C' + C'^T)",
+       "max|N' + N'^T| / S, S = max|Mdot| + max|C'| + max|M| max|qd|", 1e-10, false,
+       [](const Model& m, Data& d, const State& s, Path path) {
+         return skew_symmetry_error(m, d, s, path, a);
+       },
+       true},
+      {"qd^T N' qd = 0", "|qd^T N' qd| / (|qd|^2 S)", 1e-10, false,
+       [](const Model& m, Data& d, const State& s, Path path) {
+         return velocity_quadratic_form_error(m, d, s, path, a);
+       },
+       false},
+      {"C' qd = C qd (C: Christoffel)", "max|C' qd - C qd| / (S max|qd|)", 1e-10, false,
+       [](const Model& m, Data& d, const State& s, Path path) {
+         return factorization_product_error(m, d, s, path, a);
+       },
+       false},
+      {"Mdot = dM/dt (5-point FD)", "|FD - Mdot| / S", 1e-7, false,
+       [](const Model& m, Data& d, const State& s, Path path) {
+         return mass_matrix_dot_error(m, d, s, path, a);
+       },
+       false},
+      {"C'(q, 0) = 0", "max|C'(q, 0)| / max|c_ijk|", 1e-14, false,
+       [](const Model& m, Data& d, const State& s, Path path) {
+         return coriolis_at_rest(m, d, s, path, a);
+       },
+       false},
+      properties()[5],
+      {"dE/dt = qd^T (tau - tau_f) (5-point FD), tau with C' qd",
+       "|dE/dt - qd^T (tau - tau_f)| / sum|qd_i| (|M qdd| + |C' qd| + |g|)_i", 1e-7, false,
+       [](const Model& m, Data& d, const State& s, Path path) {
+         return power_balance_error(m, d, s, path, a);
+       },
+       false},
+      {"recursive = textbook path (tau, M, Christoffel C, Mdot, g, c_ijk, ABA qdd)",
+       properties()[7].measure, properties()[7].tolerance, false, paths_difference, false},
   };
   return p;
 }

@@ -1,6 +1,9 @@
+#include <cmath>
 #include <eldyn/error.hpp>
 #include <eldyn/model.hpp>
 #include <stdexcept>
+
+#include "recursive/tree.hpp"
 
 namespace eldyn {
 
@@ -51,6 +54,47 @@ Model Model::with_gravity(const Eigen::Vector3d& g0) const {
   if (!g0.allFinite()) throw ArgumentError("gravity: not a finite vector");
   Model copy = *this;
   copy.gravity_ = g0;
+  return copy;
+}
+
+namespace {
+
+// The ArgumentError of with_bodies for body i.
+[[noreturn]] void throw_bad_body(const Model& model, size_t i, const std::string& what) {
+  throw ArgumentError("model '" + model.name() + "': body " + std::to_string(i) + " ('" +
+                      model.bodies()[i].name + "'): " + what);
+}
+
+bool finite(const Friction& f) {
+  return std::isfinite(f.viscous) && std::isfinite(f.coulomb_pos) && std::isfinite(f.coulomb_neg) &&
+         std::isfinite(f.offset);
+}
+
+}  // namespace
+
+Model Model::with_bodies(std::vector<Body> bodies) const {
+  if (bodies.size() != bodies_.size())
+    throw ArgumentError("model '" + name_ + "': " + std::to_string(bodies.size()) +
+                        " bodies given, the model has " + std::to_string(bodies_.size()));
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    Body& b = bodies[i];
+    const Body& old = bodies_[i];
+    if (b.parent != old.parent || b.joint_type != old.joint_type || b.name != old.name ||
+        b.joint_name != old.joint_name)
+      throw_bad_body(*this, i, "its parent, joint type or names differ from the model's");
+    const RigidInertia& I = b.inertia;
+    if (!b.placement.matrix().allFinite() || !b.axis.allFinite() || !std::isfinite(I.mass) ||
+        !I.com.allFinite() || !I.inertia.allFinite() || !std::isfinite(b.rotor_inertia) ||
+        !finite(b.friction))
+      throw_bad_body(*this, i, "a parameter is not a finite number");
+    if (I.mass < 0 || b.rotor_inertia < 0)
+      throw_bad_body(*this, i, "a negative mass or rotor inertia");
+    if (b.axis.norm() == 0) throw_bad_body(*this, i, "a zero joint axis");
+    b.axis.normalize();
+  }
+  Model copy = *this;
+  copy.bodies_ = std::move(bodies);
+  copy.tree_ = std::make_shared<const detail::Tree>(detail::build_tree(copy.bodies_));
   return copy;
 }
 

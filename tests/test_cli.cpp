@@ -114,8 +114,9 @@ TEST_F(Cli, EvalJsonMatchesTwoLinkClosedFormAtS2) {
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
   std::sort(keys.begin(), keys.end());
-  EXPECT_EQ(keys, (std::vector<std::string>{"C", "M", "Mdot", "g", "joints", "kinetic_energy",
-                                            "potential_energy", "q", "qd", "qdd", "tau"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"C", "M", "Mdot", "factorization", "g", "joints",
+                                            "kinetic_energy", "potential_energy", "q", "qd", "qdd",
+                                            "tau"}));
   EXPECT_EQ(j["joints"], (std::vector<std::string>{"joint1", "joint2"}));
   expect_near(j["q"], {0.7853981633974483, 1.0471975511965976}, 0);
   expect_near(j["M"][0], {3.14, 0.64}, 1e-9);

@@ -1,6 +1,8 @@
-// eldyn check MODEL [--samples N] [--seed S]: verifies the identities of eldyn/identities.hpp at
-// N random states and prints one line per property with the worst error found; exit 1 if one
-// fails.
+// eldyn check MODEL [--samples N] [--seed S] [--method M] [--factorization F]: verifies the
+// identities of eldyn/identities.hpp at N random states and prints one line per property with
+// the worst error found; exit 1 if one fails. A property the factorization breaks on purpose
+// (N' = Mdot - 2C' skew-symmetric for the alternative one) is shown as failing as expected and
+// does not count.
 #include "check.hpp"
 
 #include <algorithm>
@@ -25,6 +27,8 @@ struct CheckOptions {
   int samples = 20;
   std::uint64_t seed = 0;
   std::string method = "recursive";
+  std::string factorization = "christoffel";
+  lagrange::Factorization f = lagrange::Factorization::christoffel;  ///< from factorization
 };
 
 /// The worst value of one property over the samples.
@@ -34,19 +38,19 @@ struct Worst {
   bool finite = true;
 };
 
-// the error measure of every property at state s, on the path `method` names
+// the error measure of every property of `props` at state s, on the path `method` names
 std::vector<double> property_errors(const Model& model, Data& data, const State& s,
-                                    const std::string& method) {
+                                    const std::string& method, const std::vector<Property>& props) {
   const identities::Path path =
       method == "recursive" ? identities::Path::recursive : identities::Path::lagrange;
   std::vector<double> e;
-  for (const Property& p : identities::properties()) e.push_back(p.error(model, data, s, path));
+  for (const Property& p : props) e.push_back(p.error(model, data, s, path));
   return e;
 }
 
 // folds the errors of one sample into the worst values so far
-void update(std::vector<Worst>& worst, const std::vector<double>& e, int sample) {
-  const auto& props = identities::properties();
+void update(std::vector<Worst>& worst, const std::vector<double>& e, int sample,
+            const std::vector<Property>& props) {
   for (size_t p = 0; p < e.size(); ++p) {
     Worst& w = worst[p];
     if (!std::isfinite(e[p]) && !(props[p].lower_bound && e[p] < 0)) {
@@ -69,25 +73,48 @@ std::string report(const Model& model, const CheckOptions& o, const std::vector<
   Table t({"property", "worst", "at sample", "tolerance", "result", "error measure"},
           {false, true, true, true, false, false});
   failed = 0;
-  const auto& props = identities::properties();
+  int checks = 0;
+  std::string expected;  // a line per property that fails as the factorization says it must
+  const auto& props = identities::properties(o.f);
   for (size_t p = 0; p < props.size(); ++p) {
     const bool ok = passes(props[p], worst[p]);
-    failed += ok ? 0 : 1;
     const std::string value = !worst[p].finite             ? "not finite"
                               : std::isinf(worst[p].value) ? "Cholesky failed"
                                                            : fmt(worst[p].value, 3);
+    // a property the factorization breaks is shown, not counted
+    std::string result = ok ? "PASS" : "FAIL";
+    if (props[p].expected_to_fail) {
+      result = ok ? "PASS (not counted)" : "FAIL (expected)";
+      if (!ok)
+        expected += props[p].name.substr(0, props[p].name.find(" skew")) +
+                    " is not skew-symmetric (expected for the " + lagrange::to_string(o.f) +
+                    " factorization): " + props[p].measure.substr(0, props[p].measure.find(',')) +
+                    " = " + value + " at sample " + std::to_string(worst[p].sample) +
+                    "; qd^T N' qd = 0 still holds (x^T N' x = 0 for x = qd only), and with it the "
+                    "energy balance\n";
+    } else {
+      ++checks;
+      failed += ok ? 0 : 1;
+    }
     t.add_row({props[p].name, value, std::to_string(worst[p].sample),
-               (props[p].lower_bound ? "> " : "<= ") + fmt(props[p].tolerance, 3),
-               ok ? "PASS" : "FAIL", props[p].measure});
+               (props[p].lower_bound ? "> " : "<= ") + fmt(props[p].tolerance, 3), result,
+               props[p].measure});
   }
+  const int not_counted = static_cast<int>(props.size()) - checks;
   std::ostringstream os;
   os << "eldyn check: " << model.name() << " (n = " << model.n() << "), " << o.samples
-     << " random states, seed " << o.seed << ", method " << o.method << "\n"
+     << " random states, seed " << o.seed << ", method " << o.method << ", factorization "
+     << lagrange::to_string(o.f) << "\n"
      << "tolerances are relative; FD = 4th-order 5-point central difference, step 1e-4/max(1, "
         "max|qd|) for M along qd, 1e-3/max(1, max|qd|, max|qdd|) for E along q(t)\n\n"
      << t.str("") << "\n"
-     << (failed ? std::to_string(failed) + " of " + std::to_string(props.size()) + " checks FAILED"
-                : "all " + std::to_string(props.size()) + " checks passed")
+     << expected
+     << (failed ? std::to_string(failed) + " of " + std::to_string(checks) + " checks FAILED"
+                : "all " + std::to_string(checks) + " checks passed")
+     << (not_counted ? " (not counted: " + std::to_string(not_counted) +
+                           " property expected to fail for the " + lagrange::to_string(o.f) +
+                           " factorization)"
+                     : "")
      << "\n";
   return os.str();
 }
@@ -148,15 +175,21 @@ void add_check(CLI::App& app, int& status) {
   add_method_option(*sub, o->method,
                     "path whose identities are checked: recursive (default) or lagrange; both are "
                     "always compared");
-  sub->callback([o, &status] {
+  add_factorization_option(*sub, o->factorization,
+                           "how C is factored out of C qd: christoffel (default) or alternative "
+                           "(C' = Mdot - A, whose Mdot - 2C' is not skew-symmetric; textbook path "
+                           "only, implies --method lagrange)");
+  sub->callback([o, sub, &status] {
+    o->f = resolve_factorization(*sub, o->method, o->factorization);
     const Model model = load(o->model);
     Data data(model);
     std::mt19937_64 rng(o->seed);
-    std::vector<Worst> worst(identities::properties().size());
+    const auto& props = identities::properties(o->f);
+    std::vector<Worst> worst(props.size());
     // every sample: a random state, the error of each property
     for (int k = 0; k < o->samples; ++k) {
       const State s = random_state(model, rng);
-      update(worst, property_errors(model, data, s, o->method), k);
+      update(worst, property_errors(model, data, s, o->method, props), k, props);
     }
     int failed = 0;
     std::cout << report(model, *o, worst, failed);

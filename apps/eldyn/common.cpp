@@ -109,6 +109,34 @@ void add_method_option(CLI::App& sub, std::string& method, const std::string& he
       ->capture_default_str();
 }
 
+void add_factorization_option(CLI::App& sub, std::string& factorization, const std::string& help) {
+  // an unknown factorization names the valid ones
+  const CLI::Validator known(
+      [](std::string& f) -> std::string {
+        if (f == "christoffel" || f == "alternative") return "";
+        return "unknown factorization '" + f + "' (valid: christoffel, alternative)";
+      },
+      "{christoffel,alternative}");
+  sub.add_option("--factorization", factorization, help)
+      ->type_name("F")
+      ->check(known)
+      ->capture_default_str();
+}
+
+lagrange::Factorization resolve_factorization(const CLI::App& sub, std::string& method,
+                                              const std::string& factorization) {
+  const lagrange::Factorization f = lagrange::parse_factorization(factorization);
+  if (f == lagrange::Factorization::christoffel) return f;
+  // C' comes from dM/dq, which only the textbook path has
+  if (sub.count("--method") && method != "lagrange")
+    throw std::invalid_argument("--factorization " + factorization +
+                                ": on the textbook path only (--method lagrange), not with "
+                                "--method " +
+                                method + " (the recursive path computes the Christoffel C)");
+  method = "lagrange";
+  return f;
+}
+
 Model load(const ModelOptions& opts) {
   LoadOptions lo;
   lo.urdf.root = opts.root;

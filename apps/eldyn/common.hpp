@@ -40,6 +40,15 @@ void add_model_options(CLI::App& sub, ModelOptions& opts);
 /// Registers --method METHOD (recursive or lagrange; an unknown one names both) on `sub`.
 void add_method_option(CLI::App& sub, std::string& method, const std::string& help);
 
+/// Registers --factorization F (christoffel or alternative; an unknown one names both) on `sub`.
+void add_factorization_option(CLI::App& sub, std::string& factorization, const std::string& help);
+
+/// The method and the factorization of `sub`, checked together: the alternative factorization
+/// is on the textbook path only, so it makes `method` "lagrange" when --method was not given and
+/// is an error with --method recursive (std::invalid_argument naming both options).
+lagrange::Factorization resolve_factorization(const CLI::App& sub, std::string& method,
+                                              const std::string& factorization);
+
 /// Loads the model the options describe; prints every model warning to stderr as
 /// "warning: ...". Throws ModelError / std::invalid_argument on bad input.
 Model load(const ModelOptions& opts);

@@ -1,5 +1,6 @@
 // eldyn eval MODEL --q ... --qd ... --qdd ...: M, C, g, tau, Mdot, K, P at one state, as text or
-// JSON, computed on the recursive path (default) or the textbook Euler-Lagrange path.
+// JSON, computed on the recursive path (default) or the textbook Euler-Lagrange path, with C
+// factored the Christoffel way (default) or the alternative way (--factorization, textbook path).
 #include <algorithm>
 #include <eldyn/eldyn.hpp>
 #include <iostream>
@@ -17,6 +18,8 @@ struct EvalOptions {
   std::string q, qd, qdd;  ///< comma-separated vectors; omitted: zero
   CLI::Option *q_opt = nullptr, *qd_opt = nullptr, *qdd_opt = nullptr;
   std::string method = "recursive";
+  std::string factorization = "christoffel";
+  lagrange::Factorization f = lagrange::Factorization::christoffel;  ///< from factorization
   bool json = false, christoffel = false, friction = false;
 };
 
@@ -40,6 +43,11 @@ Result compute(const Model& model, const EvalOptions& o) {
   // M, C, Mdot, g, c_ijk and tau_f at (q, qd), and tau = M qdd + C qd + g + tau_f, on one path
   if (o.method == "lagrange") {
     lagrange::inverse_dynamics(model, data, r.q, r.qd, r.qdd);
+    if (o.f == lagrange::Factorization::alternative) {
+      // C = C', and tau = M qdd + C' qd + g + tau_f with it
+      lagrange::alternative_coriolis_matrix(model, data, r.q, r.qd);
+      data.tau = data.M * r.qdd + data.C * r.qd + data.g + data.tau_f;
+    }
   } else {
     recursive::compute_all(model, data, r.q, r.qd);
     rnea(model, data, r.q, r.qd, r.qdd);
@@ -102,7 +110,9 @@ std::string json_report(const Result& r, const EvalOptions& o) {
   nlohmann::ordered_json j;
   j["joints"] = r.joints;
   j["q"] = to_json(r.q), j["qd"] = to_json(r.qd), j["qdd"] = to_json(r.qdd);
-  j["M"] = rows_json(r.M), j["C"] = rows_json(r.C), j["g"] = to_json(r.g);
+  j["M"] = rows_json(r.M), j["C"] = rows_json(r.C);
+  j["factorization"] = lagrange::to_string(o.f);
+  j["g"] = to_json(r.g);
   j["tau"] = to_json(r.tau), j["Mdot"] = rows_json(r.Mdot);
   j["kinetic_energy"] = r.K, j["potential_energy"] = r.P;
   if (o.friction) j["tau_f"] = to_json(r.tau_f);
@@ -119,13 +129,16 @@ std::string text_report(const Model& model, const Result& r, const EvalOptions& 
   state << r.q, r.qd, r.qdd;
   std::ostringstream os;
   os << "model " << model.name() << " (n = " << model.n() << "), method " << o.method
-     << ", gravity " << fmt(model.gravity().x()) << " " << fmt(model.gravity().y()) << " "
-     << fmt(model.gravity().z()) << " m/s^2\n\n"
+     << ", factorization " << lagrange::to_string(o.f) << ", gravity " << fmt(model.gravity().x())
+     << " " << fmt(model.gravity().y()) << " " << fmt(model.gravity().z()) << " m/s^2\n\n"
      << "state:\n"
      << format_matrix(state, L, {"q", "qd", "qdd"}) << "\n"
      << "M(q):\n"
      << format_matrix(r.M, L, I) << "\n"
-     << "C(q, qd):\n"
+     << (o.f == lagrange::Factorization::alternative
+             ? "C(q, qd), alternative factorization C'_kj = sum_i (dm_kj/dq_i - 1/2 dm_ij/dq_k) "
+               "qd_i (C' qd = C qd; Mdot - 2C' is not skew-symmetric):\n"
+             : "C(q, qd), Christoffel factorization C_kj = sum_i c_ijk qd_i:\n")
      << format_matrix(r.C, L, I) << "\n"
      << "g(q):\n"
      << format_matrix(r.g, L) << "\n";
@@ -157,10 +170,14 @@ void add_eval(CLI::App& app, int& status) {
   add_method_option(*sub, o->method,
                     "algorithm: recursive (spatial algebra, default) or lagrange (the textbook "
                     "path)");
+  add_factorization_option(*sub, o->factorization,
+                           "how C is factored out of C qd: christoffel (default) or alternative "
+                           "(C' = Mdot - A, textbook path only; implies --method lagrange)");
   sub->add_flag("--json", o->json, "print JSON instead of text");
   sub->add_flag("--christoffel", o->christoffel, "also print the Christoffel symbols c_ijk");
   sub->add_flag("--friction", o->friction, "also print the friction torque tau_f");
-  sub->callback([o, &status] {
+  sub->callback([o, sub, &status] {
+    o->f = resolve_factorization(*sub, o->method, o->factorization);
     const Model model = load(o->model);
     const Result r = compute(model, *o);
     check_finite(r);

@@ -13,7 +13,8 @@
 //   lagrange::   inverse_dynamics, mass_matrix, forward_dynamics, gravity, coriolis_matrix,
 //                mass_matrix_dot, christoffel, compute_all, and the textbook-only
 //                mass_matrix_derivatives, kinetic_energy, potential_energy,
-//                generalized_forces;
+//                generalized_forces, and the other factorization of C,
+//                alternative_coriolis_matrix (factorization.hpp);
 //   identities:: the physical identities as error measures (what `eldyn check` reports).
 #pragma once
 
@@ -29,6 +30,7 @@
 #include <eldyn/lagrange/christoffel.hpp>
 #include <eldyn/lagrange/dynamics.hpp>
 #include <eldyn/lagrange/energy.hpp>
+#include <eldyn/lagrange/factorization.hpp>
 #include <eldyn/lagrange/mass_matrix.hpp>
 #include <eldyn/model.hpp>
 #include <eldyn/model_builder.hpp>

@@ -10,10 +10,18 @@
 // and returns a relative error that must stay <= the property's tolerance (M positive definite:
 // the smallest eigenvalue, which must stay > 0). A measure is NaN when the quantities it is made
 // of are not finite. The measures allocate: they are for checking, not for control loops.
+//
+// The Coriolis matrix may be factored two ways (lagrange::Factorization, factorization.hpp). The
+// measures that take a Factorization check the C of that factorization; without one, and for
+// Factorization::christoffel, they are the measures of the Christoffel C. The alternative C' is
+// on the textbook path only (ArgumentError with Path::recursive). With it N' = Mdot - 2C' is not
+// skew-symmetric, and neither is Mdot = C' + C'^T: properties(Factorization::alternative) lists
+// that property as expected to fail, and checks C' qd = C qd and qd^T N' qd = 0 instead.
 #pragma once
 
 #include <eldyn/data.hpp>
 #include <eldyn/export.hpp>
+#include <eldyn/lagrange/factorization.hpp>
 #include <eldyn/model.hpp>
 #include <string>
 #include <type_traits>
@@ -44,10 +52,20 @@ struct Property {
   /// definite: the smallest eigenvalue, worst = lowest)
   bool lower_bound;
   Measure error;
+  /// true: a property that does not hold for the factorization and is not required to (N' =
+  /// Mdot - 2C' skew-symmetric for the alternative factorization); shown with its error, its
+  /// failure expected, never counted as a failed check
+  bool expected_to_fail = false;
 };
 
-/// Every property, in the order `eldyn check` prints them.
+/// Every property of the Christoffel factorization, in the order `eldyn check` prints them.
 ELDYN_API const std::vector<Property>& properties();
+
+/// Every property of factorization f, in the order `eldyn check --factorization` prints them:
+/// christoffel, properties(); alternative, the same properties of C' (Mdot = dM/dt without
+/// C' + C'^T), N' skew-symmetric expected to fail, and C' qd = C qd, qd^T N' qd = 0. The measures
+/// of the alternative list need Path::lagrange.
+ELDYN_API const std::vector<Property>& properties(lagrange::Factorization f);
 
 /// True when `value` is finite and within p's tolerance.
 ELDYN_API bool passes(const Property& p, double value);
@@ -61,13 +79,24 @@ ELDYN_API double mass_matrix_smallest_eigenvalue(const Model& model, Data& data,
 
 /// N = Mdot - 2C skew-symmetric: max|N + N^T| / S, S = max|Mdot| + max|C| + max|M| max|qd|.
 ELDYN_API double skew_symmetry_error(const Model& model, Data& data, const State& s, Path path);
+/// The same for the C of factorization f: max|N + N^T| / S, N = Mdot - 2C. Large (not ~eps) for
+/// the alternative factorization, where N' + N'^T = 2 (A + A^T - Mdot).
+ELDYN_API double skew_symmetry_error(const Model& model, Data& data, const State& s, Path path,
+                                     lagrange::Factorization f);
 
 /// Mdot = C + C^T = dM/dt: max(max|FD - (C + C^T)|, max|FD - Mdot|) / S, FD = five_point of M
 /// along q + t qd with step mass_matrix_step / max(1, max|qd|), S as skew_symmetry_error's.
 ELDYN_API double mass_matrix_dot_error(const Model& model, Data& data, const State& s, Path path);
+/// The same for factorization f; for the alternative one, Mdot = dM/dt only: max|FD - Mdot| / S
+/// (C' + C'^T = Mdot fails with the skew symmetry of N': N' + N'^T = 2 (Mdot - C' - C'^T)).
+ELDYN_API double mass_matrix_dot_error(const Model& model, Data& data, const State& s, Path path,
+                                       lagrange::Factorization f);
 
 /// C(q, 0) = 0: max|C(q, 0)| / max|c_ijk(q)|.
 ELDYN_API double coriolis_at_rest(const Model& model, Data& data, const State& s, Path path);
+/// The same for the C of factorization f.
+ELDYN_API double coriolis_at_rest(const Model& model, Data& data, const State& s, Path path,
+                                  lagrange::Factorization f);
 
 /// c_ijk = c_jik: max|c_ijk - c_jik| / max|c_ijk|.
 ELDYN_API double christoffel_asymmetry(const Model& model, Data& data, const State& s, Path path);
@@ -76,6 +105,20 @@ ELDYN_API double christoffel_asymmetry(const Model& model, Data& data, const Sta
 /// |FD - qd^T (tau - tau_f)| / sum_i |qd_i| (|M qdd| + |C qd| + |g|)_i, FD = five_point of E
 /// with step energy_step / max(1, max|qd|, max|qdd|).
 ELDYN_API double power_balance_error(const Model& model, Data& data, const State& s, Path path);
+/// The same with tau = M qdd + C qd + g + tau_f from the C of factorization f.
+ELDYN_API double power_balance_error(const Model& model, Data& data, const State& s, Path path,
+                                     lagrange::Factorization f);
+
+/// C qd of factorization f = C qd of the Christoffel C (on the same path):
+/// max|C qd - C_christoffel qd| / (S max|qd|), S as skew_symmetry_error's (with this C). 0 for
+/// the Christoffel factorization itself.
+ELDYN_API double factorization_product_error(const Model& model, Data& data, const State& s,
+                                             Path path, lagrange::Factorization f);
+
+/// qd^T N qd = 0, N = Mdot - 2C with the C of factorization f (for the alternative one, the part
+/// of the skew symmetry that survives): |qd^T N qd| / (|qd|^2 S), S as skew_symmetry_error's.
+ELDYN_API double velocity_quadratic_form_error(const Model& model, Data& data, const State& s,
+                                               Path path, lagrange::Factorization f);
 
 /// recursive = textbook path, whatever `path`: the largest of ||recursive - textbook|| / D over
 /// tau (rnea), M (crba), C, Mdot, g (recursive::compute_all), D = ||M|| (1 + |qd|^2) + ||g||;

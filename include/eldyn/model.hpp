@@ -143,6 +143,13 @@ class ELDYN_API Model {
 
   /// A copy of this model with another gravity vector.
   Model with_gravity(const Eigen::Vector3d& g0) const;
+  /// A copy of this model with other parameters: `bodies` has this model's structure (as many
+  /// bodies, the same parents, joint types and names) and gives each body's placement, axis,
+  /// inertia, rotor inertia, friction and limits (model error in control, a plant without
+  /// friction). Throws ArgumentError naming the body when the structure differs, a number is
+  /// not finite, a mass or a rotor inertia is negative or an axis is zero. The copy has its own
+  /// structure: a Data made for this model does not serve it.
+  Model with_bodies(std::vector<Body> bodies) const;
 
  private:
   friend class ModelBuilder;

@@ -18,6 +18,8 @@ void assemble_mass_matrix_derivatives(const Model& model, Data& data);
 void assemble_christoffel(const Model& model, Data& data);
 /// data.C from data.christoffel.
 void assemble_coriolis(const Model& model, Data& data, const VectorRef& qd);
+/// data.C = C', the alternative factorization (factorization.hpp), from data.dM.
+void assemble_alternative_coriolis(const Model& model, Data& data, const VectorRef& qd);
 /// data.Mdot from data.dM.
 void assemble_mass_matrix_dot(const Model& model, Data& data, const VectorRef& qd);
 /// data.g from the Jacobians.

@@ -246,6 +246,12 @@ std::vector<Op> textbook_ops(Bench& b) {
       {"lagrange::christoffel", [&] { lagrange::christoffel(m, d, x.q); }},
       {"lagrange::coriolis_matrix", [&] { lagrange::coriolis_matrix(m, d, x.q, x.qd); }},
       {"lagrange::mass_matrix_dot", [&] { lagrange::mass_matrix_dot(m, d, x.q, x.qd); }},
+      {"lagrange::alternative_coriolis_matrix",
+       [&] { lagrange::alternative_coriolis_matrix(m, d, x.q, x.qd); }},
+      {"lagrange::coriolis_matrix alternative",
+       [&] { lagrange::coriolis_matrix(m, d, x.q, x.qd, lagrange::Factorization::alternative); }},
+      {"lagrange::coriolis_matrix christoffel",
+       [&] { lagrange::coriolis_matrix(m, d, x.q, x.qd, lagrange::Factorization::christoffel); }},
       {"lagrange::gravity", [&] { lagrange::gravity(m, d, x.q); }},
       {"lagrange::kinetic_energy", [&] { (void)lagrange::kinetic_energy(m, d, x.q, x.qd); }},
       {"lagrange::potential_energy", [&] { (void)lagrange::potential_energy(m, d, x.q); }},
@@ -327,6 +333,15 @@ TEST(Allocations, TheTensorsAreMadeAtTheirFirstUseOnly) {
   EXPECT_EQ(allocations_in([&] { eldyn::lagrange::compute_all(model, data, x.q, x.qd); }), 0);
   EXPECT_GT(allocations_in([&] { eldyn::recursive::mass_matrix_inverse(model, data, x.q); }), 0);
   EXPECT_EQ(allocations_in([&] { eldyn::recursive::mass_matrix_inverse(model, data, x.q); }), 0);
+  // C' makes dM at its first use, nothing after
+  eldyn::Data fresh(model);
+  EXPECT_GT(allocations_in(
+                [&] { eldyn::lagrange::alternative_coriolis_matrix(model, fresh, x.q, x.qd); }),
+            0);
+  EXPECT_EQ(fresh.dM.size(), static_cast<size_t>(model.n()));
+  EXPECT_EQ(allocations_in(
+                [&] { eldyn::lagrange::alternative_coriolis_matrix(model, fresh, x.q, x.qd); }),
+            0);
 }
 
 TEST(Allocations, NoAlgorithmAllocatesAfterDataIsBuiltOnTheBundledModels) {

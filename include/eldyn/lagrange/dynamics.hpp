@@ -13,6 +13,7 @@
 #include <eldyn/export.hpp>
 #include <eldyn/lagrange/christoffel.hpp>
 #include <eldyn/lagrange/energy.hpp>
+#include <eldyn/lagrange/factorization.hpp>
 #include <eldyn/lagrange/mass_matrix.hpp>
 #include <eldyn/model.hpp>
 #include <eldyn/types.hpp>

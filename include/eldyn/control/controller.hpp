@@ -1,0 +1,57 @@
+// Model-based joint controllers: one small interface, usable in a simulation (simulation/
+// simulator.hpp) or in a user's own control loop.
+//
+//   eldyn::control::ComputedTorque ctrl(model, kp, kd);        // the model the controller knows
+//   eldyn::control::Reference r(model.n());
+//   for (;;) {                                                  // the user's loop, e.g. 1 kHz
+//     trajectory.evaluate(t, r);                                // q_d, qd_d, qdd_d
+//     ctrl.torque(r, q, qd, tau);                               // allocates nothing
+//     send(tau);
+//   }
+//
+// A controller keeps its own copy of the model and its own workspace: one controller per thread.
+// Its model may differ from the plant's (control/model_error.hpp) to show robustness.
+#pragma once
+
+#include <eldyn/export.hpp>
+#include <eldyn/model.hpp>
+#include <eldyn/types.hpp>
+
+namespace eldyn::control {
+
+/// The desired motion at one instant.
+struct Reference {
+  Reference() = default;
+  explicit Reference(int n)
+      : q(Eigen::VectorXd::Zero(n)), qd(Eigen::VectorXd::Zero(n)), qdd(Eigen::VectorXd::Zero(n)) {}
+  Eigen::VectorXd q;    ///< q_d (n), rad or m
+  Eigen::VectorXd qd;   ///< qd_d (n), rad/s or m/s
+  Eigen::VectorXd qdd;  ///< qdd_d (n), rad/s^2 or m/s^2
+};
+
+// Controllers and trajectories are made, copied and freed inside the library (out-of-line
+// constructors and destructors, no copies): their Eigen buffers never cross into a program built
+// with other SIMD flags (docs/architecture.md).
+class ELDYN_API Controller {
+ public:
+  Controller() = default;
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
+  virtual ~Controller();
+  /// "pd-gravity", "computed-torque", "slotine-li": the name the command line uses.
+  virtual const char* name() const = 0;
+  /// Number of joints the controller drives.
+  virtual int n() const = 0;
+  /// tau = the control law at the state (q, qd) for the reference r. @param[out] tau n, N m (N).
+  /// Allocates nothing; throws ArgumentError on a vector of the wrong size or not finite.
+  virtual void torque(const Reference& r, const VectorRef& q, const VectorRef& qd,
+                      Eigen::Ref<Eigen::VectorXd> tau) = 0;
+  /// The Lyapunov function of the closed loop at this state, computed with the controller's
+  /// model; NaN for a controller whose proof has none written here.
+  virtual double lyapunov(const Reference& r, const VectorRef& q, const VectorRef& qd);
+};
+
+/// Throws ArgumentError unless `gain` has n entries, all finite and >= 0 ("kp", "kd", "lambda").
+ELDYN_API void check_gain(const char* name, const Eigen::VectorXd& gain, int n);
+
+}  // namespace eldyn::control

@@ -1,0 +1,33 @@
+// PD control with gravity compensation (Spong, Hutchinson & Vidyasagar 2006, Sec. 8.3):
+//
+//   tau = Kp (q_d - q) + Kd (qd_d - qd) + g(q)
+//
+// With the exact g and a set point, q -> q_d for any positive Kp, Kd (Lyapunov function
+// V = 1/2 qd^T M qd + 1/2 e^T Kp e). With a model's g^ != g the arm settles where
+// Kp (q_d - q) = g(q) - g^(q): an error of about Kp^-1 (g - g^)(q_d).
+#pragma once
+
+#include <eldyn/control/controller.hpp>
+#include <eldyn/data.hpp>
+
+namespace eldyn::control {
+
+class ELDYN_API PdGravity final : public Controller {
+ public:
+  /// kp (n) N m/rad, kd (n) N m s/rad; each >= 0. `model` is the controller's model.
+  PdGravity(const Model& model, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd);
+  ~PdGravity() override;
+  const char* name() const override { return "pd-gravity"; }
+  int n() const override { return model_.n(); }
+  void torque(const Reference& r, const VectorRef& q, const VectorRef& qd,
+              Eigen::Ref<Eigen::VectorXd> tau) override;
+  /// V = 1/2 qd^T M qd + 1/2 (q - q_d)^T Kp (q - q_d), non-increasing at a set point.
+  double lyapunov(const Reference& r, const VectorRef& q, const VectorRef& qd) override;
+
+ private:
+  Model model_;
+  Data data_;
+  Eigen::VectorXd kp_, kd_;
+};
+
+}  // namespace eldyn::control

@@ -1,0 +1,90 @@
+// The closed-loop dynamics x' = f(t, x) (closed_loop.hpp).
+#include "closed_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <eldyn/recursive/aba.hpp>
+
+namespace eldyn::simulation::detail {
+namespace {
+
+// The plant without its friction, which the simulation applies with its own law.
+Model frictionless(const Model& plant) {
+  std::vector<Body> bodies = plant.bodies();
+  for (Body& b : bodies) b.friction = Friction{};
+  return plant.with_bodies(std::move(bodies));
+}
+
+}  // namespace
+
+ClosedLoop::ClosedLoop(const Model& plant, const Options& options, control::Controller* controller,
+                       const control::Trajectory* trajectory)
+    : n_(plant.n()),
+      plant_(frictionless(plant)),
+      data_(plant_),
+      options_(options),
+      controller_(controller),
+      trajectory_(trajectory),
+      reference_(plant.n()),
+      tau_(Eigen::VectorXd::Zero(n_)),
+      tau_f_(Eigen::VectorXd::Zero(n_)),
+      net_(Eigen::VectorXd::Zero(n_)),
+      saturated_(static_cast<size_t>(n_), 0),
+      saturation_counts_(static_cast<size_t>(n_), 0) {
+  effort_.resize(n_);
+  for (int i = 0; i < n_; ++i) {
+    friction_.push_back(options.friction ? plant.body(i).friction : Friction{});
+    effort_[i] = plant.body(i).limits.effort;
+  }
+}
+
+void ClosedLoop::derivative(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) {
+  ++evaluations_;
+  forces(t, x);
+  // qdd = ABA(q, qd, tau - tau_f);  W' = qd^T (tau - tau_f)
+  const auto q = x.head(n_);
+  const auto qd = x.segment(n_, n_);
+  recursive::forward_dynamics(plant_, data_, q, qd, net_);
+  xdot.head(n_) = qd;
+  xdot.segment(n_, n_) = data_.qdd;
+  xdot[2 * n_] = qd.dot(net_);
+}
+
+void ClosedLoop::forces(double t, const Eigen::VectorXd& x) {
+  const auto q = x.head(n_);
+  const auto qd = x.segment(n_, n_);
+  // the reference at t (without a trajectory: the state itself, at rest)
+  if (trajectory_) {
+    trajectory_->evaluate(t, reference_);
+  } else {
+    reference_.q = q;
+    reference_.qd = qd;
+    reference_.qdd.setZero();
+  }
+  // tau = controller(ref, q, qd), clipped to |tau_i| <= effort_i
+  if (controller_)
+    controller_->torque(reference_, q, qd, tau_);
+  else
+    tau_.setZero();
+  for (int i = 0; i < n_; ++i) {
+    const bool clip = options_.saturate_torque && std::abs(tau_[i]) > effort_[i];
+    saturated_[static_cast<size_t>(i)] = clip;
+    saturation_counts_[static_cast<size_t>(i)] += clip;
+    if (clip) tau_[i] = std::copysign(effort_[i], tau_[i]);
+  }
+  // tau_f(qd) with the regularized Coulomb term
+  for (int i = 0; i < n_; ++i)
+    tau_f_[i] = friction_torque(friction_[static_cast<size_t>(i)], qd[i], options_.coulomb);
+  net_ = tau_ - tau_f_;
+}
+
+void ClosedLoop::reset_counts() {
+  evaluations_ = 0;
+  std::fill(saturation_counts_.begin(), saturation_counts_.end(), 0);
+}
+
+FixedStepBuffers::FixedStepBuffers(int n)
+    : k1(Eigen::VectorXd::Zero(2 * n + 1)), k2(k1), k3(k1), k4(k1), x_stage(k1),
+      p(Eigen::VectorXd::Zero(n)), force(p), v(p), v_next(p), rhs(p), llt(n) {}
+
+}  // namespace eldyn::simulation::detail
