@@ -51,6 +51,15 @@ class ELDYN_API Controller {
   virtual double lyapunov(const Reference& r, const VectorRef& q, const VectorRef& qd);
 };
 
+/// Gains that give every joint the bandwidth omega (rad/s), critically damped, on its own
+/// inertia at q: kp_i = omega^2 M_ii(q), kd_i = 2 omega M_ii(q) (M with rotor inertia), in
+/// N m/rad and N m s/rad: for PD + gravity (kp, kd) and Slotine-Li (lambda = omega, kd).
+/// (Computed torque's gains are accelerations: omega^2 and 2 omega on every joint.)
+/// @param[out] kp n  @param[out] kd n
+ELDYN_API void inertia_scaled_gains(const Model& model, const VectorRef& q, double omega,
+                                    Eigen::Ref<Eigen::VectorXd> kp,
+                                    Eigen::Ref<Eigen::VectorXd> kd);
+
 /// Throws ArgumentError unless `gain` has n entries, all finite and >= 0 ("kp", "kd", "lambda").
 ELDYN_API void check_gain(const char* name, const Eigen::VectorXd& gain, int n);
 
