@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <eldyn/error.hpp>
+#include <sstream>
 #include <eldyn/recursive/aba.hpp>
 
 namespace eldyn::simulation::detail {
@@ -51,6 +53,13 @@ void ClosedLoop::derivative(double t, const Eigen::VectorXd& x, Eigen::VectorXd&
 }
 
 void ClosedLoop::forces(double t, const Eigen::VectorXd& x) {
+  // a stage that is not finite: the step diverged (named here, not as the controller's q)
+  if (!x.allFinite()) [[unlikely]] {
+    std::ostringstream s;
+    s << "simulation: the state is not finite at t = " << t
+      << " s (the step is too large for these dynamics or gains)";
+    throw NumericalError(s.str());
+  }
   const auto q = x.head(n_);
   const auto qd = x.segment(n_, n_);
   // the reference at t (without a trajectory: the state itself, at rest)
