@@ -16,9 +16,19 @@
 //                generalized_forces, and the other factorization of C,
 //                alternative_coriolis_matrix (factorization.hpp);
 //   identities:: the physical identities as error measures (what `eldyn check` reports).
+// Built on them:
+//   simulation:: Simulator (RK4, symplectic Euler, RK45 on ABA), limits, saturation, friction;
+//   control::    PdGravity, ComputedTorque, SlotineLi (one Controller interface), Setpoint,
+//                Quintic, Sinusoid trajectories, with_parameter_error.
 #pragma once
 
 #include <eldyn/build_info.hpp>
+#include <eldyn/control/computed_torque.hpp>
+#include <eldyn/control/controller.hpp>
+#include <eldyn/control/model_error.hpp>
+#include <eldyn/control/pd_gravity.hpp>
+#include <eldyn/control/slotine_li.hpp>
+#include <eldyn/control/trajectory.hpp>
 #include <eldyn/data.hpp>
 #include <eldyn/error.hpp>
 #include <eldyn/friction.hpp>
@@ -42,5 +52,6 @@
 #include <eldyn/recursive/jacobians.hpp>
 #include <eldyn/recursive/minv.hpp>
 #include <eldyn/recursive/rnea.hpp>
+#include <eldyn/simulation/simulator.hpp>
 #include <eldyn/types.hpp>
 #include <eldyn/wrench.hpp>

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <eldyn/eldyn.hpp>
 #include <functional>
@@ -389,3 +390,46 @@ TEST(Allocations, TheCounterSeesEveryFormOfNewAndMalloc) {
 }
 
 }  // namespace
+
+// A simulation allocates per run (its Report), never per step: a run of 2000 steps allocates as
+// much as a run of 20, with every integrator, every controller and an observer.
+TEST(Allocations, SimulationAllocatesNothingPerStep) {
+  const eldyn::Model model = eldyn::load_model(std::string(ELDYN_MODELS_DIR) + "/panda.urdf");
+  const int n = model.n();
+  Eigen::VectorXd q0(n), kp(n), kd(n);
+  for (int i = 0; i < n; ++i)
+    q0[i] = 0.5 * (model.body(i).limits.lower + model.body(i).limits.upper);
+  eldyn::control::inertia_scaled_gains(model, q0, 10, kp, kd);
+  eldyn::control::PdGravity pd(model, kp, kd);
+  eldyn::control::ComputedTorque ct(model, Eigen::VectorXd::Constant(n, 100),
+                                    Eigen::VectorXd::Constant(n, 20));
+  eldyn::control::SlotineLi sl(model, Eigen::VectorXd::Constant(n, 10), kd);
+  eldyn::control::SlotineLi sl_alt(model, Eigen::VectorXd::Constant(n, 10), kd,
+                                   eldyn::lagrange::Factorization::alternative);
+  eldyn::control::Quintic path(q0, q0 + Eigen::VectorXd::Constant(n, 0.3), 1);
+  const Eigen::VectorXd qd0 = Eigen::VectorXd::Zero(n);
+  double sink = 0;
+  const eldyn::simulation::Observer observer = [&](const eldyn::simulation::Sample& s) {
+    sink += s.energy + (std::isfinite(s.lyapunov) ? s.lyapunov : 0);
+  };
+  using eldyn::simulation::Integrator;
+  for (Integrator integrator : {Integrator::rk4, Integrator::semi_implicit_euler, Integrator::rk45})
+    for (eldyn::control::Controller* c :
+         std::initializer_list<eldyn::control::Controller*>{nullptr, &pd, &ct, &sl, &sl_alt}) {
+      eldyn::simulation::Options o;
+      o.integrator = integrator;
+      o.dt = 1e-3;
+      o.duration = 0.02;
+      eldyn::simulation::Simulator sim(model, o, c, c ? &path : nullptr);
+      sim.run(q0, qd0, observer);  // the first run makes what the Data make at first use
+      const long few = allocations_in([&] { sim.run(q0, qd0, observer); });
+      eldyn::simulation::Options longer = o;
+      longer.duration = 2;
+      eldyn::simulation::Simulator sim_long(model, longer, c, c ? &path : nullptr);
+      sim_long.run(q0, qd0, observer);
+      const long many = allocations_in([&] { sim_long.run(q0, qd0, observer); });
+      EXPECT_EQ(many, few) << eldyn::simulation::to_string(integrator) << ", "
+                           << (c ? c->name() : "no controller");
+    }
+  EXPECT_TRUE(std::isfinite(sink));
+}
