@@ -308,6 +308,31 @@ TEST(Options, BadOptionsAreRefusedNamingThem) {
   EXPECT_THROW(Simulator(model, Options{}, &pd), ArgumentError);
 }
 
+TEST(Simulation, StepByStepIsTheRunBitForBit) {
+  // the plant step of a user's own loop gives run()'s samples exactly (rk4 and euler)
+  const Model model = load("panda.urdf");
+  for (Integrator integrator : {Integrator::rk4, Integrator::semi_implicit_euler}) {
+    Options o;
+    o.integrator = integrator;
+    o.duration = 0.05;
+    Eigen::VectorXd q0, qd0;
+    start_state(model, q0, qd0);
+    std::vector<Eigen::VectorXd> run_q;
+    Simulator sim(model, o);
+    sim.run(q0, qd0, [&](const Sample& s) { run_q.push_back(s.q); });
+    Eigen::VectorXd q = q0, qd = qd0;
+    for (size_t k = 1; k < run_q.size(); ++k) {
+      EXPECT_TRUE(sim.step(static_cast<double>(k - 1) * o.dt, q, qd));
+      ASSERT_EQ(q, run_q[k]) << to_string(integrator) << ", step " << k;
+    }
+  }
+  Options o;
+  o.integrator = Integrator::rk45;
+  Simulator adaptive(model, o);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(7), qd = q;
+  EXPECT_THROW(adaptive.step(0, q, qd), ArgumentError);
+}
+
 TEST(Simulation, UnstableStepIsANumericalErrorNotANaN) {
   // a stiff PD loop with a step far beyond RK4's stability limit diverges: named, not NaN
   const Model model = slider(1);

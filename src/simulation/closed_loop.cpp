@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <eldyn/error.hpp>
-#include <sstream>
 #include <eldyn/recursive/aba.hpp>
+#include <sstream>
 
 namespace eldyn::simulation::detail {
 namespace {
@@ -93,7 +93,16 @@ void ClosedLoop::reset_counts() {
 }
 
 FixedStepBuffers::FixedStepBuffers(int n)
-    : k1(Eigen::VectorXd::Zero(2 * n + 1)), k2(k1), k3(k1), k4(k1), x_stage(k1),
-      p(Eigen::VectorXd::Zero(n)), force(p), v(p), v_next(p), rhs(p), llt(n) {}
+    : k1(Eigen::VectorXd::Zero(2 * n + 1)),
+      k2(k1),
+      k3(k1),
+      k4(k1),
+      x_stage(k1),
+      p(Eigen::VectorXd::Zero(n)),
+      force(p),
+      v(p),
+      v_next(p),
+      rhs(p),
+      llt(n) {}
 
 }  // namespace eldyn::simulation::detail

@@ -98,6 +98,7 @@ struct Simulator::Impl {
   detail::DormandPrince rk45;
   Eigen::VectorXd x, x_sample, xdot;
   Sample sample;
+  Report step_report;  // step()'s: whether a limit stopped it
 };
 
 Simulator::Simulator(const Model& plant, const Options& options, control::Controller* controller,
@@ -117,6 +118,29 @@ Simulator::~Simulator() = default;
 
 Report Simulator::run(const VectorRef& q0, const VectorRef& qd0, const Observer& observer) {
   return impl_->run(q0, qd0, observer);
+}
+
+bool Simulator::step(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qd) {
+  Impl& s = *impl_;
+  const int n = s.loop.n();
+  if (options_.integrator == Integrator::rk45)
+    throw ArgumentError("step: rk45 chooses its own steps (use run, or rk4 / euler)");
+  check_vector("q", q, n);
+  check_vector("qd", qd, n);
+  // x = (q, qd, 0), one step, limits; back into q, qd
+  s.x.head(n) = q;
+  s.x.segment(n, n) = qd;
+  s.x[2 * n] = 0;
+  if (options_.integrator == Integrator::rk4)
+    detail::rk4_step(s.loop, t, options_.dt, s.x, s.fixed);
+  else
+    detail::semi_implicit_euler_step(s.loop, t, options_.dt, s.x, s.fixed);
+  s.check_finite(t + options_.dt, s.x);
+  s.step_report.stopped = false;
+  s.enforce_limits(t + options_.dt, s.x, s.step_report, false);
+  q = s.x.head(n);
+  qd = s.x.segment(n, n);
+  return !s.step_report.stopped;
 }
 
 Report Simulator::Impl::run(const VectorRef& q0, const VectorRef& qd0, const Observer& observer) {
@@ -214,11 +238,14 @@ void Simulator::Impl::run_fixed_step(Report& report, const Observer& observer) {
   emit(0, x, report, observer);
   double t = 0;
   for (long k = 0; k < steps; ++k) {
-    const double t_next = std::min(static_cast<double>(k + 1) * h, T);
+    // steps of exactly h at t = k h (as step() takes them), the last one to T
+    const bool last = k + 1 == steps;
+    const double t_next = last ? T : static_cast<double>(k + 1) * h;
+    const double h_k = last ? T - t : h;
     if (options.integrator == Integrator::rk4)
-      detail::rk4_step(loop, t, t_next - t, x, fixed);
+      detail::rk4_step(loop, t, h_k, x, fixed);
     else
-      detail::semi_implicit_euler_step(loop, t, t_next - t, x, fixed);
+      detail::semi_implicit_euler_step(loop, t, h_k, x, fixed);
     t = t_next;
     ++report.steps;
     check_finite(t, x);

@@ -328,8 +328,7 @@ TEST(Allocations, TheTensorsAreMadeAtTheirFirstUseOnly) {
   EXPECT_EQ(data.christoffel.size(), static_cast<size_t>(model.n()));
   EXPECT_TRUE(data.dM.empty());
   EXPECT_EQ(allocations_in([&] { eldyn::recursive::christoffel(model, data, x.q); }), 0);
-  EXPECT_GT(allocations_in([&] { eldyn::lagrange::mass_matrix_derivatives(model, data, x.q); }),
-            0);
+  EXPECT_GT(allocations_in([&] { eldyn::lagrange::mass_matrix_derivatives(model, data, x.q); }), 0);
   EXPECT_EQ(data.dM.size(), static_cast<size_t>(model.n()));
   EXPECT_EQ(allocations_in([&] { eldyn::lagrange::compute_all(model, data, x.q, x.qd); }), 0);
   EXPECT_GT(allocations_in([&] { eldyn::recursive::mass_matrix_inverse(model, data, x.q); }), 0);
@@ -430,6 +429,14 @@ TEST(Allocations, SimulationAllocatesNothingPerStep) {
       const long many = allocations_in([&] { sim_long.run(q0, qd0, observer); });
       EXPECT_EQ(many, few) << eldyn::simulation::to_string(integrator) << ", "
                            << (c ? c->name() : "no controller");
+      if (integrator == Integrator::rk45) continue;
+      Eigen::VectorXd q = q0, qd = qd0;
+      EXPECT_EQ(allocations_in([&] {
+                  for (int k = 0; k < 10; ++k) sim.step(k * o.dt, q, qd);
+                }),
+                0)
+          << "step, " << eldyn::simulation::to_string(integrator) << ", "
+          << (c ? c->name() : "no controller");
     }
   EXPECT_TRUE(std::isfinite(sink));
 }

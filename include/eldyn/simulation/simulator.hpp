@@ -111,6 +111,14 @@ class ELDYN_API Simulator {
   /// NumericalError when the state stops being finite or rk45's step underflows.
   Report run(const VectorRef& q0, const VectorRef& qd0, const Observer& observer = {});
 
+  /// One step of options.dt of the fixed-step integrator (rk4 or euler) from (t, q, qd), in
+  /// place, the position limits enforced as in run(): a plant step for the user's own loop
+  /// (the controller, if any, runs at every stage). Returns false when LimitMode::stop met a
+  /// limit (the state is the step's end). Allocates nothing while within limits. ArgumentError
+  /// for rk45 (which chooses its own steps: use run) and for vectors of the wrong size;
+  /// NumericalError when the state stops being finite.
+  bool step(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qd);
+
   const Options& options() const { return options_; }
 
  private:
