@@ -194,6 +194,51 @@ TEST(Energy, PowerBalanceWithFrictionAndTorques) {
   EXPECT_LT(std::abs(dE - W), 1e-6 * std::abs(W));
 }
 
+TEST(Energy, PowerBalanceWithAnExternalWrench) {
+  // the unactuated Panda pushed at its flange by a constant force and moment: the work of J^T F
+  // is the energy gained, with both rk45 and (to first order) symplectic Euler
+  const Model model = load("panda.urdf");
+  Eigen::VectorXd q0, qd0;
+  start_state(model, q0, qd0);
+  ExternalWrench push;
+  push.body = model.n() - 1;
+  push.point = {0, 0.05, 0.1};
+  push.force = {5, -3, 2};
+  push.moment = {0.1, 0.2, -0.1};
+  Options o;
+  o.integrator = Integrator::rk45;
+  o.duration = 2;
+  o.dt = 0.01;
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  o.friction = false;
+  o.wrenches = {push};
+  Simulator sim(model, o);
+  double E0 = 0, dE = 0, W = 0;
+  sim.run(q0, qd0, [&](const Sample& s) {
+    if (s.t == 0) E0 = s.energy;
+    dE = s.energy - E0;
+    W = s.work;
+  });
+  std::cout << "Panda pushed, 2 s: E(T) - E(0) = " << dE << " J, int qd^T J^T F dt = " << W
+            << " J\n";
+  EXPECT_GT(std::abs(W), 0.1);
+  EXPECT_LT(std::abs(dE - W), 1e-6 * std::abs(W));
+  // the wrench changes the motion: without it the arm ends elsewhere
+  o.wrenches.clear();
+  Simulator free_fall(model, o);
+  Eigen::VectorXd q_free, q_pushed;
+  free_fall.run(q0, qd0, [&](const Sample& s) { q_free = s.q; });
+  o.wrenches = {push};
+  Simulator pushed(model, o);
+  pushed.run(q0, qd0, [&](const Sample& s) { q_pushed = s.q; });
+  EXPECT_GT((q_free - q_pushed).norm(), 1e-3);
+  ExternalWrench bad = push;
+  bad.body = 9;
+  o.wrenches = {bad};
+  EXPECT_THROW(Simulator(model, o), ArgumentError);
+}
+
 TEST(Limits, ClampStopsTheJointAtItsLimit) {
   // the Panda falls under gravity, unactuated: joints run into their limits and stay inside
   const Model model = load("panda.urdf");

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <eldyn/error.hpp>
+#include <eldyn/lagrange/dynamics.hpp>
 #include <eldyn/recursive/aba.hpp>
 #include <sstream>
 
@@ -31,8 +32,10 @@ ClosedLoop::ClosedLoop(const Model& plant, const Options& options, control::Cont
       tau_(Eigen::VectorXd::Zero(n_)),
       tau_f_(Eigen::VectorXd::Zero(n_)),
       net_(Eigen::VectorXd::Zero(n_)),
+      external_(Eigen::VectorXd::Zero(n_)),
       saturated_(static_cast<size_t>(n_), 0),
       saturation_counts_(static_cast<size_t>(n_), 0) {
+  check_wrenches(plant, options.wrenches);
   effort_.resize(n_);
   for (int i = 0; i < n_; ++i) {
     friction_.push_back(options.friction ? plant.body(i).friction : Friction{});
@@ -46,10 +49,10 @@ void ClosedLoop::derivative(double t, const Eigen::VectorXd& x, Eigen::VectorXd&
   // qdd = ABA(q, qd, tau - tau_f);  W' = qd^T (tau - tau_f)
   const auto q = x.head(n_);
   const auto qd = x.segment(n_, n_);
-  recursive::forward_dynamics(plant_, data_, q, qd, net_);
+  recursive::forward_dynamics(plant_, data_, q, qd, net_, options_.wrenches);
   xdot.head(n_) = qd;
   xdot.segment(n_, n_) = data_.qdd;
-  xdot[2 * n_] = qd.dot(net_);
+  xdot[2 * n_] = qd.dot(net_) + qd.dot(external_);
 }
 
 void ClosedLoop::forces(double t, const Eigen::VectorXd& x) {
@@ -85,6 +88,9 @@ void ClosedLoop::forces(double t, const Eigen::VectorXd& x) {
   for (int i = 0; i < n_; ++i)
     tau_f_[i] = friction_torque(friction_[static_cast<size_t>(i)], qd[i], options_.coulomb);
   net_ = tau_ - tau_f_;
+  // J^T F of the external wrenches (for the work and the symplectic Euler step)
+  if (!options_.wrenches.empty())
+    lagrange::generalized_forces(plant_, data_, q, options_.wrenches, external_);
 }
 
 void ClosedLoop::reset_counts() {

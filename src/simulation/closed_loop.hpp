@@ -8,7 +8,8 @@
 
 namespace eldyn::simulation::detail {
 
-/// x' = (qd, qdd, qd^T (tau - tau_f)), qdd from ABA on the frictionless plant at tau - tau_f.
+/// x' = (qd, qdd, qd^T (tau - tau_f + J^T F)), qdd from ABA on the frictionless plant at
+/// tau - tau_f with the wrenches F.
 class ClosedLoop {
  public:
   ClosedLoop(const Model& plant, const Options& options, control::Controller* controller,
@@ -19,9 +20,11 @@ class ClosedLoop {
   int size() const { return 2 * n_ + 1; }
   /// xdot = f(t, x); leaves the reference, tau, tau_f and saturated() of (t, x) behind.
   void derivative(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot);
-  /// The non-conservative forces tau - tau_f at (t, x) into net() (and what derivative leaves).
+  /// The non-conservative forces at (t, x): tau - tau_f into net(), J^T F into external()
+  /// (and the reference, tau, tau_f, saturated() as derivative() leaves them).
   void forces(double t, const Eigen::VectorXd& x);
   const Eigen::VectorXd& net() const { return net_; }
+  const Eigen::VectorXd& external() const { return external_; }
 
   const Model& plant() const { return plant_; }
   Data& data() { return data_; }
@@ -47,7 +50,7 @@ class ClosedLoop {
   control::Controller* controller_;
   const control::Trajectory* trajectory_;
   control::Reference reference_;
-  Eigen::VectorXd tau_, tau_f_, net_;
+  Eigen::VectorXd tau_, tau_f_, net_, external_;
   std::vector<char> saturated_;
   std::vector<long> saturation_counts_;
   long evaluations_ = 0;
@@ -66,7 +69,7 @@ void rk4_step(ClosedLoop& f, double t, double h, Eigen::VectorXd& x, FixedStepBu
 
 /// One step of the symplectic (semi-implicit) Euler method on the momentum p = M(q) qd
 /// (Hairer, Lubich & Wanner, Geometric Numerical Integration, 2006, Thm. VI.3.3), with the
-/// forces F = tau - tau_f at the old state:
+/// forces F = tau - tau_f + J^T F_ext at the old state:
 ///   p+ = p + h (C(q, v)^T v - g(q) + F),  v = M(q)^-1 p+   (implicit in v: fixed-point iteration)
 ///   q+ = q + h v,  qd+ = M(q+)^-1 p+,  W+ = W + h qd^T F
 /// (-C(q, v)^T v + g = dH/dq at fixed p). Throws NumericalError when the iteration does not

@@ -16,13 +16,13 @@ void semi_implicit_euler_step(ClosedLoop& f, double t, double h, Eigen::VectorXd
   Data& data = f.data();
   auto q = x.head(n);
   auto qd = x.segment(n, n);
-  // F = tau - tau_f at (t, q, qd);  p = M(q) qd;  F - g(q)
+  // F = tau - tau_f + J^T F_ext at (t, q, qd);  p = M(q) qd;  F - g(q)
   f.forces(t, x);
   recursive::mass_matrix(model, data, q);
   b.llt.compute(data.M);
   b.p.noalias() = data.M * qd;
   recursive::gravity(model, data, q);
-  b.force = f.net() - data.g;
+  b.force = f.net() + f.external() - data.g;
   // v = M(q)^-1 (p + h (C(q, v)^T v + F - g)), by fixed-point iteration from v = qd
   b.v = qd;
   bool converged = false;
@@ -42,7 +42,7 @@ void semi_implicit_euler_step(ClosedLoop& f, double t, double h, Eigen::VectorXd
     throw NumericalError(s.str());
   }
   // W+ = W + h qd^T F;  q+ = q + h v;  qd+ = M(q+)^-1 p+  (p+ = rhs)
-  x[2 * n] += h * qd.dot(f.net());
+  x[2 * n] += h * qd.dot(f.net() + f.external());
   q += h * b.v;
   recursive::mass_matrix(model, data, q);
   b.llt.compute(data.M);

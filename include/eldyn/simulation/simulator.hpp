@@ -1,10 +1,12 @@
 // Forward simulation of the closed loop
 //
-//   M(q) qdd + C(q, qd) qd + g(q) + tau_f(qd) = sat(tau),   tau = controller(t, q, qd, ref(t))
+//   M(q) qdd + C(q, qd) qd + g(q) + tau_f(qd) = sat(tau) + J^T F,
+//   tau = controller(t, q, qd, ref(t))
 //
 // on the articulated-body algorithm (recursive::forward_dynamics). The state integrated is
-// x = (q, qd, W), W = int qd^T (tau - tau_f) dt the work done on the arm by the actuators and
-// friction, so that E(t) - E(0) = W(t) can be checked to the integrator's accuracy.
+// x = (q, qd, W), W = int qd^T (tau - tau_f + J^T F) dt the work done on the arm by the
+// actuators, friction and the external wrenches, so that E(t) - E(0) = W(t) can be checked to the
+// integrator's accuracy.
 //
 //   eldyn::simulation::Options opt;                  // rk4, dt = 1 ms, 1 s
 //   eldyn::simulation::Simulator sim(plant, opt, &controller, &trajectory);
@@ -22,6 +24,7 @@
 #include <eldyn/export.hpp>
 #include <eldyn/friction.hpp>
 #include <eldyn/model.hpp>
+#include <eldyn/wrench.hpp>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -62,6 +65,9 @@ struct Options {
   /// Friction of the plant (its Friction parameters) in simulation; false: no friction.
   bool friction = true;
   FrictionRegularization coulomb;  ///< how the Coulomb term is smoothed (tanh, v_s = 0.01)
+  /// Constant external wrenches on the links (a payload, a push): the J^T F of the equations
+  /// of motion, included in the work W.
+  std::vector<ExternalWrench> wrenches;
 };
 
 /// One output sample, at t = 0, dt, 2 dt, ... (the run's last sample may be earlier when a
@@ -75,7 +81,7 @@ struct Sample {
   double kinetic_energy = 0;     ///< K = 1/2 qd^T M qd, J (rotor inertia included)
   double potential_energy = 0;   ///< P(q), J
   double energy = 0;             ///< E = K + P
-  double work = 0;               ///< W = int_0^t qd^T (tau - tau_f) dt, J: E(t) - E(0) = W(t)
+  double work = 0;  ///< W = int_0^t qd^T (tau - tau_f + J^T F) dt, J: E(t) - E(0) = W(t)
   double lyapunov = std::numeric_limits<double>::quiet_NaN();  ///< the controller's V, if any
 };
 
