@@ -12,8 +12,12 @@
 //   aba              eldyn::aba(q, qd, tau)           -> data.qdd
 //   minv             eldyn::recursive::mass_matrix_inverse(q)    -> data.Minv (full)
 //   jacobians        eldyn::recursive::jacobians(q)              -> data.J: the 6 x n joint axes in
-//   the
-//                    root frame, from which every link's Jacobian is a column selection
+//                    the root frame, from which every link's Jacobian is a column selection
+//   rk4_step         simulation::Simulator::step from (q, qd): one classic RK4 step of 1 ms of
+//                    the unactuated arm (4 ABA), no friction, no limits, no saturation
+//   rk4_ct_step      the same step with computed-torque control (kp = 100, kd = 20) tracking a
+//                    quintic (4 RNEA + 4 ABA + 4 trajectory evaluations): a 1 kHz control loop's
+//                    simulated plant and controller
 #include <cstdint>
 #include <eldyn/eldyn.hpp>
 #include <eldyn/io/urdf.hpp>
@@ -26,11 +30,25 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// The simulation ops' options: 1 ms steps of RK4 on the bare dynamics.
+eldyn::simulation::Options rk4_options() {
+  eldyn::simulation::Options o;
+  o.integrator = eldyn::simulation::Integrator::rk4;
+  o.dt = 1e-3;
+  o.friction = false;
+  o.saturate_torque = false;
+  return o;
+}
+
 struct Ctx {
   bench::RobotSpec spec;
   eldyn::Model model;
   eldyn::Data data;
   bench::Reference ref;
+  std::unique_ptr<eldyn::simulation::Simulator> free_fall, controlled;
+  std::unique_ptr<eldyn::control::ComputedTorque> controller;
+  std::unique_ptr<eldyn::control::Quintic> path;
+  Eigen::VectorXd q, qd;  // the simulation ops' state
   Ctx(const bench::RobotSpec& s, eldyn::Model m) : spec(s), model(std::move(m)), data(model) {}
 };
 
@@ -139,6 +157,37 @@ int main(int argc, char** argv) {
     check.add_rel(
         spec.name, "jacobians", worst / scale,
         "recursive::point_jacobian vs frame_jacobian, every body (max abs diff / max |J|)");
+    // One RK4 step of 1 ms from state 0: (q, qd) after it, checked against 4 ABA by hand.
+    const int n = model.n();
+    ctx->free_fall = std::make_unique<eldyn::simulation::Simulator>(model, rk4_options());
+    ctx->controller = std::make_unique<eldyn::control::ComputedTorque>(
+        model, Eigen::VectorXd::Constant(n, 100), Eigen::VectorXd::Constant(n, 20));
+    ctx->path = std::make_unique<eldyn::control::Quintic>(
+        s.q, s.q + Eigen::VectorXd::Constant(n, 0.5), 2.0);
+    ctx->controlled = std::make_unique<eldyn::simulation::Simulator>(
+        model, rk4_options(), ctx->controller.get(), ctx->path.get());
+    ctx->q = s.q;
+    ctx->qd = s.qd;
+    ctx->free_fall->step(0, ctx->q, ctx->qd);
+    Eigen::VectorXd x_step(2 * n);
+    x_step << ctx->q, ctx->qd;
+    ref.values["rk4_step"] = x_step;
+    {
+      const double h = 1e-3;
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+      auto f = [&](const Eigen::VectorXd& x) {
+        eldyn::aba(model, lag, x.head(n), x.tail(n), zero);
+        Eigen::VectorXd dx(2 * n);
+        dx << x.tail(n), lag.qdd;
+        return dx;
+      };
+      Eigen::VectorXd x0(2 * n);
+      x0 << s.q, s.qd;
+      const Eigen::VectorXd k1 = f(x0), k2 = f(x0 + h / 2 * k1), k3 = f(x0 + h / 2 * k2),
+                            k4 = f(x0 + h * k3);
+      const Eigen::VectorXd by_hand = x0 + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      check.add(spec.name, "rk4_step", x_step, by_hand, "vs RK4 written out on aba");
+    }
     bench::write_reference(opt.out, ref);
     ctxs.push_back(std::move(ctx));
   }
@@ -169,6 +218,16 @@ int main(int argc, char** argv) {
                    }});
     ops.push_back({r, "jacobians",
                    [c, &S](int i) { eldyn::recursive::jacobians(c->model, c->data, S[i].q); }});
+    ops.push_back({r, "rk4_step", [c, &S](int i) {
+                     c->q = S[i].q;
+                     c->qd = S[i].qd;
+                     c->free_fall->step(0, c->q, c->qd);
+                   }});
+    ops.push_back({r, "rk4_ct_step", [c, &S](int i) {
+                     c->q = S[i].q;
+                     c->qd = S[i].qd;
+                     c->controlled->step(0.5, c->q, c->qd);
+                   }});
   }
   benchmark::AddCustomContext("kernel_variant", eldyn::kernel_variant());
   return bench::run(argc, argv, opt, opt.library, ops);

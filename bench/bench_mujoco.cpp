@@ -20,7 +20,11 @@
 //                    identity -> dense M^-1
 //   jacobians        mj_kinematics, mj_comPos, then mj_jacBody (jacp, jacr: 3 x nv each, point
 //                    = the body frame origin) for every body
-//   coriolis_matrix, christoffel: no MuJoCo function (not timed)
+//   rk4_step         on a copy of the model with opt.integrator = mjINT_RK4, timestep 1 ms:
+//                    copy qpos and qvel, time = 0, mj_step (mj_forward, then 3 more
+//                    mj_forwardSkip stages of mj_RungeKutta), contacts and constraints off as
+//                    above: one RK4 step of the unactuated arm
+//   coriolis_matrix, christoffel, rk4_ct_step: no MuJoCo function (not timed)
 #include <mujoco/mujoco.h>
 
 #include <memory>
@@ -33,8 +37,10 @@ struct Ctx {
   bench::RobotSpec spec;
   mjModel* m = nullptr;
   mjModel* m0 = nullptr;  // gravity 0, for C qd
+  mjModel* m4 = nullptr;  // RK4 integrator, 1 ms, for rk4_step
   mjData* d = nullptr;
   mjData* d0 = nullptr;
+  mjData* d4 = nullptr;
   int nv = 0;
   std::vector<int> perm;
   std::vector<std::vector<double>> q, qd, qdd, tau;  // peer order
@@ -73,8 +79,12 @@ int main(int argc, char** argv) {
     zero_passive(c->m);
     c->m0 = mj_copyModel(nullptr, c->m);
     c->m0->opt.gravity[2] = 0;
+    c->m4 = mj_copyModel(nullptr, c->m);
+    c->m4->opt.integrator = mjINT_RK4;
+    c->m4->opt.timestep = 1e-3;
     c->d = mj_makeData(c->m);
     c->d0 = mj_makeData(c->m0);
+    c->d4 = mj_makeData(c->m4);
     const mjModel* m = c->m;
     const int nv = c->nv = m->nv;
     if (m->nq != nv || m->njnt != nv)
@@ -170,6 +180,14 @@ int main(int argc, char** argv) {
          mj_factorM(c->m, d);
          mj_solveM(c->m, d, c->Minv.data(), c->eye.data(), c->nv);
        }},
+      {"rk4_step",
+       [](Ctx* c, int i) {
+         mjData* d = c->d4;
+         mju_copy(d->qpos, c->q[i].data(), c->nv);
+         mju_copy(d->qvel, c->qd[i].data(), c->nv);
+         d->time = 0;
+         mj_step(c->m4, d);
+       }},
       {"jacobians",
        [](Ctx* c, int i) {
          mjData* d = c->d;
@@ -204,6 +222,10 @@ int main(int argc, char** argv) {
       } else if (op == "aba") {
         check.add(r, op, vec(c->d->qacc), ref.values.at(op),
                   "mj_crb + mj_factorM + mj_rne + mj_solveM");
+      } else if (op == "rk4_step") {
+        Eigen::VectorXd x(2 * nv);
+        x << vec(c->d4->qpos), vec(c->d4->qvel);
+        check.add(r, op, x, ref.values.at(op), "mj_step, mjINT_RK4, 1 ms: (qpos, qvel)");
       } else if (op == "minv") {
         check.add(r, op, mat(c->Minv.data()), ref.values.at(op), "mj_solveM on I");
       } else if (op == "jacobians") {

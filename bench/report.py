@@ -23,7 +23,7 @@ LIB_NAMES = {"eldyn": "eldyn", "eldyn_x86-64": "eldyn x86-64", "eldyn_native": "
 PEERS = ["kdl", "mujoco", "dart"]
 ROBOTS = ["panda", "ur5", "iiwa14", "chain30", "tree20", "chain10", "chain20", "chain40"]
 OPS = ["rnea", "crba", "gravity", "coriolis_forces", "coriolis_matrix", "christoffel", "aba",
-       "minv", "jacobians"]
+       "minv", "jacobians", "rk4_step", "rk4_ct_step"]
 SCALING = {"chains": [("chain10", 10), ("chain20", 20), ("chain40", 40)],
            "ops": ["rnea", "aba", "crba", "coriolis_matrix", "christoffel"]}
 # The order each op should grow with on a chain, and the chains whose instruction counts are
