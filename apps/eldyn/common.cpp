@@ -60,6 +60,17 @@ Eigen::VectorXd parse_vector(const std::string& arg, const std::string& text, in
   return v;
 }
 
+Eigen::VectorXd parse_joint_vector(const std::string& arg, const std::string& text, int n) {
+  // the number of entries as parse_vector counts them: commas + 1, none in an empty text
+  const int items =
+      trimmed(text).empty() ? 0 : static_cast<int>(std::count(text.begin(), text.end(), ',')) + 1;
+  if (items == 1) return Eigen::VectorXd::Constant(n, parse_number(arg, text));
+  if (items != n)
+    throw std::invalid_argument(arg + ": expected 1 or " + std::to_string(n) + " values, got " +
+                                std::to_string(items));
+  return parse_vector(arg, text, n);
+}
+
 std::map<std::string, double> parse_locks(const std::vector<std::string>& locks) {
   std::map<std::string, double> out;
   for (const std::string& l : locks) {

@@ -15,11 +15,13 @@
 
 namespace eldyn::cli {
 
-// --- subcommands (info.cpp, eval.cpp, check.cpp, speed.cpp) ---
+// --- subcommands (info.cpp, eval.cpp, check.cpp, speed.cpp, simulate.cpp) ---
 void add_info(CLI::App& app, int& status);
 void add_eval(CLI::App& app, int& status);
 void add_check(CLI::App& app, int& status);
 void add_speed(CLI::App& app, int& status);
+void add_simulate(CLI::App& app, int& status);
+void add_derive(CLI::App& app, int& status);  // derive.cpp, when built with the symbolic engine
 
 // A result that cannot be printed (NaN, Inf) is an eldyn::NumericalError: exit code 1, never a
 // printed NaN.
@@ -61,6 +63,10 @@ double parse_number(const std::string& arg, const std::string& text, int pos = 0
 /// omitted option gives zeros when `omitted` is true. Throws std::invalid_argument naming `arg`.
 Eigen::VectorXd parse_vector(const std::string& arg, const std::string& text, int expected,
                              bool omitted = false);
+
+/// Parses a per-joint vector: one number (given to every joint) or a comma-separated list of
+/// exactly n; throws std::invalid_argument "<arg>: expected 1 or <n> values, got <k>" otherwise.
+Eigen::VectorXd parse_joint_vector(const std::string& arg, const std::string& text, int n);
 
 /// Parses --lock JOINT=VALUE entries into a joint -> value map.
 std::map<std::string, double> parse_locks(const std::vector<std::string>& locks);

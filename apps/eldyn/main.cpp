@@ -1,6 +1,7 @@
 // eldyn: the command-line tool. One subcommand per file (info.cpp, eval.cpp, check.cpp,
-// speed.cpp).
-// Exit codes: 0 success, 1 a check failed or a result is not finite, 2 bad input or usage.
+// speed.cpp, simulate.cpp).
+// Exit codes: 0 success, 1 a check failed, a result is not finite or a simulation stopped at a
+// joint limit, 2 bad input or usage.
 #include <CLI/CLI.hpp>
 #include <eldyn/eldyn.hpp>
 #include <exception>
@@ -39,13 +40,18 @@ std::string unknown_subcommand(CLI::App& app, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"eldyn: rigid-body dynamics of robot arms (M, C, g, tau, identity checks)"};
+  CLI::App app{
+      "eldyn: rigid-body dynamics of robot arms (M, C, g, tau, identity checks, simulation)"};
   app.require_subcommand(1);
   int status = 0;
   eldyn::cli::add_info(app, status);
   eldyn::cli::add_eval(app, status);
   eldyn::cli::add_check(app, status);
   eldyn::cli::add_speed(app, status);
+  eldyn::cli::add_simulate(app, status);
+#ifdef ELDYN_HAVE_SYMBOLIC
+  eldyn::cli::add_derive(app, status);
+#endif
   if (const std::string bad = unknown_subcommand(app, argc, argv); !bad.empty())
     return fail(bad, 2);
   try {

@@ -1,0 +1,232 @@
+// The figure of `eldyn simulate --plot` (simulate.hpp): a gnuplot script that reads the run's
+// CSV, run as `gnuplot SCRIPT` (posix_spawnp, no shell: no path is ever parsed by one).
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "common.hpp"
+#include "simulate.hpp"
+
+extern char** environ;
+
+namespace eldyn::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kInstallHint = "--plot needs gnuplot (apt-get install gnuplot-nox)";
+
+// s as a gnuplot single-quoted string: '' is the only escape; control characters become '?'
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'')
+      q += "''";
+    else
+      q += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
+  }
+  return q + "'";
+}
+
+// gnuplot's expression for the value of CSV column c (0-based)
+std::string col(int c) {
+  return "column(" + std::to_string(c + 1) + ")";
+}
+
+// one curve of the data file: "data skip 1 using 1:(expr) with lines ..."
+std::string curve(const std::string& expr, const std::string& style, const std::string& title) {
+  return "data skip 1 using 1:(" + expr + ") with lines " + style +
+         (title.empty() ? " notitle" : " title " + quoted(title));
+}
+
+// "plot a, \\\n  b, ..."
+std::string plot(const std::vector<std::string>& curves) {
+  std::string s = "plot ";
+  for (size_t i = 0; i < curves.size(); ++i) s += (i ? ", \\\n     " : "") + curves[i];
+  return s + "\n";
+}
+
+// the panel's position on the canvas (fractions of its width and height) and its labels
+std::string panel(double x, double y, double w, double h, const std::string& title,
+                  const std::string& ylabel) {
+  std::ostringstream s;
+  s << "set origin " << x << "," << y << "\nset size " << w << "," << h << "\nset title "
+    << quoted(title) << "\nset ylabel " << quoted(ylabel) << "\n";
+  return s.str();
+}
+
+// the whole script
+std::string script(const Figure& f) {
+  const CsvColumns& c = f.columns;
+  const int n = c.n;
+  const bool v = c.lyapunov;
+  const std::string pos = f.prismatic ? "rad or m" : "rad";
+  const std::string torque = f.prismatic ? "N m or N" : "N m";
+  // rows of the canvas: two of 2 panels, then V across the whole width
+  const double top = 0.95;  // the figure's title above
+  const double h1 = v ? 0.36 * top : 0.5 * top, h3 = top - 2 * h1;
+  std::ostringstream s;
+  s << "set terminal pngcairo size 1200," << (v ? 1200 : 900)
+    << " noenhanced font 'sans,10' linewidth 1.2\n"
+    << "set output " << quoted(f.png) << "\n"
+    << "data = " << quoted(f.csv) << "\n"
+    << "set datafile separator ','\n"
+    << "set grid\nset key outside top center horizontal Left reverse samplen 2 width -2 maxrows 2 "
+       "font ',9'\nset xlabel 't (s)'\n"
+    << "set lmargin 12\nset multiplot title " << quoted(f.title) << " font ',12'\n";
+  // 1: q (solid) and q_des (dashed), one colour per joint
+  std::vector<std::string> curves;
+  for (int j = 0; j < n; ++j)
+    curves.push_back(curve(col(c.q(j)), "lc " + std::to_string(j + 1) + " dt 1",
+                           f.joints[static_cast<size_t>(j)]));
+  if (f.reference)
+    for (int j = 0; j < n; ++j)
+      curves.push_back(curve(col(c.qdes(j)), "lc " + std::to_string(j + 1) + " dt 2", ""));
+  s << panel(0, top - h1, 0.5, h1,
+             f.reference ? "joint positions: q (solid), q_des (dashed)" : "joint positions q",
+             "q (" + pos + ")")
+    << plot(curves);
+  // 2: the tracking error q - q_des, or the velocities when there is no reference
+  curves.clear();
+  for (int j = 0; j < n; ++j)
+    curves.push_back(curve(f.reference ? col(c.q(j)) + " - " + col(c.qdes(j)) : col(c.qd(j)),
+                           "lc " + std::to_string(j + 1), f.joints[static_cast<size_t>(j)]));
+  s << panel(0.5, top - h1, 0.5, h1,
+             f.reference ? "tracking error q - q_des" : "joint velocities qd (no reference)",
+             f.reference ? "q - q_des (" + pos + ")" : "qd (" + pos + "/s)")
+    << plot(curves);
+  // 3: the torques, or for an unactuated arm the energy balance E(t) - E(0) - W(t)
+  curves.clear();
+  std::ostringstream e0;
+  e0.precision(17);
+  e0 << f.energy0;
+  if (f.actuated) {
+    for (int j = 0; j < n; ++j)
+      curves.push_back(
+          curve(col(c.tau(j)), "lc " + std::to_string(j + 1), f.joints[static_cast<size_t>(j)]));
+    s << panel(0, top - 2 * h1, 0.5, h1, "applied torques tau (after saturation)",
+               "tau (" + torque + ")");
+  } else {
+    curves.push_back(curve(col(c.energy()) + " - (" + e0.str() + ") - " + col(c.work()), "lc 7",
+                           "E - E(0) - W"));
+    s << panel(0, top - 2 * h1, 0.5, h1, "energy balance error E(t) - E(0) - W(t) (no controller)",
+               "E - E(0) - W (J)");
+  }
+  s << plot(curves);
+  // 4: the energies from their values at t = 0 (P's zero is arbitrary), and the work W, which
+  // E - E(0) follows (the power balance)
+  std::ostringstream p0;
+  p0.precision(17);
+  p0 << f.potential0;
+  curves = {curve(col(c.kinetic()), "lc rgb '#1f77b4'", "K"),
+            curve(col(c.potential()) + " - (" + p0.str() + ")", "lc rgb '#2ca02c'", "P - P(0)"),
+            curve(col(c.energy()) + " - (" + e0.str() + ")", "lc rgb '#000000' lw 1.5", "E - E(0)"),
+            curve(col(c.work()), "lc rgb '#d62728' dt 2", "W")};
+  s << panel(0.5, top - 2 * h1, 0.5, h1,
+             "energy from t = 0: E(0) = " + fmt(f.energy0, 6) +
+                 " J, P(0) = " + fmt(f.potential0, 6) + " J",
+             "energy (J)")
+    << plot(curves);
+  // 5: the controller's Lyapunov function
+  if (v) {
+    s << panel(0, 0, 1, h3, "Lyapunov function V of the controller (its model)",
+               std::string("V (J)") + (f.lyapunov_log ? ", log scale" : ""))
+      << (f.lyapunov_log ? "set logscale y\nset format y '%.0e'\n" : "")
+      << plot({curve(col(c.lyapunov_column()), "lc rgb '#9467bd' lw 1.5", "V")});
+  }
+  s << "unset multiplot\nset output\n";
+  return s.str();
+}
+
+// the last non-empty line of a file ("" when none)
+std::string last_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t\r^") != std::string::npos) last = line;
+  return last;
+}
+
+}  // namespace
+
+std::vector<std::string> CsvColumns::header(const std::vector<std::string>& joints) const {
+  std::vector<std::string> h{"t"};
+  for (const char* prefix : {"q_", "qd_", "qdes_", "tau_"})
+    for (const std::string& j : joints) h.push_back(prefix + j);
+  for (const char* name : {"kinetic_energy", "potential_energy", "energy"}) h.emplace_back(name);
+  if (lyapunov) h.emplace_back("lyapunov");
+  h.emplace_back("work");
+  return h;
+}
+
+TempDir::TempDir() {
+  std::string pattern = (fs::temp_directory_path() / "eldyn-simulate-XXXXXX").string();
+  if (!mkdtemp(pattern.data()))
+    throw std::runtime_error("cannot make a temporary directory in " +
+                             fs::temp_directory_path().string() + ": " + std::strerror(errno));
+  path_ = pattern;
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+}
+
+void require_gnuplot() {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const std::string exe = (dir.empty() ? "." : dir) + "/gnuplot";
+    struct stat st {};
+    if (stat(exe.c_str(), &st) == 0 && S_ISREG(st.st_mode) && access(exe.c_str(), X_OK) == 0)
+      return;
+  }
+  throw std::invalid_argument(std::string(kInstallHint) + ": no gnuplot on PATH");
+}
+
+void draw(const Figure& f) {
+  const TempDir tmp;
+  std::error_code ec;
+  fs::remove(f.png, ec);  // an old image is not taken for a new one
+  const std::string gp = tmp.file("plot.gp"), err = tmp.file("gnuplot.err");
+  std::ofstream(gp) << script(f);
+  // gnuplot SCRIPT, stdin and stdout /dev/null, stderr kept for the message
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  std::string name = "gnuplot";
+  std::vector<char*> argv{name.data(), const_cast<char*>(gp.c_str()), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0)
+    throw std::invalid_argument(std::string(kInstallHint) +
+                                ": cannot run gnuplot: " + std::strerror(rc));
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    const std::string why = last_line(err);
+    throw std::invalid_argument(std::string(kInstallHint) + ": gnuplot failed" +
+                                (why.empty() ? "" : ": " + why));
+  }
+  if (fs::file_size(f.png, ec) == 0 || ec)
+    throw std::invalid_argument("--plot " + f.png + ": gnuplot wrote no image");
+}
+
+}  // namespace eldyn::cli
