@@ -23,6 +23,12 @@ const char* to_string(CoulombLaw law) {
   return "?";
 }
 
+CoulombLaw parse_coulomb_law(const std::string& name) {
+  for (CoulombLaw law : {CoulombLaw::sign, CoulombLaw::tanh, CoulombLaw::stribeck})
+    if (name == to_string(law)) return law;
+  throw ArgumentError("friction law: unknown law '" + name + "' (valid: sign, tanh, stribeck)");
+}
+
 double friction_torque(const Friction& f, double qd, const FrictionRegularization& reg) {
   if (reg.law == CoulombLaw::sign) return friction_torque(f, qd);
   // s = tanh(qd / v_s) in (-1, 1); the Coulomb torque is (coulomb_pos or coulomb_neg) |s|

@@ -192,8 +192,7 @@ Plan parse_settings(const CLI::App& sub, const SimulateOptions& o) {
   s.position_limits = simulation::parse_limit_mode(o.limits);
   s.saturate_torque = !o.no_saturation;
   s.friction = o.friction != "none";
-  for (CoulombLaw law : {CoulombLaw::sign, CoulombLaw::tanh, CoulombLaw::stribeck})
-    if (o.friction == to_string(law)) s.coulomb.law = law;
+  if (s.friction) s.coulomb.law = parse_coulomb_law(o.friction);
   if (!o.friction_velocity.empty())
     s.coulomb.velocity_scale = positive("--friction-velocity", o.friction_velocity);
   // the controller

@@ -4,6 +4,7 @@
 
 #include <eldyn/export.hpp>
 #include <eldyn/model.hpp>
+#include <string>
 
 namespace eldyn {
 
@@ -29,6 +30,8 @@ enum class CoulombLaw { sign, tanh, stribeck };
 
 /// "sign", "tanh" or "stribeck".
 ELDYN_API const char* to_string(CoulombLaw law);
+/// The law named "sign", "tanh" or "stribeck"; ArgumentError naming the choices otherwise.
+ELDYN_API CoulombLaw parse_coulomb_law(const std::string& name);
 
 struct FrictionRegularization {
   CoulombLaw law = CoulombLaw::tanh;

@@ -44,7 +44,6 @@ ClosedLoop::ClosedLoop(const Model& plant, const Options& options, control::Cont
 }
 
 void ClosedLoop::derivative(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) {
-  ++evaluations_;
   forces(t, x);
   // qdd = ABA(q, qd, tau - tau_f);  W' = qd^T (tau - tau_f)
   const auto q = x.head(n_);
@@ -55,7 +54,8 @@ void ClosedLoop::derivative(double t, const Eigen::VectorXd& x, Eigen::VectorXd&
   xdot[2 * n_] = qd.dot(net_) + qd.dot(external_);
 }
 
-void ClosedLoop::forces(double t, const Eigen::VectorXd& x) {
+void ClosedLoop::forces(double t, const Eigen::VectorXd& x, bool count) {
+  if (count) ++evaluations_;
   // a stage that is not finite: the step diverged (named here, not as the controller's q)
   if (!x.allFinite()) [[unlikely]] {
     std::ostringstream s;
@@ -81,7 +81,7 @@ void ClosedLoop::forces(double t, const Eigen::VectorXd& x) {
   for (int i = 0; i < n_; ++i) {
     const bool clip = options_.saturate_torque && std::abs(tau_[i]) > effort_[i];
     saturated_[static_cast<size_t>(i)] = clip;
-    saturation_counts_[static_cast<size_t>(i)] += clip;
+    if (count) saturation_counts_[static_cast<size_t>(i)] += clip;
     if (clip) tau_[i] = std::copysign(effort_[i], tau_[i]);
   }
   // tau_f(qd) with the regularized Coulomb term

@@ -22,7 +22,9 @@ class ClosedLoop {
   void derivative(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot);
   /// The non-conservative forces at (t, x): tau - tau_f into net(), J^T F into external()
   /// (and the reference, tau, tau_f, saturated() as derivative() leaves them).
-  void forces(double t, const Eigen::VectorXd& x);
+  /// `count`: an evaluation of the dynamics (counted in evaluations() and saturation_counts());
+  /// false for a sample's look at tau.
+  void forces(double t, const Eigen::VectorXd& x, bool count = true);
   const Eigen::VectorXd& net() const { return net_; }
   const Eigen::VectorXd& external() const { return external_; }
 
@@ -34,7 +36,7 @@ class ClosedLoop {
   const Eigen::VectorXd& tau_f() const { return tau_f_; }
   /// per joint: the last derivative() clipped its torque (n)
   const std::vector<char>& saturated() const { return saturated_; }
-  /// evaluations of derivative() since reset_counts()
+  /// evaluations of the dynamics (counted forces()) since reset_counts()
   long evaluations() const { return evaluations_; }
   /// per joint: evaluations since reset_counts() that clipped its torque (n)
   const std::vector<long>& saturation_counts() const { return saturation_counts_; }

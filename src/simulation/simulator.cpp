@@ -178,8 +178,8 @@ void Simulator::Impl::emit(double t, const Eigen::VectorXd& xs, Report& report,
   ++report.samples;
   if (!observer) return;
   const int n = loop.n();
-  // tau, tau_f and the reference at (t, xs)
-  loop.derivative(t, xs, xdot);
+  // tau, tau_f and the reference at (t, xs) (not an evaluation of the dynamics)
+  loop.forces(t, xs, false);
   sample.t = t;
   sample.q = xs.head(n);
   sample.qd = xs.segment(n, n);
