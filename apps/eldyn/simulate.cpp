@@ -47,7 +47,8 @@ struct SimulateOptions {
   std::string qgoal, tf = "2", amplitude, frequency = "0.5";
   std::string duration, dt = "0.001", rtol, atol;
   std::string q0, qd0 = "0", model_error = "0", seed = "0";
-  std::string friction_velocity, omega = "10", kp, kd, lambda;
+  std::string friction_velocity, stribeck_ratio, stribeck_velocity, max_step;
+  std::string omega = "10", kp, kd, lambda;
   std::string out, plot;
   bool no_saturation = false, json = false;
 };
@@ -180,6 +181,11 @@ Plan parse_settings(const CLI::App& sub, const SimulateOptions& o) {
   refuse_unused(sub, "--atol", o.integrator == "rk45", "applies to --integrator rk45 only");
   refuse_unused(sub, "--friction-velocity", o.friction == "tanh" || o.friction == "stribeck",
                 "applies to --friction tanh or stribeck only");
+  refuse_unused(sub, "--stribeck-ratio", o.friction == "stribeck",
+                "applies to --friction stribeck only");
+  refuse_unused(sub, "--stribeck-velocity", o.friction == "stribeck",
+                "applies to --friction stribeck only");
+  refuse_unused(sub, "--max-step", o.integrator == "rk45", "applies to --integrator rk45 only");
   // the integration
   simulation::Options& s = p.sim;
   s.integrator = simulation::parse_integrator(o.integrator);
@@ -195,6 +201,11 @@ Plan parse_settings(const CLI::App& sub, const SimulateOptions& o) {
   if (s.friction) s.coulomb.law = parse_coulomb_law(o.friction);
   if (!o.friction_velocity.empty())
     s.coulomb.velocity_scale = positive("--friction-velocity", o.friction_velocity);
+  if (!o.stribeck_ratio.empty())
+    s.coulomb.stribeck_ratio = positive("--stribeck-ratio", o.stribeck_ratio);
+  if (!o.stribeck_velocity.empty())
+    s.coulomb.stribeck_velocity = positive("--stribeck-velocity", o.stribeck_velocity);
+  if (!o.max_step.empty()) s.max_step = positive("--max-step", o.max_step);
   // the controller
   p.factorization = lagrange::parse_factorization(o.factorization);
   if (controlled) p.omega = positive("--omega", o.omega);
@@ -861,6 +872,8 @@ void add_simulate(CLI::App& app, int& status) {
       ->check(choice("integrator", kIntegrators));
   sub->add_option("--rtol", o->rtol, "rk45: relative tolerance (default 1e-8)")->type_name("R");
   sub->add_option("--atol", o->atol, "rk45: absolute tolerance (default 1e-10)")->type_name("A");
+  sub->add_option("--max-step", o->max_step, "rk45: the largest step, s (default: none)")
+      ->type_name("H");
   sub->add_option("--limits", o->limits,
                   "position limits: ignore (default), clamp (inelastic stop), stop (end the run, "
                   "exit code 1)")
@@ -875,6 +888,12 @@ void add_simulate(CLI::App& app, int& status) {
       ->check(choice("friction law", kFrictionLaws));
   sub->add_option("--friction-velocity", o->friction_velocity,
                   "tanh, stribeck: the velocity scale v_s, rad/s (default 0.01)")
+      ->type_name("V");
+  sub->add_option("--stribeck-ratio", o->stribeck_ratio,
+                  "stribeck: breakaway over Coulomb torque r (default 1.5)")
+      ->type_name("R");
+  sub->add_option("--stribeck-velocity", o->stribeck_velocity,
+                  "stribeck: the Stribeck velocity v_b, rad/s (default 0.1)")
       ->type_name("V");
   // the output
   sub->add_option("--out", o->out, "write the run as CSV to FILE")->type_name("FILE");
