@@ -50,7 +50,10 @@ TEST(Arguments, BadVectorsAreNamed) {
       {"coriolis_matrix", [&](const Eigen::VectorXd& q) { coriolis_matrix(model, data, q, ok); }},
       {"christoffel", [&](const Eigen::VectorXd& q) { christoffel(model, data, q); }},
   };
-  for (const auto& [name, call] : on_q) {
+  for (const auto& entry : on_q) {
+    // (not a structured binding: clang 14 cannot capture one in a lambda)
+    const std::string& name = entry.first;
+    const Call& call = entry.second;
     EXPECT_EQ(message_of([&] { call(nan); }), "q[4] is not a finite number (nan)") << name;
     EXPECT_EQ(message_of([&] { call(inf); }), "q[1] is not a finite number (-inf)") << name;
     EXPECT_EQ(message_of([&] { call(short_q); }),
