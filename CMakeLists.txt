@@ -33,14 +33,38 @@ eldyn_add_library(eldyn "${ELDYN_VARIANTS}")
 add_library(eldyn::eldyn ALIAS eldyn)
 message(STATUS "eldyn: kernel variants ${ELDYN_VARIANTS}")
 
+# --- the symbolic engine: closed-form equations of motion on GiNaC (docs/derive.md) ---
+# Its own shared library, so that libeldyn does not depend on GiNaC; exported as the optional
+# component `symbolic` of the package (find_package(eldyn COMPONENTS symbolic)).
+option(ELDYN_BUILD_SYMBOLIC "Build the symbolic engine (libeldyn_symbolic, eldyn derive; needs GiNaC)" ON)
+if(ELDYN_BUILD_SYMBOLIC)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(ELDYN_GINAC REQUIRED IMPORTED_TARGET ginac)
+  file(GLOB ELDYN_SYMBOLIC_SOURCES CONFIGURE_DEPENDS src/symbolic/*.cpp)
+  add_library(eldyn_symbolic SHARED ${ELDYN_SYMBOLIC_SOURCES})
+  add_library(eldyn::eldyn_symbolic ALIAS eldyn_symbolic)
+  target_link_libraries(eldyn_symbolic PUBLIC eldyn PkgConfig::ELDYN_GINAC)
+  target_compile_options(eldyn_symbolic PRIVATE -Wall -Wextra)
+  set_target_properties(eldyn_symbolic PROPERTIES CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  message(STATUS "eldyn: symbolic engine on GiNaC ${ELDYN_GINAC_VERSION}")
+endif()
+
 # --- the command-line tool ---
 if(ELDYN_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   find_package(nlohmann_json REQUIRED)
   file(GLOB ELDYN_APP_SOURCES CONFIGURE_DEPENDS apps/eldyn/*.cpp)
+  if(NOT ELDYN_BUILD_SYMBOLIC)
+    list(REMOVE_ITEM ELDYN_APP_SOURCES ${PROJECT_SOURCE_DIR}/apps/eldyn/derive.cpp)
+  endif()
   add_executable(eldyn_cli ${ELDYN_APP_SOURCES})
   set_target_properties(eldyn_cli PROPERTIES OUTPUT_NAME eldyn)
   target_link_libraries(eldyn_cli PRIVATE eldyn CLI11::CLI11 nlohmann_json::nlohmann_json)
+  if(ELDYN_BUILD_SYMBOLIC)
+    target_link_libraries(eldyn_cli PRIVATE eldyn_symbolic)
+    target_compile_definitions(eldyn_cli PRIVATE ELDYN_HAVE_SYMBOLIC=1)
+  endif()
   target_compile_options(eldyn_cli PRIVATE -Wall -Wextra)
   set_target_properties(eldyn_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
   install(TARGETS eldyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -51,7 +75,16 @@ install(TARGETS eldyn EXPORT eldynTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/eldyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(ELDYN_BUILD_SYMBOLIC)
+  install(TARGETS eldyn_symbolic EXPORT eldynSymbolicTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT eldynSymbolicTargets NAMESPACE eldyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eldyn)
+  install(DIRECTORY include/eldyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+else()
+  install(DIRECTORY include/eldyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN symbolic EXCLUDE)
+endif()
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/eldyn/models)
 install(EXPORT eldynTargets NAMESPACE eldyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eldyn)
 include(CMakePackageConfigHelpers)

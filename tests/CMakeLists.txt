@@ -36,6 +36,24 @@ foreach(v IN LISTS ELDYN_VARIANTS)
   endif()
 endforeach()
 
+# The symbolic engine (libeldyn_symbolic, on GiNaC) and `eldyn derive`: their own executable,
+# run once (they call no recursive kernel, so the per-variant runs would repeat the same work).
+if(TARGET eldyn_symbolic)
+  file(GLOB ELDYN_SYMBOLIC_TEST_SOURCES CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/symbolic/test_*.cpp)
+  add_executable(eldyn_symbolic_tests ${ELDYN_SYMBOLIC_TEST_SOURCES})
+  target_include_directories(eldyn_symbolic_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(eldyn_symbolic_tests PRIVATE eldyn_symbolic GTest::gtest_main)
+  target_compile_options(eldyn_symbolic_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+  target_compile_definitions(eldyn_symbolic_tests PRIVATE
+    ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    ELDYN_CLI="$<$<TARGET_EXISTS:eldyn_cli>:$<TARGET_FILE:eldyn_cli>>")
+  if(TARGET eldyn_cli)
+    add_dependencies(eldyn_symbolic_tests eldyn_cli)
+  endif()
+  gtest_discover_tests(eldyn_symbolic_tests DISCOVERY_TIMEOUT 60)
+endif()
+
 # The hot path allocates nothing: its own executable, since it replaces the global operator new
 # and delete; run, like eldyn_tests, once per kernel variant this machine runs.
 add_executable(eldyn_alloc_tests allocations/test_allocations.cpp)
