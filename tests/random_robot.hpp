@@ -20,7 +20,10 @@ struct RandomRobotOptions {
 
 inline Eigen::Matrix3d random_rotation(std::mt19937_64& rng) {
   std::normal_distribution<double> N(0, 1);
-  Eigen::Quaterniond Q(N(rng), N(rng), N(rng), N(rng));
+  // drawn in a fixed order (z, y, x, w: the order g++ evaluated the arguments of Q(w, x, y, z)
+  // in): the order of a call's arguments is unspecified, and clang's differs
+  const double z = N(rng), y = N(rng), x = N(rng), w = N(rng);
+  Eigen::Quaterniond Q(w, x, y, z);
   return Q.normalized().toRotationMatrix();
 }
 
