@@ -44,6 +44,7 @@ if(TARGET eldyn_symbolic)
   add_executable(eldyn_symbolic_tests ${ELDYN_SYMBOLIC_TEST_SOURCES})
   target_include_directories(eldyn_symbolic_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(eldyn_symbolic_tests PRIVATE eldyn_symbolic GTest::gtest_main)
+  target_link_libraries(eldyn_symbolic_tests PRIVATE ${CMAKE_DL_LIBS})  # test_codegen: dlopen
   target_compile_options(eldyn_symbolic_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
   target_compile_definitions(eldyn_symbolic_tests PRIVATE
     ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   eldyn::cli::add_simulate(app, status);
 #ifdef ELDYN_HAVE_SYMBOLIC
   eldyn::cli::add_derive(app, status);
+  eldyn::cli::add_codegen(app, status);
 #endif
   if (const std::string bad = unknown_subcommand(app, argc, argv); !bad.empty())
     return fail(bad, 2);

@@ -1,0 +1,98 @@
+// eldyn codegen MODEL --lang cpp --out DIR [--name NAME]: the model's M, C, g, tau and
+// Christoffel tensor as plain C++17 (DIR/NAME.h, DIR/NAME.cpp), from the symbolic engine
+// (libeldyn_symbolic, docs/derive.md); prints the operation counts of each function.
+#include <chrono>
+#include <eldyn/symbolic/codegen.hpp>
+#include <eldyn/symbolic/derivation.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "common.hpp"
+
+namespace eldyn::cli {
+
+void add_codegen(CLI::App& app, int& status) {
+  struct Options {
+    ModelOptions model;
+    std::string lang = "cpp";
+    std::string out;
+    std::string name;
+    bool json = false;
+  };
+  auto opts = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "codegen", "generate C++ code of M, C, g, tau and the Christoffel symbols (extern \"C\")");
+  add_model_options(*sub, opts->model);
+  const CLI::Validator lang(
+      [](std::string& l) -> std::string {
+        if (l == "cpp") return "";
+        return "unknown language '" + l + "' (valid: cpp)";
+      },
+      "{cpp}");
+  sub->add_option("--lang", opts->lang, "the language of the code: cpp (C++17)")
+      ->type_name("L")
+      ->check(lang)
+      ->capture_default_str();
+  sub->add_option("--out", opts->out, "the directory to write NAME.h and NAME.cpp into")
+      ->type_name("DIR")
+      ->required();
+  sub->add_option("--name", opts->name,
+                  "prefix of the functions and stem of the files (default: the robot's name)")
+      ->type_name("NAME");
+  sub->add_flag("--json", opts->json, "print the operation counts as JSON");
+  sub->callback([opts, &status] {
+    namespace fs = std::filesystem;
+    if (!opts->name.empty() && !symbolic::is_c_identifier(opts->name))
+      throw std::invalid_argument("--name: '" + opts->name + "' is not a C identifier");
+    const Model model = load(opts->model);
+    const std::string name = opts->name.empty() ? symbolic::c_identifier(model.name()) : opts->name;
+    // an unwritable --out is an error before the work
+    const fs::path dir(opts->out);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    const fs::path h_path = dir / (name + ".h"), cpp_path = dir / (name + ".cpp");
+    std::ofstream h(h_path), cpp(cpp_path);
+    if (!h || !cpp) throw std::invalid_argument("--out: cannot write into '" + opts->out + "'");
+    const auto t0 = std::chrono::steady_clock::now();
+    const symbolic::Derivation d = symbolic::derive(model);
+    const symbolic::GeneratedCode code = symbolic::generate_cpp(model, d, name);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    h << code.header;
+    cpp << code.source;
+    if (!h.flush() || !cpp.flush())
+      throw std::invalid_argument("--out: cannot write into '" + opts->out + "'");
+    if (opts->json) {
+      nlohmann::json j;
+      j["name"] = name;
+      j["dof"] = code.n;
+      j["header"] = h_path.string();
+      j["source"] = cpp_path.string();
+      j["seconds"] = seconds;
+      j["functions"] = nlohmann::json::array();
+      for (const auto& f : code.functions)
+        j["functions"].push_back({{"name", f.name},
+                                  {"adds", f.ops.adds},
+                                  {"muls", f.ops.muls},
+                                  {"trig", f.ops.trig},
+                                  {"temporaries", f.ops.temporaries}});
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::cout << "wrote " << h_path.string() << " and " << cpp_path.string() << " (n = " << code.n
+                << ", " << fmt(seconds, 3) << " s)\n";
+      Table t({"function", "adds", "muls", "sin/cos", "temporaries"},
+              {false, true, true, true, true});
+      for (const auto& f : code.functions)
+        t.add_row({f.name, std::to_string(f.ops.adds), std::to_string(f.ops.muls),
+                   std::to_string(f.ops.trig), std::to_string(f.ops.temporaries)});
+      std::cout << t.str();
+    }
+    status = 0;
+  });
+}
+
+}  // namespace eldyn::cli
