@@ -3,10 +3,10 @@
 // argument and what is wrong, before computing anything.
 #include <gtest/gtest.h>
 
-#include <eldyn/eldyn.hpp>
-#include <functional>
 #include <cmath>
+#include <eldyn/eldyn.hpp>
 #include <fstream>
+#include <functional>
 #include <limits>
 
 #include "random_robot.hpp"

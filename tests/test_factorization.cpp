@@ -76,8 +76,7 @@ void expect_same_torques(TestRobot& robot, const State& x, const std::string& at
   const MatrixXd Mdot = data.Mdot;
   // C' qd = C qd, relative to the size of C qd (|Mdot| |qd|^2, which stays > 0 when C qd = 0;
   // |M| |qd|^2 when M is constant and both vanish, as on a one-joint robot)
-  const double size =
-      (Mdot.norm() + C.norm()) * x.qd.norm() + data.M.norm() * x.qd.squaredNorm();
+  const double size = (Mdot.norm() + C.norm()) * x.qd.norm() + data.M.norm() * x.qd.squaredNorm();
   EXPECT_TRUE(agree(at, "C' qd", Cp * x.qd, C * x.qd, size, kExact));
   // qd^T N' qd = 0 relative to |qd|^2 (|Mdot| + |C'|)
   const MatrixXd Np = Mdot - 2 * Cp;

@@ -21,7 +21,7 @@ void add_eval(CLI::App& app, int& status);
 void add_check(CLI::App& app, int& status);
 void add_speed(CLI::App& app, int& status);
 void add_simulate(CLI::App& app, int& status);
-void add_derive(CLI::App& app, int& status);  // derive.cpp, when built with the symbolic engine
+void add_derive(CLI::App& app, int& status);   // derive.cpp, when built with the symbolic engine
 void add_codegen(CLI::App& app, int& status);  // codegen.cpp, likewise
 
 // A result that cannot be printed (NaN, Inf) is an eldyn::NumericalError: exit code 1, never a

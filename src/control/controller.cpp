@@ -1,7 +1,7 @@
 // The controller interface's defaults and the gains' check (control/controller.hpp).
+#include <cmath>
 #include <eldyn/control/controller.hpp>
 #include <eldyn/control/trajectory.hpp>
-#include <cmath>
 #include <eldyn/data.hpp>
 #include <eldyn/error.hpp>
 #include <eldyn/recursive/crba.hpp>

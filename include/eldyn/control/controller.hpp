@@ -57,8 +57,7 @@ class ELDYN_API Controller {
 /// (Computed torque's gains are accelerations: omega^2 and 2 omega on every joint.)
 /// @param[out] kp n  @param[out] kd n
 ELDYN_API void inertia_scaled_gains(const Model& model, const VectorRef& q, double omega,
-                                    Eigen::Ref<Eigen::VectorXd> kp,
-                                    Eigen::Ref<Eigen::VectorXd> kd);
+                                    Eigen::Ref<Eigen::VectorXd> kp, Eigen::Ref<Eigen::VectorXd> kd);
 
 /// Throws ArgumentError unless `gain` has n entries, all finite and >= 0 ("kp", "kd", "lambda").
 ELDYN_API void check_gain(const char* name, const Eigen::VectorXd& gain, int n);
