@@ -1,7 +1,5 @@
 // The command-line tool `eldyn`, run as a process: outputs, exit codes, one-line errors.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,86 +11,15 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
+
 namespace {
+
+using namespace eldyn::testing::cli;
 
 namespace fs = std::filesystem;
 
-/// What a run of the tool gave.
-struct Outcome {
-  int code = -1;  ///< exit code, -1 when killed by a signal
-  std::string out, err;
-};
-
-/// A scratch directory for this test process, removed at exit.
-struct ScratchDir {
-  fs::path path = fs::temp_directory_path() / ("eldyn_test_cli_" + std::to_string(getpid()));
-  ScratchDir() { fs::create_directories(path); }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-// the scratch directory
-const fs::path& scratch() {
-  static const ScratchDir dir;
-  return dir.path;
-}
-
-// the whole file
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-// s in single quotes for /bin/sh
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q.append(c == '\'' ? "'\\''" : std::string(1, c));
-  return q.append("'");
-}
-
-// runs `eldyn args...` with stdout and stderr captured in files
-Outcome run(const std::vector<std::string>& args) {
-  const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
-  std::string cmd = quote(ELDYN_CLI);
-  // appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string here
-  for (const std::string& a : args) cmd.append(" ").append(quote(a));
-  cmd.append(" >").append(quote(out.string())).append(" 2>").append(quote(err.string()));
-  cmd.append(" </dev/null");
-  const int status = std::system(cmd.c_str());
-  Outcome r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-// a bundled model
-std::string model(const std::string& file) {
-  return std::string(ELDYN_MODELS_DIR) + "/" + file;
-}
-
-// writes `text` to a scratch file and returns its path
-std::string scratch_file(const std::string& name, const std::string& text) {
-  const fs::path p = scratch() / name;
-  std::ofstream(p) << text;
-  return p.string();
-}
-
-// number of lines of s
-int lines(const std::string& s) {
-  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (std::string(ELDYN_CLI).empty()) GTEST_SKIP() << "eldyn_cli is not built";
-  }
-};
+using Cli = CliTest;
 
 const std::vector<std::string> kS2{
     "--q", "0.7853981633974483,1.0471975511965976", "--qd", "1,-0.5", "--qdd", "0.5,2"};

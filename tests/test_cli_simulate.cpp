@@ -2,8 +2,6 @@
 // the Lyapunov functions of Slotine-Li with both factorizations, the plot, the summary, limit
 // stops and bad options.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,71 +13,18 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
+
 namespace {
+
+using namespace eldyn::testing::cli;
 
 namespace fs = std::filesystem;
 
-/// What a run of the tool gave.
-struct Outcome {
-  int code = -1;  ///< exit code, -1 when killed by a signal
-  std::string out, err;
-};
-
-/// A scratch directory for this test process, removed at exit.
-struct ScratchDir {
-  fs::path path = fs::temp_directory_path() / ("eldyn_test_simulate_" + std::to_string(getpid()));
-  ScratchDir() { fs::create_directories(path); }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-const fs::path& scratch() {
-  static const ScratchDir dir;
-  return dir.path;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-// s in single quotes for /bin/sh
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q.append(c == '\'' ? "'\\''" : std::string(1, c));
-  return q.append("'");
-}
-
-// runs `eldyn simulate args...` with stdout and stderr captured in files
-Outcome simulate(const std::vector<std::string>& args) {
-  const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
-  std::string cmd = quote(ELDYN_CLI);
-  cmd.append(" simulate");
-  for (const std::string& a : args) cmd.append(" ").append(quote(a));
-  cmd.append(" >").append(quote(out.string())).append(" 2>").append(quote(err.string()));
-  cmd.append(" </dev/null");
-  const int status = std::system(cmd.c_str());
-  Outcome r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-std::string model(const std::string& file) {
-  return std::string(ELDYN_MODELS_DIR) + "/" + file;
-}
-
-std::string scratch_path(const std::string& name) {
-  return (scratch() / name).string();
-}
-
-int lines(const std::string& s) {
-  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+// runs `eldyn simulate args...`
+Outcome simulate(std::vector<std::string> args) {
+  args.insert(args.begin(), "simulate");
+  return run(args);
 }
 
 /// A CSV read back: the header and the rows of numbers.
@@ -154,12 +99,7 @@ bool have_gnuplot() {
   return std::system("command -v gnuplot >/dev/null 2>&1") == 0;
 }
 
-class CliSimulate : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (std::string(ELDYN_CLI).empty()) GTEST_SKIP() << "eldyn_cli is not built";
-  }
-};
+using CliSimulate = CliTest;
 
 TEST_F(CliSimulate, CsvHasTheDocumentedColumnsAndARowPerSample) {
   for (const std::string controller : {"computed-torque", "pd-gravity", "slotine-li", "none"}) {

@@ -6,8 +6,6 @@
 // skew-symmetric. Checked on the bundled models and random robots, against finite differences
 // of M, against the closed form of the two-link arm, and through `eldyn check` / `eldyn eval`.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -19,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
 #include "expect.hpp"
 
 namespace {
@@ -300,45 +299,7 @@ TEST(Factorization, PropertiesOfTheAlternativeFactorizationHoldButTheSkewSymmetr
 
 // --- the command line ---
 
-namespace fs = std::filesystem;
-
-/// What a run of the tool gave.
-struct Outcome {
-  int code = -1;  ///< exit code, -1 when killed by a signal
-  std::string out, err;
-};
-
-// the whole file
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-// runs `eldyn args...` (arguments without quotes or blanks), stdout and stderr into files
-Outcome run(const std::vector<std::string>& args) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("eldyn_test_factorization_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  std::string cmd = ELDYN_CLI;
-  for (const std::string& a : args) cmd.append(" ").append(a);
-  cmd.append(" >").append((dir / "out").string()).append(" 2>").append((dir / "err").string());
-  cmd.append(" </dev/null");
-  const int status = std::system(cmd.c_str());
-  Outcome r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(dir / "out");
-  r.err = slurp(dir / "err");
-  std::error_code ec;
-  fs::remove_all(dir, ec);
-  return r;
-}
-
-// a bundled model
-std::string model(const std::string& file) {
-  return std::string(ELDYN_MODELS_DIR) + "/" + file;
-}
+using namespace eldyn::testing::cli;
 
 // number of occurrences of `word` in s
 int occurrences(const std::string& s, const std::string& word) {
@@ -347,12 +308,7 @@ int occurrences(const std::string& s, const std::string& word) {
   return n;
 }
 
-class FactorizationCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (std::string(ELDYN_CLI).empty()) GTEST_SKIP() << "eldyn_cli is not built";
-  }
-};
+using FactorizationCli = CliTest;
 
 TEST_F(FactorizationCli, CheckAlternativeShowsTheSkewSymmetryFailingAsExpectedAndExitsZero) {
   for (const char* m : {"panda.urdf", "two_link.urdf", "puma560.yaml"}) {

@@ -4,8 +4,6 @@
 // the CLI writes the header with the five extern "C" functions and rejects bad options.
 #include <dlfcn.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -21,40 +19,14 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
 #include "expect.hpp"
 
 namespace {
 
+using namespace eldyn::testing::cli;
+
 namespace fs = std::filesystem;
-
-const fs::path& scratch() {
-  static const fs::path dir = [] {
-    fs::path p = fs::temp_directory_path() / ("eldyn_test_codegen_" + std::to_string(getpid()));
-    fs::create_directories(p);
-    return p;
-  }();
-  return dir;
-}
-
-struct Cleanup {
-  ~Cleanup() {
-    std::error_code ec;
-    fs::remove_all(scratch(), ec);
-  }
-} cleanup;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q.append(c == '\'' ? "'\\''" : std::string(1, c));
-  return q.append("'");
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -236,35 +208,7 @@ TEST(Codegen, NamesAreCIdentifiers) {
 
 // --- the CLI ---
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
-Outcome run(const std::vector<std::string>& args) {
-  const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
-  std::string cmd = quote(ELDYN_CLI);
-  for (const std::string& a : args) cmd.append(" ").append(quote(a));
-  cmd.append(" >").append(quote(out.string())).append(" 2>").append(quote(err.string()));
-  cmd.append(" </dev/null");
-  const int status = std::system(cmd.c_str());
-  Outcome r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-std::string model(const std::string& file) {
-  return std::string(ELDYN_MODELS_DIR) + "/" + file;
-}
-
-class CodegenCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (std::string(ELDYN_CLI).empty()) GTEST_SKIP() << "eldyn_cli is not built";
-  }
-};
+using CodegenCli = CliTest;
 
 TEST_F(CodegenCli, WritesTheHeaderWithTheFiveExternCFunctions) {
   const fs::path dir = scratch() / "cli";

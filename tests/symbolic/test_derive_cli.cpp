@@ -1,8 +1,6 @@
 // `eldyn derive`, run as a process: the two-link report has the closed form's entries, the
 // LaTeX document is complete, --out writes the file, bad input is one line and exit code 2.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -12,72 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
+
 namespace {
+
+using namespace eldyn::testing::cli;
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
-const fs::path& scratch() {
-  static const fs::path dir = [] {
-    fs::path p = fs::temp_directory_path() / ("eldyn_test_derive_" + std::to_string(getpid()));
-    fs::create_directories(p);
-    return p;
-  }();
-  return dir;
-}
-
-struct Cleanup {
-  ~Cleanup() {
-    std::error_code ec;
-    fs::remove_all(scratch(), ec);
-  }
-} cleanup;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q.append(c == '\'' ? "'\\''" : std::string(1, c));
-  return q.append("'");
-}
-
-Outcome run(const std::vector<std::string>& args) {
-  const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
-  std::string cmd = quote(ELDYN_CLI);
-  for (const std::string& a : args) cmd.append(" ").append(quote(a));
-  cmd.append(" >").append(quote(out.string())).append(" 2>").append(quote(err.string()));
-  cmd.append(" </dev/null");
-  const int status = std::system(cmd.c_str());
-  Outcome r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-std::string model(const std::string& file) {
-  return std::string(ELDYN_MODELS_DIR) + "/" + file;
-}
-
-int lines(const std::string& s) {
-  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
-}
-
-class Derive : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (std::string(ELDYN_CLI).empty()) GTEST_SKIP() << "eldyn_cli is not built";
-  }
-};
+using Derive = CliTest;
 
 TEST_F(Derive, TwoLinkMarkdownHasTheClosedForm) {
   const Outcome r = run({"derive", model("two_link.urdf")});
