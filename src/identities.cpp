@@ -293,47 +293,38 @@ const std::vector<Property>& properties() {
   return p;
 }
 
+namespace {
+
+// The measure F taken on the alternative factorization, as a plain Measure.
+template <double (*F)(const Model&, Data&, const State&, Path, Factorization)>
+double on_alternative(const Model& m, Data& d, const State& s, Path path) {
+  return F(m, d, s, path, Factorization::alternative);
+}
+
+}  // namespace
+
 const std::vector<Property>& properties(Factorization f) {
   if (f == Factorization::christoffel) return properties();
   check_factorization(Path::lagrange, f);
-  // the measures of C' (captureless lambdas: Measure is a plain function pointer)
-  constexpr Factorization a = Factorization::alternative;
+  // the measures of C'
   static const std::vector<Property> p{
       properties()[0],
       properties()[1],
       {"N' = Mdot - 2C' skew-symmetric (or Mdot = C' + C'^T)",
        "max|N' + N'^T| / S, S = max|Mdot| + max|C'| + max|M| max|qd|", 1e-10, false,
-       [](const Model& m, Data& d, const State& s, Path path) {
-         return skew_symmetry_error(m, d, s, path, a);
-       },
-       true},
+       on_alternative<skew_symmetry_error>, true},
       {"qd^T N' qd = 0", "|qd^T N' qd| / (|qd|^2 S)", 1e-10, false,
-       [](const Model& m, Data& d, const State& s, Path path) {
-         return velocity_quadratic_form_error(m, d, s, path, a);
-       },
-       false},
+       on_alternative<velocity_quadratic_form_error>, false},
       {"C' qd = C qd (C: Christoffel)", "max|C' qd - C qd| / (S max|qd|)", 1e-10, false,
-       [](const Model& m, Data& d, const State& s, Path path) {
-         return factorization_product_error(m, d, s, path, a);
-       },
-       false},
+       on_alternative<factorization_product_error>, false},
       {"Mdot = dM/dt (5-point FD)", "|FD - Mdot| / S", 1e-7, false,
-       [](const Model& m, Data& d, const State& s, Path path) {
-         return mass_matrix_dot_error(m, d, s, path, a);
-       },
-       false},
-      {"C'(q, 0) = 0", "max|C'(q, 0)| / max|c_ijk|", 1e-14, false,
-       [](const Model& m, Data& d, const State& s, Path path) {
-         return coriolis_at_rest(m, d, s, path, a);
-       },
+       on_alternative<mass_matrix_dot_error>, false},
+      {"C'(q, 0) = 0", "max|C'(q, 0)| / max|c_ijk|", 1e-14, false, on_alternative<coriolis_at_rest>,
        false},
       properties()[5],
       {"dE/dt = qd^T (tau - tau_f) (5-point FD), tau with C' qd",
        "|dE/dt - qd^T (tau - tau_f)| / sum|qd_i| (|M qdd| + |C' qd| + |g|)_i", 1e-7, false,
-       [](const Model& m, Data& d, const State& s, Path path) {
-         return power_balance_error(m, d, s, path, a);
-       },
-       false},
+       on_alternative<power_balance_error>, false},
       {"recursive = textbook path (tau, M, Christoffel C, Mdot, g, c_ijk, ABA qdd)",
        properties()[7].measure, properties()[7].tolerance, false, paths_difference, false},
   };
