@@ -1,9 +1,9 @@
-#include <eldyn/data.hpp>
-
 #include <cstdio>
+#include <eldyn/data.hpp>
 #include <fstream>
 #include <string>
 
+#include "mimic.hpp"
 #include "recursive/workspace.hpp"
 
 namespace eldyn {
@@ -65,18 +65,21 @@ Data::Data(const Model& model)
       CTqd(Eigen::VectorXd::Zero(n)),
       Minv(Eigen::MatrixXd::Zero(n, n)),
       J(Matrix6X::Zero(6, n)),
-      X_world(static_cast<size_t>(n), Pose::Identity()),
-      axis_world(static_cast<size_t>(n), Eigen::Vector3d::Zero()),
-      com_world(static_cast<size_t>(n), Eigen::Vector3d::Zero()),
-      I_world(static_cast<size_t>(n), Eigen::Matrix3d::Zero()),
-      Jv(static_cast<size_t>(n), Matrix3X::Zero(3, n)),
-      Jw(static_cast<size_t>(n), Matrix3X::Zero(3, n)),
+      X_world(static_cast<size_t>(model.num_bodies()), Pose::Identity()),
+      axis_world(static_cast<size_t>(model.num_bodies()), Eigen::Vector3d::Zero()),
+      com_world(static_cast<size_t>(model.num_bodies()), Eigen::Vector3d::Zero()),
+      I_world(static_cast<size_t>(model.num_bodies()), Eigen::Matrix3d::Zero()),
+      Jv(static_cast<size_t>(model.num_bodies()), Matrix3X::Zero(3, n)),
+      Jw(static_cast<size_t>(model.num_bodies()), Matrix3X::Zero(3, n)),
 
       llt(n),
       J6(Matrix6X::Zero(6, n)),
       tmp_n(Eigen::VectorXd::Zero(n)),
-      structure_(model.tree_),
-      work_(std::make_unique<detail::Workspace>(n)) {}
+      // the structure kept alive: the coupling with mimic joints, the tree without
+      structure_(model.coupling_ ? std::shared_ptr<const void>(model.coupling_)
+                                 : std::shared_ptr<const void>(model.tree_)),
+      work_(std::make_unique<detail::Workspace>(n)),
+      mimic_(model.has_mimic_joints() ? std::make_unique<detail::MimicWork>(model) : nullptr) {}
 
 void Data::reserve_christoffel() {
   reserve_tensor(christoffel, n, "the Christoffel symbols");
@@ -127,7 +130,8 @@ Data::Data(const Data& o)
       J6(o.J6),
       tmp_n(o.tmp_n),
       structure_(o.structure_),
-      work_(std::make_unique<detail::Workspace>(*o.work_)) {}
+      work_(std::make_unique<detail::Workspace>(*o.work_)),
+      mimic_(o.mimic_ ? std::make_unique<detail::MimicWork>(*o.mimic_) : nullptr) {}
 Data::Data(Data&&) noexcept = default;
 Data& Data::operator=(const Data& o) {
   if (this != &o) *this = Data(o);
@@ -139,6 +143,10 @@ namespace detail {
 
 Workspace& workspace(Data& data) {
   return *data.work_;
+}
+
+MimicWork& mimic_work(Data& data) {
+  return *data.mimic_;
 }
 
 }  // namespace detail

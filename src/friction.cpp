@@ -2,10 +2,17 @@
 #include <eldyn/error.hpp>
 #include <eldyn/friction.hpp>
 
+#include "mimic.hpp"
+
 namespace eldyn {
 
 void friction_torque(const Model& model, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> tau_f) {
   check_vector("qd", qd, model.n());
+  if (tau_f.size() != model.n())
+    throw ArgumentError("tau_f: expected " + std::to_string(model.n()) + " values, got " +
+                        std::to_string(tau_f.size()));
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::friction_torque(model, qd, tau_f);
   for (int i = 0; i < model.n(); ++i) {
     tau_f[i] = friction_torque(model.body(i).friction, qd[i]);
   }

@@ -4,6 +4,7 @@
 
 #include "algebra/joint.hpp"
 #include "kinematics_detail.hpp"
+#include "mimic.hpp"
 
 namespace eldyn {
 namespace {
@@ -25,7 +26,7 @@ Eigen::Vector3d angular_column(const Model& model, const Data& data, int k) {
 void check_point_query(const Model& model, const Data& data, int body,
                        const Eigen::Ref<Matrix6X>& J) {
   check_data(model, data);
-  check_index("body", body, model.n());
+  check_index("body", body, model.num_bodies());
   if (J.cols() != model.n())
     throw ArgumentError("J: expected 6 x " + std::to_string(model.n()) + ", got 6 x " +
                         std::to_string(J.cols()));
@@ -36,7 +37,9 @@ void check_point_query(const Model& model, const Data& data, int body,
 void forward_kinematics(const Model& model, Data& data, const VectorRef& q) {
   check_data(model, data);
   check_vector("q", q, model.n());
-  for (int i = 0; i < model.n(); ++i) {
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::forward_kinematics(model, data, q);
+  for (int i = 0; i < model.num_bodies(); ++i) {
     const Body& b = model.body(i);
     const size_t s = static_cast<size_t>(i);
     // X_0i = X_0,parent * X_tree,i * X_J(q_i)
@@ -88,6 +91,11 @@ void point_jacobian(const Model& model, const Data& data, int body, const Eigen:
 void frame_jacobian(const Model& model, Data& data, const VectorRef& q, int frame,
                     Eigen::Ref<Matrix6X> J, ReferenceFrame rf) {
   check_index("frame", frame, static_cast<long>(model.frames().size()));
+  if (model.has_mimic_joints()) {
+    check_point_query(model, data, 0, J);
+    check_vector("q", q, model.n());
+    return mimic::frame_jacobian(model, data, q, frame, J, rf);
+  }
   forward_kinematics(model, data, q);
   const Frame& f = model.frames()[static_cast<size_t>(frame)];
   if (f.body < 0) {  // a frame on the fixed root does not move
@@ -158,6 +166,11 @@ void point_jacobian_dot(const Model& model, const Data& data, int body,
 // --- the public queries: the checks, the kinematics at q, then the step ---
 
 void com_jacobians(const Model& model, Data& data, const VectorRef& q) {
+  if (model.has_mimic_joints()) {
+    check_data(model, data);
+    check_vector("q", q, model.n());
+    return mimic::com_jacobians(model, data, q);
+  }
   forward_kinematics(model, data, q);
   detail::com_jacobians(model, data);
 }
@@ -165,6 +178,9 @@ void com_jacobians(const Model& model, Data& data, const VectorRef& q) {
 void point_jacobian(const Model& model, Data& data, const VectorRef& q, int body,
                     const Eigen::Vector3d& p_world, Eigen::Ref<Matrix6X> J) {
   check_point_query(model, data, body, J);
+  check_vector("q", q, model.n());
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::point_jacobian(model, data, q, body, p_world, J);
   forward_kinematics(model, data, q);
   detail::point_jacobian(model, data, body, p_world, J);
 }
@@ -173,6 +189,9 @@ void point_jacobian_derivative(const Model& model, Data& data, const VectorRef& 
                                const Eigen::Vector3d& p_world, int k, Eigen::Ref<Matrix6X> dJ) {
   check_point_query(model, data, body, dJ);
   check_index("k", k, model.n());
+  check_vector("q", q, model.n());
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::point_jacobian_derivative(model, data, q, body, p_world, k, dJ);
   forward_kinematics(model, data, q);
   detail::point_jacobian_derivative(model, data, body, p_world, k, dJ);
 }
@@ -181,6 +200,9 @@ void point_jacobian_dot(const Model& model, Data& data, const VectorRef& q, cons
                         int body, const Eigen::Vector3d& p_world, Eigen::Ref<Matrix6X> Jdot) {
   check_point_query(model, data, body, Jdot);
   check_vector("qd", qd, model.n());
+  check_vector("q", q, model.n());
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::point_jacobian_dot(model, data, q, qd, body, p_world, Jdot);
   forward_kinematics(model, data, q);
   detail::point_jacobian_dot(model, data, body, p_world, qd, Jdot);
 }

@@ -40,20 +40,39 @@ int Model::frame_index(const std::string& name) const {
 
 int Model::joint_index(const std::string& joint_name) const {
   for (int i = 0; i < n(); ++i)
-    if (bodies_[static_cast<size_t>(i)].joint_name == joint_name) return i;
+    if (coordinate_joint(i).joint_name == joint_name) return i;
+  for (const Mimic& m : mimic_joints())
+    if (m.joint == joint_name)
+      throw ArgumentError("model '" + name_ + "': joint '" + joint_name +
+                          "' is a mimic joint (of '" + m.master + "'), not a coordinate");
   throw ArgumentError("model '" + name_ + "' has no moving joint named '" + joint_name + "'");
 }
 
 std::vector<std::string> Model::joint_names() const {
   std::vector<std::string> names;
-  for (const Body& b : bodies_) names.push_back(b.joint_name);
+  for (int i = 0; i < n(); ++i) names.push_back(coordinate_joint(i).joint_name);
   return names;
+}
+
+const std::vector<Mimic>& Model::mimic_joints() const {
+  static const std::vector<Mimic> none;
+  return coupling_ ? coupling_->mimics : none;
+}
+
+void Model::set_coupling(std::shared_ptr<const Coupling> coupling) {
+  coupling_ = nullptr;
+  full_ = nullptr;
+  if (!coupling) return;
+  full_ = std::make_shared<const Model>(*this);
+  coupling_ = std::move(coupling);
 }
 
 Model Model::with_gravity(const Eigen::Vector3d& g0) const {
   if (!g0.allFinite()) throw ArgumentError("gravity: not a finite vector");
   Model copy = *this;
   copy.gravity_ = g0;
+  // the full model follows; the coupling (the structure's identity) is kept
+  if (full_) copy.full_ = std::make_shared<const Model>(full_->with_gravity(g0));
   return copy;
 }
 
@@ -95,6 +114,8 @@ Model Model::with_bodies(std::vector<Body> bodies) const {
   Model copy = *this;
   copy.bodies_ = std::move(bodies);
   copy.tree_ = std::make_shared<const detail::Tree>(detail::build_tree(copy.bodies_));
+  // a structure of its own: a new full model and a new (equal) coupling
+  if (coupling_) copy.set_coupling(std::make_shared<const Coupling>(*coupling_));
   return copy;
 }
 

@@ -32,27 +32,33 @@ bool finite(const Pose& X) {
   return X.matrix().allFinite();
 }
 
-// Throws on non-finite numbers and impossible values; returns a description of a
-// non-physical inertia (empty when physical).
-std::string check_inertia(const std::string& where, const RigidInertia& I) {
+// The verdict on a link's inertia: `fatal` for non-finite numbers and mass < 0 (never
+// accepted), `nonphysical` for a tensor that violates the physical conditions by more than
+// rounding (accepted on request); both empty when physical. `length`: the model's length scale.
+struct InertiaVerdict {
+  std::string fatal, nonphysical;
+};
+
+InertiaVerdict check_inertia(const RigidInertia& I, double length) {
   if (!std::isfinite(I.mass) || !I.com.allFinite() || !I.inertia.allFinite())
-    throw ModelError(where + ": inertial contains a non-finite number");
-  if (I.mass < 0) throw ModelError(where + ": mass is negative (" + fmt(I.mass) + " kg)");
+    return {"inertial contains a non-finite number", ""};
+  if (I.mass < 0) return {"mass is negative (" + fmt(I.mass) + " kg)", ""};
   const double scale = I.inertia.cwiseAbs().maxCoeff();
   if ((I.inertia - I.inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale)
-    throw ModelError(where + ": inertia tensor is not symmetric");
-  // principal moments l0 <= l1 <= l2
+    return {"", "inertia tensor is not symmetric"};
+  // principal moments l0 <= l1 <= l2; rounding: kInertiaTolerance max(sum l, m L^2)
   const Eigen::Vector3d l =
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I.inertia, Eigen::EigenvaluesOnly)
           .eigenvalues();
-  const double tol = 1e-9 * l.cwiseAbs().sum() + 1e-18;
+  const double tol =
+      kInertiaTolerance * std::max(l.cwiseAbs().sum(), I.mass * length * length) + 1e-300;
   if (l[0] < -tol)
-    return "inertia tensor is not positive semi-definite (principal moments " + fmt(l[0]) + ", " +
-           fmt(l[1]) + ", " + fmt(l[2]) + ")";
+    return {"", "inertia tensor is not positive semi-definite (principal moments " + fmt(l[0]) +
+                    ", " + fmt(l[1]) + ", " + fmt(l[2]) + ")"};
   if (l[0] + l[1] < l[2] - tol)
-    return "inertia tensor violates the triangle inequality (principal moments " + fmt(l[0]) +
-           " + " + fmt(l[1]) + " < " + fmt(l[2]) + ")";
-  if (I.mass == 0 && scale > 0) return "mass is 0 but the inertia tensor is not";
+    return {"", "inertia tensor violates the triangle inequality (principal moments " + fmt(l[0]) +
+                    " + " + fmt(l[1]) + " < " + fmt(l[2]) + ")"};
+  if (I.mass == 0 && scale > 0) return {"", "mass is 0 but the inertia tensor is not"};
   return {};
 }
 
@@ -81,26 +87,37 @@ void check_joint(const std::string& where, const JointSpec& j) {
                      fmt(L.upper));
 }
 
-// Index j of the first joint whose Cholesky pivot of M vanishes, or -1 when M is positive
-// definite.
-int singular_joint(const Eigen::MatrixXd& M_raw) {
+// The joints j whose Cholesky pivot of M vanishes: each moves no inertia that the joints
+// before it do not. A vanishing pivot drops its joint and the factorization goes on, so every
+// such joint is found at once. Empty when M is positive definite.
+std::vector<int> singular_joints(const Eigen::MatrixXd& M_raw) {
   const Eigen::Index n = M_raw.rows();
   // on M / max|M_ii|: the squares of the factorization cannot overflow, whatever the units
   const double scale = std::max(M_raw.diagonal().cwiseAbs().maxCoeff(), 1e-300);
   const Eigen::MatrixXd M = M_raw / scale;
   Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n, n);
+  std::vector<int> singular;
   for (Eigen::Index j = 0; j < n; ++j) {
-    double d = M(j, j) - L.row(j).head(j).squaredNorm();
-    if (!(d > 1e-12)) return static_cast<int>(j);
+    const double d = M(j, j) - L.row(j).head(j).squaredNorm();
+    if (!(d > 1e-12)) {
+      singular.push_back(static_cast<int>(j));
+      continue;  // column j of L stays 0: joint j dropped
+    }
     L(j, j) = std::sqrt(d);
     for (Eigen::Index i = j + 1; i < n; ++i)
       L(i, j) = (M(i, j) - L.row(i).head(j).dot(L.row(j).head(j))) / L(j, j);
   }
-  return -1;
+  return singular;
+}
+
+std::string quoted_list(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& x : names) s += (s.empty() ? "'" : ", '") + x + "'";
+  return s;
 }
 
 // The body that a link on a moving joint becomes, its frame at X in the parent body's frame.
-Body body_of(const LinkSpec& link, int parent, const Pose& X) {
+Body body_of(const LinkSpec& link, int parent, const Pose& X, const BuildOptions& options) {
   Body b;
   b.name = link.name;
   b.joint_name = link.joint.name;
@@ -111,12 +128,34 @@ Body body_of(const LinkSpec& link, int parent, const Pose& X) {
   b.axis = link.joint.axis.stableNormalized();  // no overflow for an axis of 1e200
   b.inertia = link.inertia;
   b.rotor_inertia = link.joint.rotor_inertia;
-  b.friction = link.joint.friction;
+  b.friction = options.ignore_friction ? Friction{} : link.joint.friction;
   b.limits = link.joint.limits;
   return b;
 }
 
+// What ends the message of a non-physical inertia (and tells it from the fatal problems).
+constexpr const char* kNonphysicalMark = " (to accept it knowingly: ";
+
+// The problems as one message, one line each.
+std::string lines(const std::vector<std::string>& problems) {
+  std::string s;
+  for (const std::string& p : problems) s += (s.empty() ? "" : "\n") + p;
+  return s;
+}
+
 }  // namespace
+
+std::string allow_nonphysical_option(Vocabulary vocabulary) {
+  return vocabulary == Vocabulary::command_line ? "--allow-nonphysical"
+                                                : "BuildOptions::allow_nonphysical_inertia";
+}
+
+std::string lock_option(Vocabulary vocabulary, const std::vector<std::string>& joints) {
+  if (vocabulary == Vocabulary::library) return "UrdfOptions::locked_joints";
+  std::string s;
+  for (const std::string& j : joints) s += (s.empty() ? "--lock " : " --lock ") + j + "=VALUE";
+  return s;
+}
 
 ModelBuilder::ModelBuilder(std::string model_name, std::string root_name)
     : name_(std::move(model_name)), root_(std::move(root_name)) {}
@@ -153,6 +192,22 @@ ModelBuilder& ModelBuilder::add_frame(const std::string& name, const std::string
   return add_link(std::move(link));
 }
 
+ModelBuilder& ModelBuilder::add_warning(std::string warning) {
+  warnings_.push_back(std::move(warning));
+  return *this;
+}
+
+double ModelBuilder::length_scale() const {
+  // the largest joint offset or centre-of-mass distance (finite ones)
+  double L = 0;
+  for (const LinkSpec& link : links_) {
+    const double d = link.joint.placement.translation().norm(), c = link.inertia.com.norm();
+    if (std::isfinite(d)) L = std::max(L, d);
+    if (std::isfinite(c)) L = std::max(L, c);
+  }
+  return L;
+}
+
 Model ModelBuilder::build(const BuildOptions& options) const {
   Model model;
   model.name_ = name_;
@@ -160,36 +215,48 @@ Model ModelBuilder::build(const BuildOptions& options) const {
   model.convention_ = convention_;
   model.root_name_ = root_;
   model.root_inertia_ = root_inertia_;
-  check_root(model);
+  model.warnings_ = warnings_;
+  const double length = length_scale();
+  check_root(model, length);
   if (!gravity_.allFinite()) throw ModelError(source_ + ": gravity is not a finite vector");
   model.gravity_ = gravity_;
-  const std::vector<std::vector<int>> children = check_links(options, model.warnings_);
-  place_links(children, model);
-  if (model.n() == 0) throw ModelError(source_ + ": the model has no moving joint");
-  const int n = model.n();
+  // every problem of the links at once; then those of the mimic joints and of M
+  std::vector<std::string> problems;
+  const std::vector<std::vector<int>> children =
+      check_links(options, length, model.warnings_, problems);
+  // a non-physical inertia (finite) still lets M be checked: its problems come with M's
+  const size_t nonphysical =
+      static_cast<size_t>(std::count_if(problems.begin(), problems.end(), [](const std::string& p) {
+        return p.find(kNonphysicalMark) != std::string::npos;
+      }));
+  if (problems.size() > nonphysical) throw ModelError(lines(problems));
+  place_links(children, options, model);
+  if (model.num_bodies() == 0) throw ModelError(source_ + ": the model has no moving joint");
+  const int nb = model.num_bodies();
   model.tree_ = std::make_shared<const detail::Tree>(detail::build_tree(model.bodies_));
   // support: k supports i when k is i or an ancestor of i
-  model.support_.assign(static_cast<size_t>(n * n), 0);
-  for (int i = 0; i < n; ++i)
-    for (int k = i; k >= 0; k = model.parent(k)) model.support_[static_cast<size_t>(i * n + k)] = 1;
-  check_nonsingular(model);
+  model.support_.assign(static_cast<size_t>(nb * nb), 0);
+  for (int i = 0; i < nb; ++i)
+    for (int k = i; k >= 0; k = model.parent(k))
+      model.support_[static_cast<size_t>(i * nb + k)] = 1;
+  resolve_mimics(model, problems);
+  if (problems.size() > nonphysical) throw ModelError(lines(problems));
+  check_nonsingular(model, options, problems);
+  if (!problems.empty()) throw ModelError(lines(problems));
   return model;
 }
 
-void ModelBuilder::check_root(Model& model) const {
-  // the root is fixed: its inertia is only reported, so a bad one is a warning, not an error
-  const std::string where = source_ + ": root link '" + root_ + "'";
-  try {
-    const std::string problem = check_inertia(where, root_inertia_);
-    if (!problem.empty())
-      model.warnings_.push_back(where + ": " + problem + " (ignored: the root is fixed)");
-  } catch (const ModelError& e) {
-    model.warnings_.push_back(std::string(e.what()) + " (ignored: the root is fixed)");
-  }
+void ModelBuilder::check_root(Model& model, double length) const {
+  // the root is fixed: its inertia is only reported, so a bad one is a note, not an error
+  const InertiaVerdict v = check_inertia(root_inertia_, length);
+  const std::string& problem = v.fatal.empty() ? v.nonphysical : v.fatal;
+  if (!problem.empty())
+    model.root_note_ = "root link '" + root_ + "': " + problem + " (ignored: the root is fixed)";
 }
 
-std::vector<std::vector<int>> ModelBuilder::check_links(const BuildOptions& options,
-                                                        std::vector<std::string>& warnings) const {
+std::vector<std::vector<int>> ModelBuilder::check_links(const BuildOptions& options, double length,
+                                                        std::vector<std::string>& warnings,
+                                                        std::vector<std::string>& problems) const {
   const std::string src = source_ + ": ";
   // names are unique, parents exist: children lists in insertion order (last entry: the root)
   std::map<std::string, int> index;
@@ -214,19 +281,27 @@ std::vector<std::vector<int>> ModelBuilder::check_links(const BuildOptions& opti
       p = it->second;
     }
     children[static_cast<size_t>(p)].push_back(static_cast<int>(l));
-    check_joint(src + joint_element(link), link.joint);
-    const std::string problem = check_inertia(src + element_of(link), link.inertia);
-    if (problem.empty()) continue;
-    const std::string msg = src + element_of(link) + ": " + problem;
+    // the joint's and the inertia's problems, collected
+    try {
+      check_joint(src + joint_element(link), link.joint);
+    } catch (const ModelError& e) {
+      problems.push_back(e.what());
+    }
+    const InertiaVerdict v = check_inertia(link.inertia, length);
+    if (!v.fatal.empty()) problems.push_back(src + element_of(link) + ": " + v.fatal);
+    if (v.nonphysical.empty()) continue;
+    const std::string msg = src + element_of(link) + ": " + v.nonphysical;
     if (!(options.allow_nonphysical_inertia || link.allow_nonphysical_inertia))
-      throw ModelError(
-          msg + " (to accept it knowingly: --allow-nonphysical, or allow_nonphysical_inertia)");
-    warnings.push_back(msg + "; accepted as published");
+      problems.push_back(msg + kNonphysicalMark + allow_nonphysical_option(options.vocabulary) +
+                         ")");
+    else
+      warnings.push_back(msg + "; accepted as published");
   }
   return children;
 }
 
-void ModelBuilder::place_links(const std::vector<std::vector<int>>& children, Model& model) const {
+void ModelBuilder::place_links(const std::vector<std::vector<int>>& children,
+                               const BuildOptions& options, Model& model) const {
   // depth-first walk from the root: a moving joint starts a new body, a fixed joint welds the
   // link to the body of its parent (owner), lumping its inertia there
   struct Placed {
@@ -248,8 +323,8 @@ void ModelBuilder::place_links(const std::vector<std::vector<int>>& children, Mo
                                        : model.root_inertia_;
         I = I.lumped_with(link.inertia.transformed(X));
       } else {
-        model.bodies_.push_back(body_of(link, up.body, X));
-        placed[static_cast<size_t>(l)] = {model.n() - 1, Pose::Identity()};
+        model.bodies_.push_back(body_of(link, up.body, X, options));
+        placed[static_cast<size_t>(l)] = {model.num_bodies() - 1, Pose::Identity()};
       }
       const Placed& me = placed[static_cast<size_t>(l)];
       model.frames_.push_back({link.name, me.body, me.X_body_link});
@@ -263,29 +338,121 @@ void ModelBuilder::place_links(const std::vector<std::vector<int>>& children, Mo
                        root_ + "' (a loop or a second root)");
 }
 
-void ModelBuilder::check_nonsingular(const Model& model) const {
+void ModelBuilder::resolve_mimics(Model& model, std::vector<std::string>& problems) const {
+  // the joint specs by name, the moving bodies by joint name
+  std::map<std::string, const JointSpec*> spec;
+  for (const LinkSpec& link : links_) spec[link.joint.name] = &link.joint;
+  std::map<std::string, int> body;
+  for (int j = 0; j < model.num_bodies(); ++j)
+    body[model.bodies_[static_cast<size_t>(j)].joint_name] = j;
+  const int nb = model.num_bodies();
+  auto c = std::make_shared<Coupling>();
+  c->coordinate.assign(static_cast<size_t>(nb), -1);
+  c->gain.assign(static_cast<size_t>(nb), 1.0);
+  c->offset.assign(static_cast<size_t>(nb), 0.0);
+  for (int j = 0; j < nb; ++j)
+    if (spec.at(model.bodies_[static_cast<size_t>(j)].joint_name)->mimic.empty()) {
+      c->coordinate[static_cast<size_t>(j)] = static_cast<int>(c->coordinate_body.size());
+      c->coordinate_body.push_back(j);
+    }
+  if (static_cast<int>(c->coordinate_body.size()) == nb) return;  // no mimic joint
+  const std::string src = source_ + ": joint '";
+  const size_t before = problems.size();
+  for (int j = 0; j < nb; ++j) {
+    const JointSpec& s = *spec.at(model.bodies_[static_cast<size_t>(j)].joint_name);
+    if (s.mimic.empty()) continue;
+    Mimic m{j, s.name, s.mimic, s.mimic_multiplier, s.mimic_offset};
+    if (!std::isfinite(m.multiplier) || !std::isfinite(m.offset)) {
+      problems.push_back(src + s.name + "': mimic multiplier or offset is not a finite number");
+      continue;
+    }
+    // q_j = gain q_k + offset: follow the chain of masters to an independent joint
+    double gain = 1, offset = 0;
+    std::vector<std::string> chain;
+    const JointSpec* at = &s;
+    std::string problem;
+    while (!at->mimic.empty() && problem.empty()) {
+      chain.push_back(at->name);
+      offset += gain * at->mimic_offset;
+      gain *= at->mimic_multiplier;
+      const auto next = spec.find(at->mimic);
+      if (std::find(chain.begin(), chain.end(), at->mimic) != chain.end())
+        problem = "mimics '" + s.mimic + "', and the chain of mimic joints " + quoted_list(chain) +
+                  " closes on itself: none of them is a coordinate";
+      else if (next == spec.end())
+        problem =
+            "mimics '" + at->mimic +
+            "', which is not a joint of the model (missing, or dropped by the root or the tips)";
+      else if (!body.count(at->mimic))
+        problem = "mimics '" + at->mimic + "', which is a fixed joint";
+      else if (!std::isfinite(next->second->mimic_multiplier) ||
+               !std::isfinite(next->second->mimic_offset))
+        problem = "mimics '" + at->mimic + "', whose multiplier or offset is not finite";
+      else
+        at = next->second;
+    }
+    if (!problem.empty()) {
+      problems.push_back(src + s.name + "': " + problem);
+      continue;
+    }
+    const int master = body.at(at->name);
+    m.coordinate = c->coordinate[static_cast<size_t>(master)];
+    m.gain = gain;
+    m.total_offset = offset;
+    c->coordinate[static_cast<size_t>(j)] = m.coordinate;
+    c->gain[static_cast<size_t>(j)] = gain;
+    c->offset[static_cast<size_t>(j)] = offset;
+    c->mimics.push_back(std::move(m));
+  }
+  if (problems.size() == before) model.set_coupling(std::move(c));
+}
+
+void ModelBuilder::check_nonsingular(const Model& model, const BuildOptions& options,
+                                     std::vector<std::string>& problems) const {
   // M must be non-singular: every joint must move some inertia. Checked at one q inside the
   // limits whose joint angles are not multiples of one another, where no two axes align by
-  // accident.
-  const int n = model.n();
+  // accident; with mimic joints, M = G^T M_bodies G at q_bodies = G q + b.
+  const int n = model.n(), nb = model.num_bodies();
   Eigen::VectorXd q(n);
   for (int i = 0; i < n; ++i) {
-    const JointLimits& L = model.bodies_[static_cast<size_t>(i)].limits;
+    const JointLimits& L = model.coordinate_joint(i).limits;
     q[i] =
         std::clamp(0.3 + 0.17 * i, L.has_position ? L.lower : -1e9, L.has_position ? L.upper : 1e9);
   }
-  detail::Workspace w(n);
-  Eigen::MatrixXd M(n, n);
-  kernels::active().mass_matrix(model.tree(), w, q.data(), M.data());
-  if (!M.allFinite())
-    throw ModelError(source_ +
-                     ": M(q) overflows double precision: a mass, an inertia or a "
-                     "distance of the model is too large (M(q) is not finite)");
-  const int j = singular_joint(M);
-  if (j >= 0)
-    throw ModelError(source_ + ": joint '" + model.bodies_[static_cast<size_t>(j)].joint_name +
-                     "': moves no mass or inertia that the joints before it do not, so M(q) is "
-                     "singular");
+  const Eigen::MatrixXd G = model.coordinate_map();
+  const Eigen::VectorXd q_bodies = G * q + model.coordinate_offset();
+  detail::Workspace w(nb);
+  Eigen::MatrixXd M_bodies(nb, nb);
+  kernels::active().mass_matrix(model.tree(), w, q_bodies.data(), M_bodies.data());
+  const Eigen::MatrixXd M = G.transpose() * M_bodies * G;
+  if (!M.allFinite()) {
+    problems.push_back(source_ +
+                       ": M(q) overflows double precision: a mass, an inertia or a "
+                       "distance of the model is too large (M(q) is not finite)");
+    return;
+  }
+  const std::vector<int> singular = singular_joints(M);
+  if (singular.empty()) return;
+  // one line: the joints, and how to lock them (at 0, or the limit nearest to it)
+  std::vector<std::string> names, locks;
+  for (int j : singular) {
+    const Body& b = model.coordinate_joint(j);
+    names.push_back(b.joint_name);
+    const double at = b.limits.has_position ? std::clamp(0.0, b.limits.lower, b.limits.upper) : 0;
+    locks.push_back("--lock " + b.joint_name + "=" + fmt(at));
+  }
+  std::string fix = "lock ";
+  if (options.vocabulary == Vocabulary::command_line) {
+    fix += singular.size() == 1 ? "it: " : "them: ";
+    for (size_t k = 0; k < locks.size(); ++k) fix += (k ? " " : "") + locks[k];
+  } else {
+    fix += (singular.size() == 1 ? "it" : "them") + std::string(" with ") +
+           lock_option(options.vocabulary, names);
+  }
+  const bool one = singular.size() == 1;
+  problems.push_back(source_ + ": joint" + (one ? " " : "s ") + quoted_list(names) +
+                     (one ? ": moves" : ": move") + " no mass or inertia that the joints before " +
+                     (one ? "it" : "them") + " do not, so M(q) is singular; " + fix);
 }
 
 }  // namespace eldyn

@@ -110,7 +110,7 @@ inline State random_state(const Model& model, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> U(-1, 1);
   State s{Eigen::VectorXd(model.n()), Eigen::VectorXd(model.n()), Eigen::VectorXd(model.n())};
   for (int i = 0; i < model.n(); ++i) {
-    const JointLimits& L = model.body(i).limits;
+    const JointLimits& L = model.coordinate_joint(i).limits;
     const double lo = L.has_position ? L.lower : -3.14159, hi = L.has_position ? L.upper : 3.14159;
     s.q[i] = lo + (hi - lo) * 0.5 * (U(rng) + 1);
     s.qd[i] = 2 * U(rng);

@@ -145,10 +145,12 @@ TEST(UrdfPandaHand, LockedJointIsFixedAtItsValue) {
   EXPECT_LT((p - Eigen::Vector3d(0, -0.03, 0.0584)).norm(), 1e-12);
 }
 
-TEST(UrdfPandaHand, MimicJointIsRejectedUnlessLocked) {
-  const std::string msg = error_of([] { eldyn::load_urdf(urdfs + "/panda_with_hand.urdf"); });
-  expect_contains(msg, {"panda_with_hand.urdf: ", "joint 'panda_finger_joint2'",
-                        "mimic joints are not supported yet", "panda_finger_joint1"});
+TEST(UrdfPandaHand, MimicFingerFollowsTheFirst) {
+  const eldyn::Model model = eldyn::load_urdf(urdfs + "/panda_with_hand.urdf");
+  EXPECT_EQ(model.n(), 8);
+  EXPECT_EQ(model.joint_names().back(), "panda_finger_joint1");
+  ASSERT_EQ(model.mimic_joints().size(), 1u);
+  EXPECT_EQ(model.mimic_joints()[0].joint, "panda_finger_joint2");
 }
 
 TEST(UrdfSawyer, TreeHasEightJointsWithHeadPanSecond) {
@@ -284,12 +286,15 @@ TEST(UrdfErrors, UnknownJointType) {
 
 TEST(UrdfErrors, FloatingJoint) {
   expect_contains(error_of([] { eldyn::load_urdf(bad + "/floating.urdf"); }),
-                  {"floating.urdf: joint 'base_joint': type 'floating' is not supported yet"});
+                  {"floating.urdf: joint 'base_joint': type 'floating' (a free-flying base): "
+                   "eldyn models fixed-base robots; to load the tree below it with its root "
+                   "fixed, make its child '"});
 }
 
 TEST(UrdfErrors, PlanarJoint) {
   expect_contains(error_of([] { load(one_joint(inertial("1", unit_tensor), "", "planar")); }),
-                  {"test.urdf: joint 'j': type 'planar' is not supported yet"});
+                  {"test.urdf: joint 'j': type 'planar' is not supported (revolute, continuous, "
+                   "prismatic and fixed joints are)"});
 }
 
 TEST(UrdfErrors, MimicJoint) {
@@ -297,11 +302,13 @@ TEST(UrdfErrors, MimicJoint) {
       robot(link("a", "") + joint("j1", "continuous", "a", "b") + link("b") +
             joint("j2", "continuous", "b", "c", "<axis xyz=\"1 0 0\"/><mimic joint=\"j1\"/>") +
             link("c"));
-  expect_contains(error_of([&] { load(xml); }),
-                  {"test.urdf: joint 'j2': mimic joints are not supported yet", "'j1'"});
+  // one coordinate, two bodies; locking the mimic joint leaves one body
+  const eldyn::Model m = load(xml);
+  EXPECT_EQ(m.n(), 1);
+  EXPECT_EQ(m.num_bodies(), 2);
   eldyn::UrdfOptions opt;
   opt.locked_joints = {{"j2", 0.5}};
-  EXPECT_EQ(load(xml, opt).n(), 1);
+  EXPECT_EQ(load(xml, opt).num_bodies(), 1);
 }
 
 TEST(UrdfErrors, NegativeMass) {
@@ -420,7 +427,8 @@ TEST(UrdfErrors, JointThatMovesNoMass) {
                     load(one_joint(inertial(
                         "1", R"(ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0")", "0 0 0.2")));
                   }),
-                  {"test.urdf: joint 'j': moves no mass or inertia", "singular"});
+                  {"test.urdf: joint 'j': moves no mass or inertia that the joints before it do "
+                   "not, so M(q) is singular; lock it with UrdfOptions::locked_joints"});
 }
 
 }  // namespace

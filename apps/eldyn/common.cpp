@@ -154,6 +154,7 @@ Model load(const ModelOptions& opts) {
   lo.urdf.tips = opts.tips;
   lo.urdf.locked_joints = parse_locks(opts.locks);
   lo.build.allow_nonphysical_inertia = opts.allow_nonphysical;
+  lo.build.vocabulary = Vocabulary::command_line;  // messages name the flags
   // DH tables take no URDF options
   if (model_format(opts.path) == ModelFormat::dh_yaml &&
       (!opts.root.empty() || !opts.tips.empty() || !opts.locks.empty()))

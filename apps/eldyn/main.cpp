@@ -6,6 +6,7 @@
 #include <eldyn/eldyn.hpp>
 #include <exception>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "common.hpp"
@@ -22,6 +23,14 @@ std::string one_line(std::string msg) {
 // prints "error: <message>" on stderr and returns the exit code
 int fail(const std::string& msg, int code) {
   std::cerr << "error: " << one_line(msg) << "\n";
+  return code;
+}
+
+// a model's problems, one "error: " line each (a ModelError lists every problem of a file)
+int fail_lines(const std::string& msg, int code) {
+  std::istringstream lines(msg);
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty()) std::cerr << "error: " << line << "\n";
   return code;
 }
 
@@ -67,7 +76,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return fail(e.what(), 2);
   } catch (const eldyn::ModelError& e) {
-    return fail(e.what(), 2);
+    return fail_lines(e.what(), 2);
   } catch (const std::invalid_argument& e) {
     return fail(e.what(), 2);
   } catch (const eldyn::NumericalError& e) {

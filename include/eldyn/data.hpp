@@ -4,7 +4,8 @@
 // Algorithms are free functions f(const Model&, Data&, inputs...) that allocate nothing and
 // write their results here. One Data per thread; a Model can be shared by many Data. A Data
 // serves the model it was made for and that model's copies; any other model is refused
-// (ArgumentError). n = model.n(). World quantities are in the root frame.
+// (ArgumentError). n = model.n() (the coordinates), nb = model.num_bodies() (the moving bodies;
+// nb = n unless the model has mimic joints). World quantities are in the root frame.
 //
 // One member per quantity, whichever path computes it: data.M is M(q) from crba or from
 // lagrange::mass_matrix alike. Each member says which functions write it.
@@ -25,6 +26,10 @@ namespace detail {
 struct Workspace;  // the recursive algorithms' buffers (private: src/recursive/workspace.hpp)
 /// The recursive algorithms' buffers of `data` (the library's own functions only).
 Workspace& workspace(Data& data);
+struct MimicWork;  // a model with mimic joints: the full model's Data (private: src/mimic.hpp)
+/// The full model's workspace of `data` (the library's own functions only; models with mimic
+/// joints).
+MimicWork& mimic_work(Data& data);
 }  // namespace detail
 
 class ELDYN_API Data {
@@ -38,7 +43,7 @@ class ELDYN_API Data {
   Data& operator=(const Data&);
   Data& operator=(Data&&) noexcept;
 
-  int n;  ///< number of joints
+  int n;  ///< number of coordinates (joints, unless some mimic others)
 
   // --- the equations of motion M qdd + C qd + g + tau_f = tau (both paths) ---
   Eigen::MatrixXd M;     ///< M(q), rotor inertia included (n x n): crba, lagrange::mass_matrix
@@ -62,15 +67,17 @@ class ELDYN_API Data {
   /// velocity and v_j the velocity of the point at the root origin for unit qd_j; link i's
   /// velocity is the sum of the columns of the joints that support it times qd:
   /// recursive::jacobians
+  /// recursive::jacobians. With mimic joints, column i is the sum of the bodies' columns times
+  /// G: J = J_bodies G.
   Matrix6X J;
 
-  // --- textbook path only: kinematics (forward_kinematics, com_jacobians) ---
-  std::vector<Pose> X_world;                ///< pose of body frame i in the root frame (n)
-  std::vector<Eigen::Vector3d> axis_world;  ///< joint axis z_i in the root frame (n x 3)
-  std::vector<Eigen::Vector3d> com_world;   ///< centre of mass p_c,i in the root frame (n x 3)
-  std::vector<Eigen::Matrix3d> I_world;     ///< R_i I_i R_i^T, inertia about p_c,i (n x 3 x 3)
-  std::vector<Matrix3X> Jv;                 ///< J_v,i: v_c,i = J_v,i qd (n x 3 x n)
-  std::vector<Matrix3X> Jw;                 ///< J_w,i: w_i = J_w,i qd (n x 3 x n)
+  // --- textbook path only: kinematics (forward_kinematics, com_jacobians), per body ---
+  std::vector<Pose> X_world;                ///< pose of body frame i in the root frame (nb)
+  std::vector<Eigen::Vector3d> axis_world;  ///< joint axis z_i in the root frame (nb x 3)
+  std::vector<Eigen::Vector3d> com_world;   ///< centre of mass p_c,i in the root frame (nb x 3)
+  std::vector<Eigen::Matrix3d> I_world;     ///< R_i I_i R_i^T, inertia about p_c,i (nb x 3 x 3)
+  std::vector<Matrix3X> Jv;                 ///< J_v,i: v_c,i = J_v,i qd (nb x 3 x n)
+  std::vector<Matrix3X> Jw;                 ///< J_w,i: w_i = J_w,i qd (nb x 3 x n)
   // --- textbook path only: the derivation ---
   /// dM[k] = dM/dq_k (n x n x n): lagrange::mass_matrix_derivatives and everything of the
   /// textbook path built on it (C, Mdot, tau, qdd). Empty until the first call that fills it.
@@ -93,8 +100,10 @@ class ELDYN_API Data {
 
  private:
   friend detail::Workspace& detail::workspace(Data& data);
+  friend detail::MimicWork& detail::mimic_work(Data& data);
   std::shared_ptr<const void> structure_;  // the model's structure, kept alive
   std::unique_ptr<detail::Workspace> work_;
+  std::unique_ptr<detail::MimicWork> mimic_;  // models with mimic joints only
 };
 
 /// Throws ArgumentError unless `data` was made for `model` (or a copy of it).

@@ -45,7 +45,8 @@ void SlotineLi::torque(const Reference& r, const VectorRef& q, const VectorRef& 
   tau.noalias() = data_.M * qdd_r_;
   tau.noalias() += data_.C * qd_r_;
   tau += data_.g - kd_.cwiseProduct(s_);
-  for (int i = 0; i < n(); ++i) tau[i] += friction_torque(model_.body(i).friction, qd[i]);
+  friction_torque(model_, qd, data_.tau_f);
+  tau += data_.tau_f;
 }
 
 double SlotineLi::lyapunov(const Reference& r, const VectorRef& q, const VectorRef& qd) {

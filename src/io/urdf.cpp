@@ -14,6 +14,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -181,25 +182,6 @@ RigidInertia to_inertia(const urdf::InertialSharedPtr& in) {
   return I;
 }
 
-const char* type_name(int type) {
-  switch (type) {
-    case urdf::Joint::REVOLUTE:
-      return "revolute";
-    case urdf::Joint::CONTINUOUS:
-      return "continuous";
-    case urdf::Joint::PRISMATIC:
-      return "prismatic";
-    case urdf::Joint::FLOATING:
-      return "floating";
-    case urdf::Joint::PLANAR:
-      return "planar";
-    case urdf::Joint::FIXED:
-      return "fixed";
-    default:
-      return "unknown";
-  }
-}
-
 // Placement of the child frame at q = value: origin * Rot(axis, value) or origin * Trans(axis
 // value).
 Pose locked_placement(const urdf::Joint& j, const Eigen::Vector3d& axis, double value) {
@@ -208,30 +190,63 @@ Pose locked_placement(const urdf::Joint& j, const Eigen::Vector3d& axis, double 
   return X * Eigen::AngleAxisd(value, axis.normalized());
 }
 
-// The JointSpec of a URDF joint: type, origin, axis, limits, <dynamics>; locked joints fixed.
-JointSpec to_joint(const urdf::Joint& j, const UrdfOptions& options, const std::string& src) {
+// The position a joint is held at: its own lock, or, for a mimic joint of a locked joint
+// (through a chain of mimics), multiplier * master's + offset. Empty when it moves.
+std::optional<double> held_position(const urdf::ModelInterface& m, const urdf::Joint& j,
+                                    const UrdfOptions& options) {
+  const urdf::Joint* at = &j;
+  double gain = 1, offset = 0;
+  for (size_t depth = 0; depth <= m.joints_.size(); ++depth) {
+    if (const auto it = options.locked_joints.find(at->name); it != options.locked_joints.end())
+      return gain * it->second + offset;
+    if (!at->mimic) return std::nullopt;
+    const urdf::JointConstSharedPtr master = m.getJoint(at->mimic->joint_name);
+    if (!master) return std::nullopt;  // the builder names the missing master
+    offset += gain * at->mimic->offset;
+    gain *= at->mimic->multiplier;
+    at = master.get();
+  }
+  return std::nullopt;  // a cycle of mimics: the builder names it
+}
+
+// The JointSpec of a URDF joint: type, origin, axis, limits, <dynamics>, <mimic>; locked joints
+// (and the mimic joints of locked joints) fixed.
+JointSpec to_joint(const urdf::ModelInterface& m, const urdf::Joint& j, const UrdfOptions& options,
+                   const std::string& src) {
   const std::string where = src + ": joint '" + j.name + "': ";
-  const auto locked = options.locked_joints.find(j.name);
-  if (j.type == urdf::Joint::FLOATING || j.type == urdf::Joint::PLANAR)
-    throw ModelError(where + "type '" + type_name(j.type) + "' is not supported yet");
+  const bool cli = options.build.vocabulary == Vocabulary::command_line;
+  if (j.type == urdf::Joint::FLOATING)
+    throw ModelError(where +
+                     "type 'floating' (a free-flying base): eldyn models fixed-base "
+                     "robots; to load the tree below it with its root fixed, make its child '" +
+                     j.child_link_name + "' the root (" +
+                     (cli ? "--root " + j.child_link_name : std::string("UrdfOptions::root")) +
+                     ")");
+  if (j.type == urdf::Joint::PLANAR)
+    throw ModelError(where +
+                     "type 'planar' is not supported (revolute, continuous, prismatic "
+                     "and fixed joints are)");
   if (j.type == urdf::Joint::UNKNOWN) throw ModelError(where + "unknown joint type");
   JointSpec s;
   s.name = j.name;
   s.placement = to_isometry(j.parent_to_joint_origin_transform);
   if (j.type == urdf::Joint::FIXED) {
-    if (locked != options.locked_joints.end())
+    if (options.locked_joints.count(j.name))
       throw ModelError(where + "is a fixed joint, it cannot be locked");
     return s;
   }
   s.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
-  if (locked != options.locked_joints.end()) {
+  if (const std::optional<double> held = held_position(m, j, options)) {
     if (s.axis.norm() < 1e-12) throw ModelError(where + "axis is the zero vector");
-    s.placement = locked_placement(j, s.axis, locked->second);
+    s.placement = locked_placement(j, s.axis, *held);
     return s;
   }
-  if (j.mimic)
-    throw ModelError(where + "mimic joints are not supported yet (it mimics '" +
-                     j.mimic->joint_name + "'; lock it with locked_joints to load the model)");
+  // <mimic joint multiplier offset>: q = multiplier q_master + offset
+  if (j.mimic) {
+    s.mimic = j.mimic->joint_name;
+    s.mimic_multiplier = j.mimic->multiplier;
+    s.mimic_offset = j.mimic->offset;
+  }
   s.type = j.type == urdf::Joint::PRISMATIC ? JointKind::prismatic : JointKind::revolute;
   // <limit>: position limits for revolute and prismatic, not continuous
   if (j.limits) {
@@ -252,8 +267,8 @@ JointSpec to_joint(const urdf::Joint& j, const UrdfOptions& options, const std::
   return s;
 }
 
-bool is_fixed(const urdf::Joint& j, const UrdfOptions& options) {
-  return j.type == urdf::Joint::FIXED || options.locked_joints.count(j.name) > 0;
+bool is_fixed(const urdf::ModelInterface& m, const urdf::Joint& j, const UrdfOptions& options) {
+  return j.type == urdf::Joint::FIXED || held_position(m, j, options).has_value();
 }
 
 // Every name in the options must exist in the file.
@@ -302,16 +317,41 @@ class Walker {
   void visit(ModelBuilder& b, const urdf::Link& link) {
     for (const urdf::JointSharedPtr& j : children(link)) {
       const bool child_on_path = options_.tips.empty() || on_path_.count(j->child_link_name) > 0;
-      if (!child_on_path && !is_fixed(*j, options_)) continue;
       const urdf::Link& child = *m_.getLink(j->child_link_name);
+      if (!child_on_path && !is_fixed(m_, *j, options_)) {
+        warn_dropped(b, *j, child);
+        continue;
+      }
       LinkSpec spec;
       spec.name = child.name;
       spec.parent = link.name;
-      spec.joint = to_joint(*j, options_, src_);
+      spec.joint = to_joint(m_, *j, options_, src_);
       spec.inertia = to_inertia(child.inertial);
       b.add_link(std::move(spec));
       visit(b, child);
     }
+  }
+
+  // The warning for a sub-tree that the tips drop: its joint, its links and their mass.
+  void warn_dropped(ModelBuilder& b, const urdf::Joint& j, const urdf::Link& child) const {
+    std::vector<std::string> names;
+    double mass = 0;
+    std::vector<const urdf::Link*> stack{&child};
+    while (!stack.empty()) {
+      const urdf::Link* l = stack.back();
+      stack.pop_back();
+      names.push_back(l->name);
+      if (l->inertial) mass += l->inertial->mass;
+      for (const urdf::LinkSharedPtr& c : l->child_links) stack.push_back(c.get());
+    }
+    std::string list;
+    for (size_t k = 0; k < names.size() && k < 6; ++k) list += (k ? ", '" : "'") + names[k] + "'";
+    if (names.size() > 6) list += " and " + std::to_string(names.size() - 6) + " more";
+    std::ostringstream s;
+    s.precision(4);
+    s << src_ << ": the tips drop the sub-tree below joint '" << j.name << "' (link"
+      << (names.size() > 1 ? "s " : " ") << list << ", " << mass << " kg)";
+    b.add_warning(s.str());
   }
 
   std::vector<urdf::JointSharedPtr> children(const urdf::Link& link) const {

@@ -6,6 +6,7 @@
 #include <eldyn/lagrange/factorization.hpp>
 #include <eldyn/lagrange/mass_matrix.hpp>
 
+#include "../mimic.hpp"
 #include "detail.hpp"
 
 namespace eldyn::lagrange {
@@ -41,6 +42,12 @@ Factorization parse_factorization(const std::string& name) {
 
 void alternative_coriolis_matrix(const Model& model, Data& data, const VectorRef& q,
                                  const VectorRef& qd) {
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_data(model, data);
+    check_vector("q", q, model.n());
+    check_vector("qd", qd, model.n());
+    return mimic::lagrange::alternative_coriolis_matrix(model, data, q, qd);
+  }
   check_data(model, data);
   check_vector("qd", qd, model.n());
   mass_matrix_derivatives(model, data, q);

@@ -4,6 +4,7 @@
 #include <eldyn/lagrange/christoffel.hpp>
 #include <eldyn/lagrange/mass_matrix.hpp>
 
+#include "../mimic.hpp"
 #include "detail.hpp"
 
 namespace eldyn::lagrange {
@@ -36,17 +37,34 @@ void assemble_mass_matrix_dot(const Model& model, Data& data, const VectorRef& q
 }  // namespace detail
 
 void christoffel(const Model& model, Data& data, const VectorRef& q) {
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_data(model, data);
+    check_vector("q", q, model.n());
+    return mimic::lagrange::christoffel(model, data, q);
+  }
   mass_matrix_derivatives(model, data, q);
   detail::assemble_christoffel(model, data);
 }
 
 void coriolis_matrix(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_data(model, data);
+    check_vector("q", q, model.n());
+    check_vector("qd", qd, model.n());
+    return mimic::lagrange::coriolis_matrix(model, data, q, qd);
+  }
   check_vector("qd", qd, model.n());
   christoffel(model, data, q);
   detail::assemble_coriolis(model, data, qd);
 }
 
 void mass_matrix_dot(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_data(model, data);
+    check_vector("q", q, model.n());
+    check_vector("qd", qd, model.n());
+    return mimic::lagrange::mass_matrix_dot(model, data, q, qd);
+  }
   check_vector("qd", qd, model.n());
   mass_matrix_derivatives(model, data, q);
   detail::assemble_mass_matrix_dot(model, data, qd);

@@ -6,6 +6,7 @@
 #include <eldyn/lagrange/dynamics.hpp>
 
 #include "../kinematics_detail.hpp"
+#include "../mimic.hpp"
 #include "detail.hpp"
 
 namespace eldyn::lagrange {
@@ -34,11 +35,22 @@ void generalized_forces(const Model& model, Data& data, const VectorRef& q,
   if (out.size() != model.n())
     throw ArgumentError("out: expected " + std::to_string(model.n()) + " values, got " +
                         std::to_string(out.size()));
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_data(model, data);
+    check_vector("q", q, model.n());
+    return mimic::lagrange::generalized_forces(model, data, q, wrenches, out);
+  }
   forward_kinematics(model, data, q);
   detail::assemble_generalized_forces(model, data, wrenches, out);
 }
 
 void compute_all(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_data(model, data);
+    check_vector("q", q, model.n());
+    check_vector("qd", qd, model.n());
+    return mimic::lagrange::compute_all(model, data, q, qd);
+  }
   check_data(model, data);
   check_vector("qd", qd, model.n());
   detail::kinematics(model, data, q);
@@ -54,6 +66,12 @@ void compute_all(const Model& model, Data& data, const VectorRef& q, const Vecto
 void inverse_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
                       const VectorRef& qdd, std::span<const ExternalWrench> wrenches) {
   check_vector("qdd", qdd, model.n());
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_data(model, data);
+    check_vector("q", q, model.n());
+    check_vector("qd", qd, model.n());
+    return mimic::lagrange::inverse_dynamics(model, data, q, qd, qdd, wrenches);
+  }
   compute_all(model, data, q, qd);
   // tau = M qdd + C qd + g + tau_f - sum J^T F
   detail::assemble_generalized_forces(model, data, wrenches, data.tmp_n);
@@ -65,6 +83,12 @@ void inverse_dynamics(const Model& model, Data& data, const VectorRef& q, const 
 void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
                       const VectorRef& tau, std::span<const ExternalWrench> wrenches) {
   check_vector("tau", tau, model.n());
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_data(model, data);
+    check_vector("q", q, model.n());
+    check_vector("qd", qd, model.n());
+    return mimic::lagrange::forward_dynamics(model, data, q, qd, tau, wrenches);
+  }
   compute_all(model, data, q, qd);
   // qdd = M^-1 (tau + sum J^T F - C qd - g - tau_f)
   detail::assemble_generalized_forces(model, data, wrenches, data.tmp_n);

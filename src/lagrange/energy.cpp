@@ -5,6 +5,7 @@
 #include <eldyn/lagrange/energy.hpp>
 #include <eldyn/lagrange/mass_matrix.hpp>
 
+#include "../mimic.hpp"
 #include "detail.hpp"
 
 namespace eldyn::lagrange {
@@ -21,11 +22,21 @@ void assemble_gravity(const Model& model, Data& data) {
 }  // namespace detail
 
 void gravity(const Model& model, Data& data, const VectorRef& q) {
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_data(model, data);
+    check_vector("q", q, model.n());
+    return mimic::lagrange::gravity(model, data, q);
+  }
   detail::kinematics(model, data, q);
   detail::assemble_gravity(model, data);
 }
 
 double potential_energy(const Model& model, Data& data, const VectorRef& q) {
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_data(model, data);
+    check_vector("q", q, model.n());
+    return mimic::lagrange::potential_energy(model, data, q);
+  }
   check_data(model, data);
   forward_kinematics(model, data, q);
   double P = 0;
@@ -35,6 +46,12 @@ double potential_energy(const Model& model, Data& data, const VectorRef& q) {
 }
 
 double kinetic_energy(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_data(model, data);
+    check_vector("q", q, model.n());
+    check_vector("qd", qd, model.n());
+    return mimic::lagrange::kinetic_energy(model, data, q, qd);
+  }
   check_vector("qd", qd, model.n());
   mass_matrix(model, data, q);
   // M qd into a Data buffer: no heap temporary

@@ -6,6 +6,7 @@
 #include <eldyn/lagrange/mass_matrix.hpp>
 
 #include "../kinematics_detail.hpp"
+#include "../mimic.hpp"
 #include "detail.hpp"
 
 namespace eldyn::lagrange {
@@ -72,11 +73,21 @@ void assemble_mass_matrix_derivatives(const Model& model, Data& data) {
 }  // namespace detail
 
 void mass_matrix(const Model& model, Data& data, const VectorRef& q) {
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_data(model, data);
+    check_vector("q", q, model.n());
+    return mimic::lagrange::mass_matrix(model, data, q);
+  }
   detail::kinematics(model, data, q);
   detail::assemble_mass_matrix(model, data);
 }
 
 void mass_matrix_derivatives(const Model& model, Data& data, const VectorRef& q) {
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_data(model, data);
+    check_vector("q", q, model.n());
+    return mimic::lagrange::mass_matrix_derivatives(model, data, q);
+  }
   detail::kinematics(model, data, q);
   detail::assemble_mass_matrix(model, data);
   detail::assemble_mass_matrix_derivatives(model, data);

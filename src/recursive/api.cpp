@@ -11,6 +11,7 @@
 #include <eldyn/recursive/minv.hpp>
 #include <eldyn/recursive/rnea.hpp>
 
+#include "../mimic.hpp"
 #include "kernels.hpp"
 
 namespace eldyn::recursive {
@@ -33,30 +34,40 @@ void inverse_dynamics(const Model& model, Data& data, const VectorRef& q, const 
   check_state(model, data, q, qd);
   check_vector("qdd", qdd, model.n());
   check_wrenches(model, wrenches);
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::recursive::inverse_dynamics(model, data, q, qd, qdd, wrenches);
   kernels::active().inverse_dynamics(model.tree(), detail::workspace(data), model.gravity().data(),
                                      q.data(), qd.data(), qdd.data(), wrenches, data.tau.data());
 }
 
 void gravity(const Model& model, Data& data, const VectorRef& q) {
   check_state(model, data, q);
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::recursive::gravity(model, data, q);
   kernels::active().gravity(model.tree(), detail::workspace(data), model.gravity().data(), q.data(),
                             data.g.data());
 }
 
 void coriolis_forces(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
   check_state(model, data, q, qd);
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::recursive::coriolis_forces(model, data, q, qd);
   kernels::active().coriolis_forces(model.tree(), detail::workspace(data), q.data(), qd.data(),
                                     data.Cqd.data());
 }
 
 void bias_forces(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
   check_state(model, data, q, qd);
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::recursive::bias_forces(model, data, q, qd);
   kernels::active().bias_forces(model.tree(), detail::workspace(data), model.gravity().data(),
                                 q.data(), qd.data(), data.b.data());
 }
 
 void mass_matrix(const Model& model, Data& data, const VectorRef& q) {
   check_state(model, data, q);
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::recursive::mass_matrix(model, data, q);
   kernels::active().mass_matrix(model.tree(), detail::workspace(data), q.data(), data.M.data());
 }
 
@@ -65,12 +76,16 @@ void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const 
   check_state(model, data, q, qd);
   check_vector("tau", tau, model.n());
   check_wrenches(model, wrenches);
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::recursive::forward_dynamics(model, data, q, qd, tau, wrenches);
   kernels::active().forward_dynamics(model.tree(), detail::workspace(data), model.gravity().data(),
                                      q.data(), qd.data(), tau.data(), wrenches, data.qdd.data());
 }
 
 void mass_matrix_inverse(const Model& model, Data& data, const VectorRef& q) {
   check_state(model, data, q);
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::recursive::mass_matrix_inverse(model, data, q);
   data.reserve_mass_matrix_inverse();
   kernels::active().mass_matrix_inverse(model.tree(), detail::workspace(data), q.data(),
                                         data.Minv.data());
@@ -78,6 +93,8 @@ void mass_matrix_inverse(const Model& model, Data& data, const VectorRef& q) {
 
 void coriolis_matrix(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
   check_state(model, data, q, qd);
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::recursive::coriolis_matrix(model, data, q, qd);
   kernels::active().coriolis_matrix(model.tree(), detail::workspace(data), q.data(), qd.data(),
                                     data.C.data());
 }
@@ -91,12 +108,16 @@ void mass_matrix_dot(const Model& model, Data& data, const VectorRef& q, const V
 void coriolis_transpose_forces(const Model& model, Data& data, const VectorRef& q,
                                const VectorRef& qd) {
   check_state(model, data, q, qd);
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::recursive::coriolis_transpose_forces(model, data, q, qd);
   kernels::active().coriolis_transpose_forces(model.tree(), detail::workspace(data), q.data(),
                                               qd.data(), data.CTqd.data());
 }
 
 void christoffel(const Model& model, Data& data, const VectorRef& q) {
   check_state(model, data, q);
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::recursive::christoffel(model, data, q);
   data.reserve_christoffel();
   detail::Workspace& w = detail::workspace(data);
   for (int k = 0; k < model.n(); ++k) w.christoffel_k[k] = data.christoffel[k].data();
@@ -105,15 +126,21 @@ void christoffel(const Model& model, Data& data, const VectorRef& q) {
 
 void jacobians(const Model& model, Data& data, const VectorRef& q) {
   check_state(model, data, q);
+  if (model.has_mimic_joints()) [[unlikely]]
+    return mimic::recursive::jacobians(model, data, q);
   kernels::active().jacobians(model.tree(), detail::workspace(data), q.data(), data.J.data());
 }
 
 void point_jacobian(const Model& model, Data& data, const VectorRef& q, int body,
                     const Eigen::Vector3d& p_world, Eigen::Ref<Matrix6X> J) {
-  check_index("body", body, model.n());
+  check_index("body", body, model.num_bodies());
   if (J.cols() != model.n())
     throw ArgumentError("J: expected 6 x " + std::to_string(model.n()) + ", got 6 x " +
                         std::to_string(J.cols()));
+  if (model.has_mimic_joints()) {
+    check_state(model, data, q);
+    return mimic::recursive::point_jacobian(model, data, q, body, p_world, J);
+  }
   jacobians(model, data, q);
   J.setZero();
   // velocity of the point p: v_0 + w x p, for each supporting joint

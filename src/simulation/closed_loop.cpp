@@ -37,9 +37,13 @@ ClosedLoop::ClosedLoop(const Model& plant, const Options& options, control::Cont
       saturation_counts_(static_cast<size_t>(n_), 0) {
   check_wrenches(plant, options.wrenches);
   effort_.resize(n_);
-  for (int i = 0; i < n_; ++i) {
-    friction_.push_back(options.friction ? plant.body(i).friction : Friction{});
-    effort_[i] = plant.body(i).limits.effort;
+  for (int i = 0; i < n_; ++i) effort_[i] = plant.coordinate_joint(i).limits.effort;
+  // each body's joint friction, at its rate gain qd_coordinate (mimic joints: G's entries)
+  for (int j = 0; j < plant.num_bodies(); ++j) {
+    const Coupling* c = plant.coupling();
+    const size_t s = static_cast<size_t>(j);
+    friction_.push_back({options.friction ? plant.body(j).friction : Friction{},
+                         c ? c->coordinate[s] : j, c ? c->gain[s] : 1.0});
   }
 }
 
@@ -84,9 +88,11 @@ void ClosedLoop::forces(double t, const Eigen::VectorXd& x, bool count) {
     if (count) saturation_counts_[static_cast<size_t>(i)] += clip;
     if (clip) tau_[i] = std::copysign(effort_[i], tau_[i]);
   }
-  // tau_f(qd) with the regularized Coulomb term
-  for (int i = 0; i < n_; ++i)
-    tau_f_[i] = friction_torque(friction_[static_cast<size_t>(i)], qd[i], options_.coulomb);
+  // tau_f(qd) with the regularized Coulomb term: tau_f,i = sum_j G_ji f_j(G_ji qd_i)
+  tau_f_.setZero();
+  for (const JointFriction& f : friction_)
+    tau_f_[f.coordinate] +=
+        f.gain * friction_torque(f.law, f.gain * qd[f.coordinate], options_.coulomb);
   net_ = tau_ - tau_f_;
   // J^T F of the external wrenches (for the work and the symplectic Euler step)
   if (!options_.wrenches.empty())

@@ -46,8 +46,14 @@ class ClosedLoop {
   int n_;
   Model plant_;  // the plant without friction: tau_f is applied here, with its regularization
   Data data_;
-  std::vector<Friction> friction_;  // the plant's friction (n)
-  Eigen::VectorXd effort_;          // |tau_i| limit, inf when none (n)
+  // the plant's friction, per body: its law, the coordinate it follows and G's entry
+  struct JointFriction {
+    Friction law;
+    int coordinate;
+    double gain;
+  };
+  std::vector<JointFriction> friction_;  // (nb)
+  Eigen::VectorXd effort_;               // |tau_i| limit, inf when none (n)
   Options options_;
   control::Controller* controller_;
   const control::Trajectory* trajectory_;

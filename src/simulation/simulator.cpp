@@ -207,7 +207,7 @@ bool Simulator::Impl::enforce_limits(double t, Eigen::VectorXd& xs, Report& repo
   const int n = loop.n();
   bool hit = false;
   for (int i = 0; i < n; ++i) {
-    const JointLimits& lim = loop.plant().body(i).limits;
+    const JointLimits& lim = loop.plant().coordinate_joint(i).limits;
     if (!lim.has_position) continue;
     double& q = xs[i];
     double& qd = xs[n + i];
@@ -215,7 +215,7 @@ bool Simulator::Impl::enforce_limits(double t, Eigen::VectorXd& xs, Report& repo
     if (!below && !above) continue;
     if (options.position_limits == LimitMode::stop) {
       std::ostringstream s;
-      s << "joint '" << loop.plant().body(i).joint_name << "' reached its "
+      s << "joint '" << loop.plant().coordinate_joint(i).joint_name << "' reached its "
         << (below ? "lower" : "upper") << " position limit " << (below ? lim.lower : lim.upper)
         << " at t = " << t << " s (q = " << q << ")";
       report.stopped = true;

@@ -252,6 +252,10 @@ Mat3 joint_rotation(const Vec3& a, const ex& s, const ex& c) {
 }  // namespace
 
 Derivation derive(const Model& model, const DerivationOptions& options) {
+  if (model.has_mimic_joints())
+    throw ArgumentError(model.source() + ": joint '" + model.mimic_joints()[0].joint +
+                        "' is a mimic joint: the symbolic engine derives models without mimic "
+                        "joints (lock the mimic joints to derive the rest)");
   Derivation d;
   const int n = model.n();
   const size_t N = static_cast<size_t>(n);
