@@ -18,8 +18,8 @@
 //   C(q, qd) qd        KDL::ChainDynParam::JntToCoriolis  vs data.C qd (lagrange::coriolis_matrix)
 //   g(q)               KDL::ChainDynParam::JntToGravity   vs lagrange::gravity
 //   tau = M qdd + C qd + g
-//                      KDL::ChainIdSolver_RNE             vs lagrange::inverse_dynamics minus
-//                      data.tau_f (URDF <dynamics> becomes friction in eldyn; KDL has none)
+//                      KDL::ChainIdSolver_RNE             vs lagrange::inverse_dynamics, the
+//                      file's friction dropped (BuildOptions::ignore_friction: KDL has none)
 //   tip pose           KDL::ChainFkSolverPos_recursive    vs eldyn::frame_pose
 //   tip Jacobian       KDL::ChainJntToJacSolver           vs eldyn::frame_jacobian
 //                      (both: reference point at the tip origin, root-frame axes, rows [v; w])
@@ -83,7 +83,8 @@ double rel_err(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double scale 
 
 std::string find_model(const std::string& file) {
   const std::string dirs[] = {std::string(ELDYN_MODELS_DIR),
-                              std::string(ELDYN_TEST_DATA_DIR) + "/urdf"};
+                              std::string(ELDYN_TEST_DATA_DIR) + "/urdf",
+                              std::string(ELDYN_TEST_DATA_DIR) + "/real"};
   for (const std::string& dir : dirs) {
     const std::string path = dir + "/" + file;
     if (std::filesystem::exists(path)) return path;
@@ -185,6 +186,13 @@ const Case kCases[] = {
     {"puma560_akb", "puma560_akb.urdf", "base_link", "link6"},
     {"stanford", "stanford.urdf", "base_link", "link6"},
     {"two_link", "two_link.urdf", "world", "tip"},
+    // published files as their authors wrote them (tests/data/real), the arm of each
+    {"erd_panda", "erd_panda.urdf", "panda_link0", "panda_link7"},
+    {"erd_ur5", "erd_ur5_robot.urdf", "base_link", "wrist_3_link"},
+    {"erd_kinova", "erd_kinova.urdf", "j2s6s200_link_base", "j2s6s200_link_6"},
+    {"erd_z1", "erd_z1.urdf", "link00", "link06"},
+    {"kortex_gen3_lite", "kortex_gen3_lite.urdf", "base_link", "end_effector_link"},
+    {"kortex_gen3_2f85", "kortex_gen3_2f85.urdf", "gen3_base_link", "gen3_bracelet_link"},
 };
 
 void PrintTo(const Case& c, std::ostream* os) {
@@ -244,6 +252,7 @@ TEST_P(KdlCrossCheck, DynamicsAndKinematicsAgree) {
   options.root = c.root;
   options.tips = {c.tip};
   options.build.allow_nonphysical_inertia = true;
+  options.build.ignore_friction = true;  // KDL has no friction: tau_f must then be 0
   const eldyn::Model model = eldyn::load_urdf(path, options);
   eldyn::Data data(model);
   ASSERT_EQ(model.n(), n) << "eldyn and the KDL chain have different numbers of joints";
@@ -331,7 +340,8 @@ TEST_P(KdlCrossCheck, DynamicsAndKinematicsAgree) {
 
     // URDF <dynamics damping/friction> is friction in eldyn (tau_f); KDL has no friction.
     eldyn::lagrange::inverse_dynamics(model, data, qe, qde, qdde);
-    worst.tau = std::max(worst.tau, rel_err(vec(data.tau - data.tau_f), tau.data));
+    EXPECT_EQ(data.tau_f.norm(), 0.0) << "friction not dropped by BuildOptions::ignore_friction";
+    worst.tau = std::max(worst.tau, rel_err(vec(data.tau), tau.data));
 
     // --- eldyn: kinematics of the tip ---
     const Eigen::Isometry3d X_tip = eldyn::frame_pose(model, data, qe, tip_frame);

@@ -33,7 +33,8 @@ inline KDL::Frame to_kdl(const urdf::Pose& p) {
 // link frame); its axis is given in the child frame, KDL wants it in the parent frame.
 inline KDL::Joint to_kdl(const urdf::Joint& joint) {
   const KDL::Frame F_parent_joint = to_kdl(joint.parent_to_joint_origin_transform);
-  if (joint.mimic) throw std::runtime_error("joint '" + joint.name + "': mimic joints unsupported");
+  // a mimic joint is an ordinary joint for KDL (as in kdl_parser); the cases cut chains that
+  // leave the mimic fingers out
   switch (joint.type) {
     case urdf::Joint::FIXED:
       return KDL::Joint(joint.name, KDL::Joint::None);
