@@ -153,8 +153,14 @@ ModelBuilder& ModelBuilder::add_frame(const std::string& name, const std::string
   return add_link(std::move(link));
 }
 
+ModelBuilder& ModelBuilder::add_warning(std::string warning) {
+  warnings_.push_back(std::move(warning));
+  return *this;
+}
+
 Model ModelBuilder::build(const BuildOptions& options) const {
   Model model;
+  model.warnings_ = warnings_;
   model.name_ = name_;
   model.source_ = source_;
   model.convention_ = convention_;

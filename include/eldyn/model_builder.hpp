@@ -73,6 +73,9 @@ class ELDYN_API ModelBuilder {
   ModelBuilder& add_link(LinkSpec link);
   /// A massless frame welded to `parent`.
   ModelBuilder& add_frame(const std::string& name, const std::string& parent, const Pose& pose);
+  /// Something of the source the model does not represent (e.g. a joint spring), reported as
+  /// given in Model::warnings(), before the builder's own warnings.
+  ModelBuilder& add_warning(std::string warning);
 
   /// Validates and builds; throws ModelError.
   Model build(const BuildOptions& options = {}) const;
@@ -89,6 +92,7 @@ class ELDYN_API ModelBuilder {
   Eigen::Vector3d gravity_{0, 0, -9.81};
   RigidInertia root_inertia_;
   std::vector<LinkSpec> links_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace eldyn

@@ -14,4 +14,9 @@ inline constexpr long long kMaxModelFileBytes = 64ll << 20;
 /// "...: cannot be read".
 std::string read_model_file(const std::string& path);
 
+/// The name of the root element of the XML document `text` ("robot", "mujoco", "sdf"): the first
+/// element after the byte-order mark, the declaration, processing instructions, comments and the
+/// document type. Empty when the text has no element (not XML at all).
+std::string xml_root_element(const std::string& text);
+
 }  // namespace eldyn::detail
