@@ -17,6 +17,23 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# --- MJCF: read through MuJoCo's own parser and compiler (optional) ---
+# Debian's mujoco::mujoco target (libmujoco-dev 2.2.2) lists a missing include directory
+# (/usr/include/libqhull_r/), so the library and the header are found directly. Without them the
+# library builds without MJCF: eldyn::load_mjcf then throws, saying so.
+option(ELDYN_WITH_MJCF "Read MJCF models through MuJoCo (libmujoco), when it is found" ON)
+set(ELDYN_HAVE_MUJOCO OFF)
+if(ELDYN_WITH_MJCF)
+  find_library(ELDYN_MUJOCO_LIBRARY NAMES mujoco)
+  find_path(ELDYN_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+  if(ELDYN_MUJOCO_LIBRARY AND ELDYN_MUJOCO_INCLUDE_DIR)
+    set(ELDYN_HAVE_MUJOCO ON)
+    message(STATUS "eldyn: MJCF through MuJoCo (${ELDYN_MUJOCO_LIBRARY})")
+  else()
+    message(STATUS "eldyn: MuJoCo not found, building without MJCF support")
+  endif()
+endif()
+
 # --- the library ---
 # A shared library that exports only its API (ELDYN_API, -fvisibility=hidden): its own Eigen
 # code and kernels can never mix with a program's copies compiled with other flags, and nothing

@@ -35,6 +35,7 @@
 #include <eldyn/identities.hpp>
 #include <eldyn/io/dh.hpp>
 #include <eldyn/io/load.hpp>
+#include <eldyn/io/mjcf.hpp>
 #include <eldyn/io/urdf.hpp>
 #include <eldyn/kinematics.hpp>
 #include <eldyn/lagrange/christoffel.hpp>

@@ -10,7 +10,7 @@
 //   vector expressed in body frame i. The axis passes through the origin of body frame i.
 // - Each body's mass m_i, centre of mass c_i and inertia I_i (about the centre of mass, axes of
 //   body frame i) already include every link welded to it by a fixed joint.
-// - Frames: every named frame (each URDF link, each DH frame) is attached to a body (or to the
+// - Frames: every named frame (each URDF link, each MJCF body, each DH frame) is attached to a body (or to the
 //   root, body -1) with a constant pose in that body's frame.
 // Models are built by ModelBuilder (model_builder.hpp) or the loaders in io/; once built a
 // Model never changes and can be shared across threads.
@@ -76,7 +76,7 @@ struct ELDYN_API RigidInertia {
 
 /// One moving body and the joint that moves it.
 struct Body {
-  std::string name;        ///< link name (URDF link; DH tables: see io/dh.hpp)
+  std::string name;        ///< link name (URDF link; MJCF, DH tables: see io/mjcf.hpp, io/dh.hpp)
   std::string joint_name;  ///< name of the joint that moves this body
   int parent = -1;         ///< index of the parent body, -1 for the fixed root
   JointType joint_type = JointType::revolute;
@@ -95,7 +95,7 @@ struct Frame {
   Pose pose = Pose::Identity();  ///< pose in the body frame
 };
 
-/// An immutable kinematic tree. Build it with ModelBuilder or a loader (io/urdf.hpp, io/dh.hpp).
+/// An immutable kinematic tree. Build it with ModelBuilder or a loader (io/urdf.hpp, io/mjcf.hpp, io/dh.hpp).
 class ELDYN_API Model {
  public:
   /// Number of joints = number of bodies = size of q.
@@ -103,7 +103,7 @@ class ELDYN_API Model {
   const std::string& name() const { return name_; }
   /// Where the model came from (a file path, or "<code>").
   const std::string& source() const { return source_; }
-  /// "URDF", "standard DH", "modified DH" or "code".
+  /// "URDF", "MJCF", "standard DH", "modified DH" or "code".
   const std::string& convention() const { return convention_; }
   /// Gravity acceleration g0 in the root frame, m/s^2.
   const Eigen::Vector3d& gravity() const { return gravity_; }
