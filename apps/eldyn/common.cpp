@@ -86,7 +86,9 @@ std::map<std::string, double> parse_locks(const std::vector<std::string>& locks)
 }
 
 void add_model_options(CLI::App& sub, ModelOptions& opts) {
-  sub.add_option("MODEL", opts.path, "model file: .urdf/.xml (URDF) or .yaml/.yml (DH table)")
+  sub.add_option("MODEL", opts.path,
+                 "model file: .urdf or .xml with <robot> (URDF), .mjcf or .xml with <mujoco> "
+                 "(MJCF), .yaml/.yml (DH table)")
       ->required();
   sub.add_option("--root", opts.root, "root link of the model (URDF only)");
   sub.add_option("--tip", opts.tips,
@@ -94,7 +96,7 @@ void add_model_options(CLI::App& sub, ModelOptions& opts) {
       ->type_name("LINK")
       ->allow_extra_args(false);
   sub.add_option("--lock", opts.locks,
-                 "hold JOINT at VALUE (rad or m) as a fixed joint (URDF only, repeatable)")
+                 "hold JOINT at VALUE (rad or m) as a fixed joint (URDF and MJCF, repeatable)")
       ->type_name("JOINT=VALUE")
       ->allow_extra_args(false);
   sub.add_option("--gravity", opts.gravity, "gravity gx,gy,gz in the root frame, m/s^2")
@@ -153,11 +155,16 @@ Model load(const ModelOptions& opts) {
   lo.urdf.root = opts.root;
   lo.urdf.tips = opts.tips;
   lo.urdf.locked_joints = parse_locks(opts.locks);
+  lo.mjcf.locked_joints = lo.urdf.locked_joints;
   lo.build.allow_nonphysical_inertia = opts.allow_nonphysical;
-  // DH tables take no URDF options
-  if (model_format(opts.path) == ModelFormat::dh_yaml &&
+  // DH tables take no URDF options; MJCF takes --lock only
+  const ModelFormat format = model_format(opts.path);
+  if (format == ModelFormat::dh_yaml &&
       (!opts.root.empty() || !opts.tips.empty() || !opts.locks.empty()))
     throw std::invalid_argument(opts.path + ": --root, --tip and --lock apply to URDF models only");
+  if (format == ModelFormat::mjcf && (!opts.root.empty() || !opts.tips.empty()))
+    throw std::invalid_argument(opts.path +
+                                ": --root and --tip apply to URDF models only (MJCF takes --lock)");
   // parse --gravity first: a bad argument is reported before the file is read
   const bool own_gravity = !opts.gravity.empty();
   const Eigen::VectorXd g0 = parse_vector("--gravity", opts.gravity, 3, !own_gravity);

@@ -2,23 +2,86 @@
 #include <eldyn/io/load.hpp>
 #include <filesystem>
 
-namespace eldyn {
+#include "file.hpp"
 
-ModelFormat model_format(const std::string& path) {
+namespace eldyn {
+namespace {
+
+const char* const kFormatsRead =
+    "eldyn reads URDF (.urdf, .xml with <robot>), MJCF (.xml with <mujoco>, .mjcf) and DH tables "
+    "in YAML (.yaml, .yml)";
+
+// The extension of `path`, lower case, with its dot.
+std::string extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".urdf" || ext == ".xml") return ModelFormat::urdf;
-  if (ext == ".yaml" || ext == ".yml") return ModelFormat::dh_yaml;
+  return ext;
+}
+
+// The format an XML document's root element names.
+ModelFormat xml_format(const std::string& root) {
+  if (root == "robot") return ModelFormat::urdf;
+  if (root == "mujoco") return ModelFormat::mjcf;
   return ModelFormat::unknown;
 }
 
+[[noreturn]] void not_read(const std::string& path, const std::string& what) {
+  throw ModelError(path + ": " + what + "; " + kFormatsRead);
+}
+
+Model load_urdf_text(const std::string& text, const std::string& path, const LoadOptions& options) {
+  UrdfOptions u = options.urdf;
+  u.build = options.build;
+  return load_urdf_string(text, u, path);
+}
+
+Model load_mjcf_file(const std::string& path, const LoadOptions& options) {
+  MjcfOptions m = options.mjcf;
+  m.build = options.build;
+  return load_mjcf(path, m);
+}
+
+// An .xml file: its root element says which format it is.
+Model load_xml(const std::string& path, const LoadOptions& options) {
+  const std::string text = detail::read_model_file(path);
+  const std::string root = detail::xml_root_element(text);
+  switch (xml_format(root)) {
+    case ModelFormat::urdf:
+      return load_urdf_text(text, path, options);
+    case ModelFormat::mjcf:
+      return load_mjcf_file(path, options);
+    default:
+      break;
+  }
+  if (root == "sdf") not_read(path, "SDF is not read");
+  if (root.empty()) not_read(path, "not an XML model file (no root element)");
+  not_read(path, "the XML root element <" + root + "> is neither <robot> nor <mujoco>");
+}
+
+}  // namespace
+
+ModelFormat model_format(const std::string& path) {
+  const std::string ext = extension(path);
+  if (ext == ".urdf") return ModelFormat::urdf;
+  if (ext == ".mjcf") return ModelFormat::mjcf;
+  if (ext == ".yaml" || ext == ".yml") return ModelFormat::dh_yaml;
+  if (ext != ".xml") return ModelFormat::unknown;
+  try {
+    return xml_format(detail::xml_root_element(detail::read_model_file(path)));
+  } catch (const std::exception&) {  // missing, not a regular file, unreadable
+    return ModelFormat::unknown;
+  }
+}
+
 Model load_model(const std::string& path, const LoadOptions& options) {
+  const std::string ext = extension(path);
+  if (ext == ".xml") return load_xml(path, options);
+  if (ext == ".sdf") not_read(path, "SDF is not read");
   switch (model_format(path)) {
-    case ModelFormat::urdf: {
-      UrdfOptions u = options.urdf;
-      u.build = options.build;
-      return load_urdf(path, u);
-    }
+    case ModelFormat::urdf:
+      return load_urdf_text(detail::read_model_file(path), path, options);
+    case ModelFormat::mjcf:
+      return load_mjcf_file(path, options);
     case ModelFormat::dh_yaml: {
       DhOptions d;
       d.build = options.build;
@@ -27,9 +90,7 @@ Model load_model(const std::string& path, const LoadOptions& options) {
     case ModelFormat::unknown:
       break;
   }
-  throw ModelError(path + ": unknown model format '" +
-                   std::filesystem::path(path).extension().string() +
-                   "' (eldyn reads URDF: .urdf, .xml; DH tables in YAML: .yaml, .yml)");
+  not_read(path, "unknown model format '" + std::filesystem::path(path).extension().string() + "'");
 }
 
 }  // namespace eldyn
