@@ -10,8 +10,8 @@
 //   vector expressed in body frame i. The axis passes through the origin of body frame i.
 // - Each body's mass m_i, centre of mass c_i and inertia I_i (about the centre of mass, axes of
 //   body frame i) already include every link welded to it by a fixed joint.
-// - Frames: every named frame (each URDF link, each MJCF body, each DH frame) is attached to a body (or to the
-//   root, body -1) with a constant pose in that body's frame.
+// - Frames: every named frame (each URDF link, each MJCF body, each DH frame) is attached to a
+//   body (or to the root, body -1) with a constant pose in that body's frame.
 // Models are built by ModelBuilder (model_builder.hpp) or the loaders in io/; once built a
 // Model never changes and can be shared across threads.
 #pragma once
@@ -95,7 +95,8 @@ struct Frame {
   Pose pose = Pose::Identity();  ///< pose in the body frame
 };
 
-/// An immutable kinematic tree. Build it with ModelBuilder or a loader (io/urdf.hpp, io/mjcf.hpp, io/dh.hpp).
+/// An immutable kinematic tree. Build it with ModelBuilder or a loader (io/urdf.hpp, io/mjcf.hpp,
+/// io/dh.hpp).
 class ELDYN_API Model {
  public:
   /// Number of joints = number of bodies = size of q.
