@@ -17,9 +17,9 @@
 #include <mujoco/mujoco.h>
 
 #include <cstring>
-#include <limits>
 #include <memory>
 #include <mutex>
+#include <sstream>
 #include <vector>
 #endif
 
@@ -245,8 +245,9 @@ class Reader {
     if (m_.jnt_stiffness[j] == 0 || flag_off(mjDSBL_PASSIVE) ||
         options_.locked_joints.count(joint_name(j)))
       return;
-    b.add_warning(src_ + ": " + joint_label(j) + ": stiffness " +
-                  std::to_string(m_.jnt_stiffness[j]) +
+    std::ostringstream k;
+    k << m_.jnt_stiffness[j] << (m_.jnt_type[j] == mjJNT_SLIDE ? " N/m" : " N m/rad");
+    b.add_warning(src_ + ": " + joint_label(j) + ": stiffness " + k.str() +
                   " (a spring) is not modelled by eldyn; ignored");
   }
 

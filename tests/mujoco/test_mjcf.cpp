@@ -472,7 +472,7 @@ TEST(MjcfInline, JointSpringIsAWarning) {
       one_body("", "<joint name=\"j\" axis=\"0 1 0\" stiffness=\"5\"/>"), {}, "spring.xml");
   ASSERT_EQ(model.warnings().size(), 1u);
   EXPECT_EQ(model.warnings()[0],
-            "spring.xml: joint 'j' of body 'b': stiffness 5.000000 (a spring) is not modelled by "
+            "spring.xml: joint 'j' of body 'b': stiffness 5 N m/rad (a spring) is not modelled by "
             "eldyn; ignored");
 }
 

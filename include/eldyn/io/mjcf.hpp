@@ -21,7 +21,10 @@
 // The root is MuJoCo's world body, "world". Joint order (= order of q) is MuJoCo's dof order,
 // which is the depth-first order of the bodies in the file.
 // Errors: "<path>: not a valid MJCF: <MuJoCo's error text>", the joints eldyn does not read,
-// unknown locked joints, and everything ModelBuilder::build rejects.
+// unknown locked joints, and everything ModelBuilder::build rejects. MuJoCo's compiler warnings
+// are in Model::warnings(). Loads are serialised: mj_loadXML keeps the last model in a global,
+// and MuJoCo's warning handler (mju_user_warning) is replaced while it runs. Tested with
+// MuJoCo 2.2.2 (Debian libmujoco-dev).
 #pragma once
 
 #include <eldyn/model.hpp>
