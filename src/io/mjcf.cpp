@@ -86,6 +86,7 @@ Compiled compile(const char* file, const mjVFS* vfs, const std::string& source) 
 
 // The text `xml` compiled from a MuJoCo virtual file system holding it alone.
 Compiled compile_text(const std::string& xml, const std::string& source) {
+  if (xml.empty()) throw ModelError(source + ": not a valid MJCF: the text is empty");
   if (xml.size() > static_cast<size_t>(detail::kMaxModelFileBytes))
     throw ModelError(source + ": is larger than 64 MiB, too large for a model");
   const auto deleter = [](mjVFS* v) {
@@ -96,10 +97,9 @@ Compiled compile_text(const std::string& xml, const std::string& source) {
   mj_defaultVFS(vfs.get());
   const char* name = "model.xml";
   const int size = static_cast<int>(xml.size());
-  if (mj_makeEmptyFileVFS(vfs.get(), name, size > 0 ? size : 1) != 0)
+  if (mj_makeEmptyFileVFS(vfs.get(), name, size) != 0)
     throw ModelError(source + ": MuJoCo's virtual file system refused the text");
-  char* data = static_cast<char*>(vfs->filedata[mj_findFileVFS(vfs.get(), name)]);
-  if (size > 0) std::memcpy(data, xml.data(), xml.size());
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], xml.data(), xml.size());
   return compile(name, vfs.get(), source);
 }
 

@@ -514,8 +514,8 @@ TEST(MjcfErrors, BrokenMjcfGivesMuJoCosMessage) {
 TEST(MjcfErrors, MalformedXmlAndTextWithoutModel) {
   expect_contains(error_of([] { eldyn::load_mjcf_string("<mujoco><worldbody>", {}, "cut.xml"); }),
                   {"cut.xml: not a valid MJCF: "});
-  expect_contains(error_of([] { eldyn::load_mjcf_string("", {}, "empty.xml"); }),
-                  {"empty.xml: not a valid MJCF: "});
+  EXPECT_EQ(error_of([] { eldyn::load_mjcf_string("", {}, "empty.xml"); }),
+            "empty.xml: not a valid MJCF: the text is empty");
 }
 
 TEST(MjcfErrors, IncludeInTextIsNotFound) {
