@@ -32,6 +32,8 @@ if(ELDYN_WITH_MJCF)
   else()
     message(STATUS "eldyn: MuJoCo not found, building without MJCF support")
   endif()
+else()
+  message(STATUS "eldyn: building without MJCF support (ELDYN_WITH_MJCF=OFF)")
 endif()
 
 # --- the library ---

@@ -3,7 +3,7 @@
 # (scripts/urdf-to-mjcf). Built when the library reads MJCF (ELDYN_HAVE_MUJOCO, top
 # CMakeLists.txt); run once, not per kernel variant (the loader calls no kernel of its own).
 if(NOT ELDYN_HAVE_MUJOCO)
-  message(STATUS "eldyn tests: MuJoCo not found, the MJCF tests are not built")
+  message(STATUS "eldyn tests: the library reads no MJCF, the MJCF tests are not built")
   return()
 endif()
 
