@@ -107,7 +107,8 @@ class ELDYN_API ModelBuilder {
   ModelBuilder& add_link(LinkSpec link);
   /// A massless frame welded to `parent`.
   ModelBuilder& add_frame(const std::string& name, const std::string& parent, const Pose& pose);
-  /// A warning the model carries (Model::warnings()), e.g. a loader's.
+  /// A warning the model carries (Model::warnings()), e.g. a loader's: something of the
+  /// source the model does not represent (a joint spring), a sub-tree the tips drop.
   ModelBuilder& add_warning(std::string warning);
 
   /// Validates and builds; throws ModelError.
