@@ -8,6 +8,7 @@
 #include <cmath>
 #include <eldyn/error.hpp>
 #include <eldyn/identities.hpp>
+#include <eldyn/kinematics.hpp>
 #include <eldyn/lagrange/christoffel.hpp>
 #include <eldyn/lagrange/dynamics.hpp>
 #include <eldyn/lagrange/energy.hpp>
@@ -19,6 +20,8 @@
 #include <eldyn/recursive/crba.hpp>
 #include <eldyn/recursive/rnea.hpp>
 #include <limits>
+#include <optional>
+#include <string>
 
 namespace eldyn::identities {
 namespace {
@@ -28,6 +31,8 @@ using Eigen::VectorXd;
 using lagrange::Factorization;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kTiny = std::numeric_limits<double>::min();
 
 // The caller's state, read without assuming the alignment of its buffers.
 struct StateRef {
@@ -90,6 +95,11 @@ double max_abs(const MatrixXd& m) {
   return m.size() ? m.cwiseAbs().maxCoeff() : 0.0;
 }
 
+// max |entry|, NaN unless every entry is finite
+double finite_max_abs(const MatrixXd& m) {
+  return m.allFinite() ? max_abs(m) : kNaN;
+}
+
 // max |c_ijk| over the whole tensor
 double max_abs(const std::vector<MatrixXd>& c) {
   double m = 0;
@@ -127,11 +137,6 @@ const MatrixXd& coriolis_at_zero_velocity(const Model& model, Data& data, const 
   return data.C;
 }
 
-// ||a - b|| / max(||b||, floor)
-double rel(const MatrixXd& a, const MatrixXd& b, double floor) {
-  return (a - b).norm() / std::max(b.norm(), floor);
-}
-
 }  // namespace
 
 const char* to_string(Path path) {
@@ -139,8 +144,12 @@ const char* to_string(Path path) {
 }
 
 bool passes(const Property& p, double value) {
-  if (std::isnan(value)) return false;
-  return p.lower_bound ? value > p.tolerance : value <= p.tolerance;
+  return passes(p, Measurement{value, p.tolerance});
+}
+
+bool passes(const Property& p, const Measurement& m) {
+  if (std::isnan(m.error) || std::isnan(m.tolerance)) return false;
+  return p.lower_bound ? m.error > m.tolerance : m.error <= m.tolerance;
 }
 
 double mass_matrix_asymmetry(const Model& model, Data& data, const State& state, Path path) {
@@ -252,27 +261,212 @@ double velocity_quadratic_form_error(const Model& model, Data& data, const State
   return relative(std::abs(s.qd.dot(N * s.qd)), s.qd.squaredNorm() * mdot_scale(x, s));
 }
 
-double paths_difference(const Model& model, Data& data, const State& state, Path) {
-  const StateRef s(state);
-  const Quantities x = evaluate(model, data, s, Path::lagrange);
-  if (!x.finite()) return kNaN;
-  const double scale = x.M.norm() * (1 + s.qd.squaredNorm()) + x.g.norm();
-  // tau, M, C, Mdot, g, c_ijk of the recursive path against the textbook's
-  rnea(model, data, s.q, s.qd, s.qdd);
-  double e = rel(data.tau, x.tau, scale);
-  crba(model, data, s.q);
-  e = std::max(e, rel(data.M, x.M, scale));
-  recursive::compute_all(model, data, s.q, s.qd);
-  e = std::max(
-      {e, rel(data.C, x.C, scale), rel(data.Mdot, x.Mdot, scale), rel(data.g, x.g, scale)});
-  for (size_t k = 0; k < x.christoffel.size(); ++k)
-    e = std::max(e, rel(data.christoffel[k], x.christoffel[k], x.M.norm()));
-  // ABA at the textbook tau gives back qdd
-  aba(model, data, s.q, s.qd, x.tau);
-  return std::max(e, rel(data.qdd, s.qdd, 1e-9 * (1 + s.qdd.norm())));
+const char* to_string(PathQuantity q) {
+  static const char* const names[] = {"tau", "M", "C", "Mdot", "g", "c_ijk", "qdd"};
+  return names[static_cast<int>(q)];
 }
 
+// out of line: the buffers are made and freed here
+PathQuantities::PathQuantities() = default;
+PathQuantities::~PathQuantities() = default;
+PathQuantities::PathQuantities(const PathQuantities&) = default;
+PathQuantities::PathQuantities(PathQuantities&&) noexcept = default;
+PathQuantities& PathQuantities::operator=(const PathQuantities&) = default;
+PathQuantities& PathQuantities::operator=(PathQuantities&&) noexcept = default;
+
+PathQuantities textbook_quantities(const Model& model, Data& data, const State& state) {
+  const StateRef s(state);
+  lagrange::inverse_dynamics(model, data, s.q, s.qd, s.qdd);
+  PathQuantities x;
+  x.M = data.M, x.C = data.C, x.Mdot = data.Mdot, x.christoffel = data.christoffel;
+  x.g = data.g, x.tau = data.tau, x.tau_f = data.tau_f, x.qdd = s.qdd;
+  return x;
+}
+
+PathQuantities recursive_quantities(const Model& model, Data& data, const State& state,
+                                    const VectorXd& tau_for_qdd) {
+  const StateRef s(state);
+  rnea(model, data, s.q, s.qd, s.qdd);
+  PathQuantities x;
+  x.tau = data.tau;
+  recursive::compute_all(model, data, s.q, s.qd);
+  x.M = data.M, x.C = data.C, x.Mdot = data.Mdot, x.christoffel = data.christoffel;
+  x.g = data.g, x.tau_f = data.tau_f;
+  // ABA at the given tau
+  if (tau_for_qdd.size()) {
+    aba(model, data, s.q, s.qd, tau_for_qdd);
+    x.qdd = data.qdd;
+  }
+  return x;
+}
+
+PathScales path_scales(const Model& model, Data& data, const State& state,
+                       const PathQuantities& x) {
+  const StateRef s(state);
+  PathScales k;
+  // rho: the farthest body origin or centre of mass; m: the moving mass
+  forward_kinematics(model, data, s.q);
+  for (int i = 0; i < model.n(); ++i) {
+    const size_t b = static_cast<size_t>(i);
+    k.reach = std::max({k.reach, data.X_world[b].translation().norm(), data.com_world[b].norm()});
+    k.mass += model.body(i).inertia.mass;
+  }
+  // the sizes of the terms of M, c_ijk, g and tau (NaN from a quantity that is not finite)
+  k.M = finite_max_abs(x.M) + k.mass * k.reach * k.reach;
+  double c = 0;
+  for (const MatrixXd& ck : x.christoffel) c = std::max(c, finite_max_abs(ck));
+  k.christoffel = k.M + c;
+  k.g = finite_max_abs(x.g) + model.gravity().norm() * k.mass * k.reach;
+  const double qd1 = s.qd.lpNorm<1>();
+  k.tau = k.M * s.qdd.lpNorm<1>() + k.christoffel * qd1 * qd1 + k.g + finite_max_abs(x.tau_f);
+  // the extreme eigenvalues of M
+  if (x.M.size() && x.M.allFinite()) {
+    const VectorXd lambda =
+        Eigen::SelfAdjointEigenSolver<MatrixXd>(x.M, Eigen::EigenvaluesOnly).eigenvalues();
+    k.lambda_min = lambda(0), k.lambda_max = lambda(lambda.size() - 1);
+  } else {
+    k.lambda_min = k.lambda_max = kNaN;
+  }
+  return k;
+}
+
+namespace {
+
+// the tolerance of quantity q for a model of n joints at scales k
+double path_tolerance(PathQuantity q, int n, const PathScales& k) {
+  const double base =
+      path_tolerance_factor * (n + path_tolerance_offset) * std::numeric_limits<double>::epsilon();
+  if (q != PathQuantity::qdd) return base;
+  // the solve with M: |M^-1| = 1 / lambda_min; no bound where M is not positive definite
+  if (!(k.lambda_min > 0)) return std::isnan(k.lambda_min) ? kNaN : kInfinity;
+  return base * k.M / k.lambda_min;
+}
+
+// max|a - b| / scale, NaN unless both are finite and of one size
+double path_error(const MatrixXd& a, const MatrixXd& b, double scale) {
+  if (a.rows() != b.rows() || a.cols() != b.cols() || a.size() == 0 || !a.allFinite() ||
+      !b.allFinite())
+    return a.size() == 0 && b.size() == 0 ? 0.0 : kNaN;
+  return relative(max_abs(a - b), scale);
+}
+
+// the same over the tensor c_ijk
+double path_error(const std::vector<MatrixXd>& a, const std::vector<MatrixXd>& b, double scale) {
+  if (a.size() != b.size()) return kNaN;
+  double e = 0;
+  for (size_t k = 0; k < a.size(); ++k) e = std::max(e, path_error(a[k], b[k], scale));
+  return e;
+}
+
+}  // namespace
+
+std::array<Measurement, path_quantity_count> compare_paths(const Model& model, Data& data,
+                                                           const State& state,
+                                                           const PathQuantities& r,
+                                                           const PathQuantities& t) {
+  const StateRef s(state);
+  const PathScales k = path_scales(model, data, state, r);
+  const double qd1 = s.qd.lpNorm<1>();
+  // the relative errors, in PathQuantity order
+  const std::array<double, path_quantity_count> errors{
+      path_error(r.tau, t.tau, k.tau),
+      path_error(r.M, t.M, k.M),
+      path_error(r.C, t.C, k.christoffel * qd1),
+      path_error(r.Mdot, t.Mdot, k.christoffel * qd1),
+      path_error(r.g, t.g, k.g),
+      path_error(r.christoffel, t.christoffel, k.christoffel),
+      path_error(r.qdd, t.qdd, max_abs(t.qdd) + k.tau / std::max(k.M, kTiny)),
+  };
+  std::array<Measurement, path_quantity_count> out;
+  for (int q = 0; q < path_quantity_count; ++q)
+    out[static_cast<size_t>(q)] = {errors[static_cast<size_t>(q)],
+                                   path_tolerance(static_cast<PathQuantity>(q), model.n(), k)};
+  return out;
+}
+
+std::array<Measurement, path_quantity_count> paths_difference(const Model& model, Data& data,
+                                                              const State& s) {
+  const PathQuantities textbook = textbook_quantities(model, data, s);
+  const PathQuantities recursive = recursive_quantities(model, data, s, textbook.tau);
+  return compare_paths(model, data, s, recursive, textbook);
+}
+
+Measurement paths_difference(const Model& model, Data& data, const State& s, PathQuantity q) {
+  return paths_difference(model, data, s)[static_cast<size_t>(q)];
+}
+
+Measurement measure(const Property& p, const Model& model, Data& data, const State& s, Path path) {
+  if (p.compares) return paths_difference(model, data, s, *p.compares);
+  return {p.error(model, data, s, path),
+          p.tolerance_at ? p.tolerance_at(model, data, s, path) : p.tolerance};
+}
+
+std::vector<Measurement> measure(const std::vector<Property>& props, const Model& model, Data& data,
+                                 const State& s, Path path) {
+  // the path comparisons: both paths evaluated once, at the first property that needs them
+  std::optional<std::array<Measurement, path_quantity_count>> paths;
+  std::vector<Measurement> out;
+  for (const Property& p : props) {
+    if (p.compares && !paths) paths = paths_difference(model, data, s);
+    out.push_back(p.compares ? (*paths)[static_cast<size_t>(*p.compares)]
+                             : measure(p, model, data, s, path));
+  }
+  return out;
+}
+
+namespace {
+
+// The error of path comparison Q, as a plain Measure.
+template <PathQuantity Q>
+double path_error_measure(const Model& m, Data& d, const State& s, Path) {
+  return paths_difference(m, d, s, Q).error;
+}
+
+// The tolerance of path comparison Q at s: from the recursive path's scales alone.
+template <PathQuantity Q>
+double path_tolerance_at(const Model& m, Data& d, const State& s, Path) {
+  return path_tolerance(Q, m.n(), path_scales(m, d, s, recursive_quantities(m, d, s)));
+}
+
+// "32 (n + 4) eps"
+std::string tolerance_words() {
+  return std::to_string(static_cast<int>(path_tolerance_factor)) + " (n + " +
+         std::to_string(path_tolerance_offset) + ") eps";
+}
+
+// The property "recursive = textbook: <what>" of quantity Q.
+template <PathQuantity Q>
+Property path_property(const std::string& what, const std::string& measure) {
+  const bool solve = Q == PathQuantity::qdd;
+  return {"recursive = textbook: " + what,
+          measure,
+          kNaN,
+          false,
+          path_error_measure<Q>,
+          false,
+          path_tolerance_at<Q>,
+          tolerance_words() + (solve ? " S_M / lambda_min(M)" : ""),
+          Q};
+}
+
+// The seven path comparisons, in PathQuantity order.
+std::vector<Property> path_properties() {
+  return {
+      path_property<PathQuantity::tau>("tau (rnea)", "max|d tau| / S_tau"),
+      path_property<PathQuantity::M>("M (crba)", "max|dM| / S_M"),
+      path_property<PathQuantity::C>("C (Christoffel)", "max|dC| / (S_c |qd|_1)"),
+      path_property<PathQuantity::Mdot>("Mdot", "max|dMdot| / (S_c |qd|_1)"),
+      path_property<PathQuantity::g>("g", "max|dg| / S_g"),
+      path_property<PathQuantity::christoffel>("c_ijk", "max|dc_ijk| / S_c"),
+      path_property<PathQuantity::qdd>("qdd (ABA at the textbook tau)",
+                                       "max|dqdd| / (max|qdd| + S_tau / S_M)"),
+  };
+}
+
+}  // namespace
+
 const std::vector<Property>& properties() {
+  // the identities of one path
   static const std::vector<Property> p{
       {"M symmetric", "max|M - M^T| / max|M|", 1e-12, false, mass_matrix_asymmetry},
       {"M positive definite", "smallest eigenvalue of M (Cholesky must succeed)", 0, true,
@@ -286,11 +480,14 @@ const std::vector<Property>& properties() {
       {"dE/dt = qd^T (tau - tau_f) (5-point FD)",
        "|dE/dt - qd^T (tau - tau_f)| / sum|qd_i| (|M qdd| + |C qd| + |g|)_i", 1e-7, false,
        power_balance_error},
-      {"recursive = textbook path (tau, M, C, Mdot, g, c_ijk, ABA qdd)",
-       "max ||recursive - textbook|| / (||M|| (1 + |qd|^2) + ||g||)", 1e-10, false,
-       paths_difference},
   };
-  return p;
+  // then the path comparisons, one per quantity
+  static const std::vector<Property> all = [] {
+    std::vector<Property> v = p;
+    for (Property& q : path_properties()) v.push_back(std::move(q));
+    return v;
+  }();
+  return all;
 }
 
 namespace {
@@ -325,10 +522,14 @@ const std::vector<Property>& properties(Factorization f) {
       {"dE/dt = qd^T (tau - tau_f) (5-point FD), tau with C' qd",
        "|dE/dt - qd^T (tau - tau_f)| / sum|qd_i| (|M qdd| + |C' qd| + |g|)_i", 1e-7, false,
        on_alternative<power_balance_error>, false},
-      {"recursive = textbook path (tau, M, Christoffel C, Mdot, g, c_ijk, ABA qdd)",
-       properties()[7].measure, properties()[7].tolerance, false, paths_difference, false},
   };
-  return p;
+  // then the path comparisons (of the Christoffel C: the recursive path has no other)
+  static const std::vector<Property> all = [] {
+    std::vector<Property> v = p;
+    for (Property& q : path_properties()) v.push_back(std::move(q));
+    return v;
+  }();
+  return all;
 }
 
 }  // namespace eldyn::identities

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -134,12 +135,82 @@ TEST_F(Cli, CheckPassesOnBundledModels) {
     const Outcome r = run({"check", model(m), "--samples", "10", "--seed", "7"});
     EXPECT_EQ(r.code, 0) << m << "\n" << r.out << r.err;
     EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << m << "\n" << r.out;
-    EXPECT_EQ(lines(r.out.substr(r.out.find("property"))), 8 + 1 + 2)
-        << r.out;  // header, 8, blank, summary
+    // header, 7 identities and 7 path comparisons, blank, the 5 lines of the path legend, summary
+    EXPECT_EQ(lines(r.out.substr(r.out.find("property"))), 1 + 14 + 1 + 5 + 1) << r.out;
+    EXPECT_NE(r.out.find("all 14 checks passed\n"), std::string::npos) << r.out;
     // the textbook path passes the same checks
     const Outcome l = run({"check", model(m), "--samples", "5", "--method", "lagrange"});
     EXPECT_EQ(l.code, 0) << m << "\n" << l.out << l.err;
   }
+}
+
+// a URDF chain of n continuous joints with random axes, placements and physical inertias; the
+// last link of mass `last_mass` (tiny: M nearly singular) when last_mass > 0
+std::string chain_urdf(int n, std::uint64_t seed, double last_mass = 0) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(0, 1);
+  const auto u = [&](double a, double b) { return a + (b - a) * U(rng); };
+  std::ostringstream os;
+  os.precision(17);
+  os << "<robot name=\"chain" << n << "\"><link name=\"l0\"/>";
+  for (int i = 1; i <= n; ++i) {
+    // principal moments within the triangle inequality
+    double a = u(0.01, 0.5), b = u(0.01, 0.5), c = u(std::abs(a - b), a + b), m = u(0.1, 5);
+    double cx = u(-0.3, 0.3), cy = u(-0.3, 0.3), cz = u(-0.3, 0.3);
+    if (i == n && last_mass > 0)
+      m = last_mass, a = b = c = last_mass * 1e-4, cx = 1e-3, cy = cz = 0;
+    os << "<link name=\"l" << i << "\"><inertial><origin xyz=\"" << cx << " " << cy << " " << cz
+       << "\"/><mass value=\"" << m << "\"/><inertia ixx=\"" << a << "\" iyy=\"" << b << "\" izz=\""
+       << c << "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>";
+    os << "<joint name=\"j" << i << "\" type=\"continuous\"><parent link=\"l" << i - 1
+       << "\"/><child link=\"l" << i << "\"/><origin xyz=\"" << u(-0.5, 0.5) << " " << u(-0.5, 0.5)
+       << " " << u(-0.5, 0.5) << "\" rpy=\"" << u(-3, 3) << " " << u(-3, 3) << " " << u(-3, 3)
+       << "\"/><axis xyz=\"" << u(-1, 1) << " " << u(-1, 1) << " " << u(-1, 1) << "\"/></joint>";
+  }
+  return os.str() + "</robot>";
+}
+
+TEST_F(Cli, CheckComparesEachQuantityOfThePathsWithItsOwnTolerance) {
+  const Outcome r = run({"check", model("panda.urdf"), "--samples", "5"});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  // one row per quantity, each with its measure and its tolerance formula
+  for (const char* row : {"recursive = textbook: tau (rnea)", "recursive = textbook: M (crba)",
+                          "recursive = textbook: C (Christoffel)", "recursive = textbook: Mdot",
+                          "recursive = textbook: g", "recursive = textbook: c_ijk",
+                          "recursive = textbook: qdd (ABA at the textbook tau)"})
+    EXPECT_NE(r.out.find(row), std::string::npos) << row << "\n" << r.out;
+  for (const char* text :
+       {"max|d tau| / S_tau; tol = 32 (n + 4) eps\n", "max|dM| / S_M; tol = 32 (n + 4) eps\n",
+        "max|dqdd| / (max|qdd| + S_tau / S_M); tol = 32 (n + 4) eps S_M / lambda_min(M)\n",
+        "<= 7.82e-14  PASS",
+        "recursive = textbook: d = recursive - textbook, max over the entries; "
+        "a row shows the sample of its largest error / tolerance\n",
+        "  tol = 32 (n + 4) eps = 7.82e-14 (eps = 2.22e-16): the rounding error bound, relative to "
+        "the size of the terms summed\n",
+        "  S_M = max|M| + m rho^2, S_c = S_M + max|c_ijk|, S_g = max|g| + |g0| m rho, S_tau = S_M "
+        "|qdd|_1 + S_c |qd|_1^2 + S_g + max|tau_f|\n",
+        "  (m = 16.06 kg, the moving mass; rho = the farthest body origin or centre of mass from "
+        "the root origin at the state)\n",
+        "  qdd, a solve with M, at sample "})
+    EXPECT_NE(r.out.find(text), std::string::npos) << text << "\n" << r.out;
+  EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, CheckPassesOnALargeAndAnIllConditionedChain) {
+  // 50 joints: the errors grow with n, and so do the tolerances
+  const Outcome big =
+      run({"check", scratch_file("chain50.urdf", chain_urdf(50, 1)), "--samples", "3"});
+  EXPECT_EQ(big.code, 0) << big.out << big.err;
+  EXPECT_NE(big.out.find("tol = 32 (n + 4) eps = 3.84e-13"), std::string::npos) << big.out;
+  // a last link of 1e-4 kg: lambda_min(M) ~ 1e-8 (iCub's hand: 1.6e-8), cond(M) ~ 1e9
+  const Outcome ill = run({"check", scratch_file("tiny.urdf", chain_urdf(7, 3, 1e-4))});
+  EXPECT_EQ(ill.code, 0) << ill.out << ill.err;
+  EXPECT_EQ(ill.out.find("FAIL"), std::string::npos) << ill.out;
+  const size_t at = ill.out.find("lambda_min(M) = ");
+  ASSERT_NE(at, std::string::npos) << ill.out;
+  const double lambda_min = std::stod(ill.out.substr(at + 16));
+  EXPECT_GT(lambda_min, 1e-9) << ill.out;
+  EXPECT_LT(lambda_min, 1e-7) << ill.out;
 }
 
 TEST_F(Cli, HelpExitsZero) {

@@ -271,14 +271,18 @@ TEST(Factorization, NamesAndBadArguments) {
 // fails (n >= 2, qd != 0)
 void expect_alternative_properties(TestRobot& robot, const State& x, const std::string& at) {
   Data data(robot.model);
-  for (const Property& p : identities::properties(Factorization::alternative)) {
+  const auto& props = identities::properties(Factorization::alternative);
+  const std::vector<identities::Measurement> m =
+      identities::measure(props, robot.model, data, x, Path::lagrange);
+  for (size_t i = 0; i < props.size(); ++i) {
+    const Property& p = props[i];
     if (p.name == "M symmetric") continue;  // by construction (test_identities.cpp)
-    const double e = p.error(robot.model, data, x, Path::lagrange);
     if (p.expected_to_fail)
-      EXPECT_FALSE(identities::passes(p, e)) << at << ": " << p.name << ": " << e;
+      EXPECT_FALSE(identities::passes(p, m[i])) << at << ": " << p.name << ": " << m[i].error;
     else
-      EXPECT_TRUE(identities::passes(p, e))
-          << at << ": " << p.name << ": " << e << " vs " << p.tolerance << " (" << p.measure << ")";
+      EXPECT_TRUE(identities::passes(p, m[i]))
+          << at << ": " << p.name << ": " << m[i].error << " vs " << m[i].tolerance << " ("
+          << p.measure << ")";
   }
 }
 
@@ -318,12 +322,12 @@ TEST_F(FactorizationCli, CheckAlternativeShowsTheSkewSymmetryFailingAsExpectedAn
     // the skew-symmetry line fails, as expected, and every other property passes
     EXPECT_EQ(occurrences(r.out, "FAIL"), 1) << r.out;
     EXPECT_EQ(occurrences(r.out, "FAIL (expected)"), 1) << r.out;
-    EXPECT_EQ(occurrences(r.out, "PASS"), 9) << r.out;
+    EXPECT_EQ(occurrences(r.out, "PASS"), 15) << r.out;  // 8 identities, 7 path comparisons
     EXPECT_NE(r.out.find("N' = Mdot - 2C' is not skew-symmetric (expected for the alternative "
                          "factorization): max|N' + N'^T| / S = "),
               std::string::npos)
         << r.out;
-    for (const char* s : {"C' qd = C qd", "qd^T N' qd = 0", "all 9 checks passed"})
+    for (const char* s : {"C' qd = C qd", "qd^T N' qd = 0", "all 15 checks passed"})
       EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
   }
   // with --method lagrange given, the same
@@ -339,7 +343,7 @@ TEST_F(FactorizationCli, CheckChristoffelIsTheDefaultAndPasses) {
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("method recursive, factorization christoffel"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("all 8 checks passed\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("all 14 checks passed\n"), std::string::npos) << r.out;
 }
 
 TEST_F(FactorizationCli, EvalAlternativePrintsCPrimeAndTheSameTau) {

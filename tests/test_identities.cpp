@@ -5,7 +5,9 @@
 // against finite differences of the kinematics and the energies alone.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <eldyn/eldyn.hpp>
+#include <limits>
 #include <sstream>
 
 #include "expect.hpp"
@@ -15,6 +17,7 @@ namespace {
 using eldyn::Data;
 using eldyn::Model;
 using eldyn::identities::five_point;
+using eldyn::identities::Measurement;
 using eldyn::identities::Path;
 using eldyn::identities::Property;
 using eldyn::testing::agree;
@@ -38,27 +41,36 @@ std::string on(const std::string& where, Path path) {
   return s;
 }
 
-// Success when `value` passes p; the failure names where, the property, the value, the
+// Success when measurement m passes p; the failure names where, the property, the error, the
 // tolerance and the measure.
-::testing::AssertionResult holds(const std::string& where, const Property& p, double value) {
-  if (eldyn::identities::passes(p, value)) return ::testing::AssertionSuccess();
+::testing::AssertionResult holds(const std::string& where, const Property& p,
+                                 const Measurement& m) {
+  if (eldyn::identities::passes(p, m)) return ::testing::AssertionSuccess();
   std::ostringstream os;
   os.precision(3);
-  os << where << ": " << p.name << ": " << value << (p.lower_bound ? " <= " : " > ") << "tolerance "
-     << p.tolerance << " (" << p.measure << ")";
+  os << where << ": " << p.name << ": " << m.error << (p.lower_bound ? " <= " : " > ")
+     << "tolerance " << m.tolerance << " (" << p.measure << ")";
   return ::testing::AssertionFailure() << os.str();
 }
 
-// every property of `eldyn check` at x, on both paths
-void expect_properties_hold(TestRobot& robot, const State& x, const std::string& at) {
-  Data data(robot.model);
-  for (const Property& p : eldyn::identities::properties()) {
-    // M symmetric holds by construction on both paths (crba and lagrange::mass_matrix write M_ij
-    // and M_ji from one value); test_crba.cpp compares both triangles with the textbook path
-    if (p.name == "M symmetric") continue;
-    for (Path path : kPaths)
-      EXPECT_TRUE(holds(on(at, path), p, p.error(robot.model, data, x, path)));
+// every property of `eldyn check` at x, on both paths (the path comparisons once: they compare
+// both paths whatever the path)
+void expect_model_properties_hold(const Model& model, const State& x, const std::string& at) {
+  Data data(model);
+  const auto& props = eldyn::identities::properties();
+  for (Path path : kPaths) {
+    const std::vector<Measurement> m = eldyn::identities::measure(props, model, data, x, path);
+    for (size_t i = 0; i < props.size(); ++i) {
+      // M symmetric holds by construction on both paths (crba and lagrange::mass_matrix write
+      // M_ij and M_ji from one value); test_crba.cpp compares both triangles with the textbook
+      if (props[i].name == "M symmetric" || (props[i].compares && path != kPaths[0])) continue;
+      EXPECT_TRUE(holds(on(at, path), props[i], m[i]));
+    }
   }
+}
+
+void expect_properties_hold(TestRobot& robot, const State& x, const std::string& at) {
+  expect_model_properties_hold(robot.model, x, at);
 }
 
 TEST(Identities, HoldOnTheBundledModelsOnBothPaths) {
@@ -70,6 +82,195 @@ TEST(Identities, HoldOnTheBundledModelsOnBothPaths) {
 TEST(Identities, HoldOnRandomRobotsOnBothPaths) {
   auto robots = eldyn::testing::random_robots(40000, 100);
   eldyn::testing::for_each_state(robots, 5, expect_properties_hold);
+}
+
+// --- recursive = textbook path: per quantity, tolerances from the error bounds ---
+
+using eldyn::identities::path_quantity_count;
+using eldyn::identities::PathQuantities;
+using eldyn::identities::PathQuantity;
+
+// the path comparisons and the recursive path's properties of `eldyn check` at `count` states of
+// `model` (the textbook path's own properties are O(n^4) each: test_identities runs them above)
+void expect_check_passes(const Model& model, std::uint64_t seed, int count) {
+  std::mt19937_64 rng(seed);
+  Data data(model);
+  const auto& props = eldyn::identities::properties();
+  for (int k = 0; k < count; ++k) {
+    const State x = eldyn::testing::random_state(model, rng);
+    const std::vector<Measurement> m =
+        eldyn::identities::measure(props, model, data, x, Path::recursive);
+    const std::string at =
+        model.name() + " (n = " + std::to_string(model.n()) + "), state " + std::to_string(k);
+    for (size_t i = 0; i < props.size(); ++i) EXPECT_TRUE(holds(at, props[i], m[i]));
+  }
+}
+
+// a random chain of n joints (revolute and prismatic, fixed links, rotor inertia, friction)
+Model random_chain(int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  eldyn::testing::RandomRobotOptions o;
+  o.min_joints = o.max_joints = n;
+  o.branch_probability = 0;
+  return eldyn::testing::random_robot(rng, o);
+}
+
+TEST(PathComparison, PassesOnA50And200JointChain) {
+  expect_check_passes(random_chain(50, 50), 1, 3);
+  expect_check_passes(random_chain(200, 200), 2, 1);  // the textbook path: ~1 s per state
+}
+
+// seven joints with random axes and placements, the last link tiny: M's smallest eigenvalue is
+// about `tiny_mass` 1e-4 (iCub's hand: 1.6e-8)
+Model tiny_distal_link(double tiny_mass) {
+  std::mt19937_64 rng(5);
+  eldyn::ModelBuilder b("tiny_distal_link", "world");
+  for (int i = 0; i < 7; ++i) {
+    eldyn::LinkSpec l;
+    l.name = "l" + std::to_string(i);
+    l.parent = i ? "l" + std::to_string(i - 1) : "world";
+    l.joint = {.name = "j" + std::to_string(i),
+               .type = eldyn::JointKind::revolute,
+               .placement = eldyn::testing::random_pose(rng),
+               .axis = eldyn::testing::random_vector(rng, 1).normalized()};
+    l.inertia = eldyn::testing::random_inertia(rng);
+    if (i == 6)
+      l.inertia = {tiny_mass, {0.001, 0, 0}, Eigen::Matrix3d::Identity() * tiny_mass * 1e-4};
+    b.add_link(l);
+  }
+  return b.build();
+}
+
+TEST(PathComparison, PassesOnAnIllConditionedModel) {
+  const Model model = tiny_distal_link(1e-4);
+  Data data(model);
+  std::mt19937_64 rng(3);
+  const State x = eldyn::testing::random_state(model, rng);
+  const PathQuantities r = eldyn::identities::recursive_quantities(model, data, x);
+  const eldyn::identities::PathScales k = eldyn::identities::path_scales(model, data, x, r);
+  EXPECT_GT(k.lambda_min, 1e-9);
+  EXPECT_LT(k.lambda_min, 1e-7);
+  EXPECT_GT(k.lambda_max / k.lambda_min, 1e8);  // cond(M)
+  expect_check_passes(model, 3, 20);
+}
+
+// the names of the quantities whose comparison fails
+std::vector<std::string> failing(const std::array<Measurement, path_quantity_count>& m) {
+  std::vector<std::string> out;
+  const auto& props = eldyn::identities::properties();
+  for (int q = 0; q < path_quantity_count; ++q) {
+    const Property& p = props[props.size() - path_quantity_count + static_cast<size_t>(q)];
+    if (!eldyn::identities::passes(p, m[static_cast<size_t>(q)]))
+      out.push_back(eldyn::identities::to_string(static_cast<PathQuantity>(q)));
+  }
+  return out;
+}
+
+const std::vector<std::string> kAllQuantities{"tau", "M", "C", "Mdot", "g", "c_ijk", "qdd"};
+
+TEST(PathComparison, FailsForAModelOffByOnePartInAMillion) {
+  const Model model = eldyn::load_model(std::string(ELDYN_MODELS_DIR) + "/panda.urdf");
+  // the recursive path on a Panda whose fourth link is 1e-6 heavier, the textbook on the Panda
+  std::vector<eldyn::Body> bodies = model.bodies();
+  bodies[3].inertia.mass *= 1 + 1e-6;
+  const Model wrong = model.with_bodies(bodies);
+  Data data(model), wrong_data(wrong);
+  std::mt19937_64 rng(4);
+  for (int k = 0; k < 5; ++k) {
+    const State x = eldyn::testing::random_state(model, rng);
+    const PathQuantities t = eldyn::identities::textbook_quantities(model, data, x);
+    const PathQuantities right = eldyn::identities::recursive_quantities(model, data, x, t.tau);
+    const PathQuantities off = eldyn::identities::recursive_quantities(wrong, wrong_data, x, t.tau);
+    EXPECT_EQ(failing(eldyn::identities::compare_paths(model, data, x, right, t)),
+              std::vector<std::string>{});
+    EXPECT_EQ(failing(eldyn::identities::compare_paths(model, data, x, off, t)), kAllQuantities);
+  }
+}
+
+TEST(PathComparison, EachQuantityFailsOnItsOwnWhenOneEntryIsOff) {
+  const Model model = eldyn::load_model(std::string(ELDYN_MODELS_DIR) + "/iiwa14.urdf");
+  Data data(model);
+  std::mt19937_64 rng(5);
+  const State x = eldyn::testing::random_state(model, rng);
+  const PathQuantities t = eldyn::identities::textbook_quantities(model, data, x);
+  const PathQuantities r = eldyn::identities::recursive_quantities(model, data, x, t.tau);
+  // one entry of one quantity off by 1e-10 of its size: that row fails, and only that one
+  const auto off = [&](auto change) {
+    PathQuantities w = r;
+    change(w);
+    return failing(eldyn::identities::compare_paths(model, data, x, w, t));
+  };
+  const auto bump = [](double& v) { v += 1e-10 * std::max(1.0, std::abs(v)); };
+  EXPECT_EQ(off([&](PathQuantities& w) { bump(w.tau[2]); }), std::vector<std::string>{"tau"});
+  EXPECT_EQ(off([&](PathQuantities& w) { bump(w.M(1, 4)); }), std::vector<std::string>{"M"});
+  EXPECT_EQ(off([&](PathQuantities& w) { bump(w.C(0, 6)); }), std::vector<std::string>{"C"});
+  EXPECT_EQ(off([&](PathQuantities& w) { bump(w.Mdot(3, 3)); }), std::vector<std::string>{"Mdot"});
+  EXPECT_EQ(off([&](PathQuantities& w) { bump(w.g[1]); }), std::vector<std::string>{"g"});
+  EXPECT_EQ(off([&](PathQuantities& w) { bump(w.christoffel[5](2, 1)); }),
+            std::vector<std::string>{"c_ijk"});
+  EXPECT_EQ(off([&](PathQuantities& w) { w.qdd[6] += 1e-6; }), std::vector<std::string>{"qdd"});
+  // a non-finite entry fails its row, and the rows whose scale it enters (S_tau has S_g)
+  EXPECT_EQ(off([&](PathQuantities& w) { w.g[0] = std::nan(""); }),
+            (std::vector<std::string>{"tau", "g", "qdd"}));
+  EXPECT_EQ(off([&](PathQuantities& w) { w.Mdot(0, 0) = INFINITY; }),
+            std::vector<std::string>{"Mdot"});
+}
+
+TEST(PathComparison, ScalesOfAPendulumAreTheDocumentedFormulas) {
+  // one revolute joint about z at the root origin, a point-ish mass m at r along x
+  const double m = 2, r = 0.5, I = 0.01;
+  eldyn::ModelBuilder b("pendulum", "world");
+  b.set_gravity({0, -9.81, 0});
+  eldyn::LinkSpec l;
+  l.name = "l";
+  l.parent = "world";
+  l.joint = {.name = "j", .type = eldyn::JointKind::revolute};
+  l.inertia = {m, {r, 0, 0}, Eigen::Matrix3d::Identity() * I};
+  b.add_link(l);
+  const Model model = b.build();
+  Data data(model);
+  const State x{Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 0.5),
+                Eigen::VectorXd::Constant(1, 2)};
+  const PathQuantities q = eldyn::identities::recursive_quantities(model, data, x);
+  const eldyn::identities::PathScales k = eldyn::identities::path_scales(model, data, x, q);
+  const double M = I + m * r * r, g = 9.81 * m * r;  // M = I + m r^2, g = m g0 r cos q
+  EXPECT_DOUBLE_EQ(k.reach, r);
+  EXPECT_DOUBLE_EQ(k.mass, m);
+  EXPECT_NEAR(k.M, M + m * r * r, 1e-15);                     // S_M = max|M| + m rho^2
+  EXPECT_NEAR(k.christoffel, k.M, 1e-15);                     // one joint: c = 0
+  EXPECT_NEAR(k.g, g + 9.81 * m * r, 1e-13);                  // S_g = max|g| + |g0| m rho
+  EXPECT_NEAR(k.tau, k.M * 2 + k.M * 0.25 + k.g + 0, 1e-13);  // S_M |qdd|_1 + S_c |qd|_1^2 + S_g
+  EXPECT_NEAR(k.lambda_min, M, 1e-15);
+  // the tolerances: 32 (n + 4) eps, and for qdd times S_M / lambda_min
+  const double base = 32 * 5 * std::numeric_limits<double>::epsilon();
+  const auto d = eldyn::identities::paths_difference(model, data, x);
+  EXPECT_DOUBLE_EQ(d[static_cast<size_t>(PathQuantity::M)].tolerance, base);
+  EXPECT_NEAR(d[static_cast<size_t>(PathQuantity::qdd)].tolerance, base * k.M / M, 1e-25);
+}
+
+TEST(PathComparison, OnePropertyAtATimeGivesWhatTheListGives) {
+  const Model model = eldyn::load_model(std::string(ELDYN_MODELS_DIR) + "/ur5.urdf");
+  Data data(model);
+  std::mt19937_64 rng(6);
+  const State x = eldyn::testing::random_state(model, rng);
+  const auto& props = eldyn::identities::properties();
+  const std::vector<Measurement> all =
+      eldyn::identities::measure(props, model, data, x, Path::recursive);
+  ASSERT_EQ(props.size(), 7u + path_quantity_count);
+  for (size_t i = 0; i < props.size(); ++i) {
+    const Property& p = props[i];
+    const Measurement one = eldyn::identities::measure(p, model, data, x, Path::recursive);
+    EXPECT_EQ(one.error, all[i].error) << p.name;
+    EXPECT_EQ(one.tolerance, all[i].tolerance) << p.name;
+    // the plain function pointers give the same numbers
+    EXPECT_EQ(p.error(model, data, x, Path::recursive), one.error) << p.name;
+    if (p.tolerance_at) {
+      EXPECT_TRUE(p.compares.has_value()) << p.name;
+      EXPECT_TRUE(std::isnan(p.tolerance)) << p.name;
+      EXPECT_EQ(p.tolerance_at(model, data, x, Path::recursive), one.tolerance) << p.name;
+      EXPECT_FALSE(eldyn::identities::passes(p, one.error)) << p.name << ": needs its tolerance";
+    }
+  }
 }
 
 // M(q) on `path`

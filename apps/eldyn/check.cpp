@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -31,45 +32,84 @@ struct CheckOptions {
   lagrange::Factorization f = lagrange::Factorization::christoffel;  ///< from factorization
 };
 
-/// The worst value of one property over the samples.
+/// The worst measurement of one property over the samples: the lowest value for a lower bound,
+/// else the largest error / tolerance, with the tolerance at that sample.
 struct Worst {
-  double value = 0;
+  double value = 0, tolerance = 0, ratio = 0;
   int sample = -1;
   bool finite = true;
 };
 
-// the error measure of every property of `props` at state s, on the path `method` names
-std::vector<double> property_errors(const Model& model, Data& data, const State& s,
-                                    const std::string& method, const std::vector<Property>& props) {
+// the error and tolerance of every property of `props` at state s, on the path `method` names
+std::vector<identities::Measurement> measurements(const Model& model, Data& data, const State& s,
+                                                  const std::string& method,
+                                                  const std::vector<Property>& props) {
   const identities::Path path =
       method == "recursive" ? identities::Path::recursive : identities::Path::lagrange;
-  std::vector<double> e;
-  for (const Property& p : props) e.push_back(p.error(model, data, s, path));
-  return e;
+  return identities::measure(props, model, data, s, path);
 }
 
-// folds the errors of one sample into the worst values so far
-void update(std::vector<Worst>& worst, const std::vector<double>& e, int sample,
-            const std::vector<Property>& props) {
-  for (size_t p = 0; p < e.size(); ++p) {
+// error / tolerance: how close a measurement is to failing (0 for an infinite tolerance)
+double ratio(const identities::Measurement& m) {
+  if (std::isinf(m.tolerance)) return 0;
+  return m.error / std::max(m.tolerance, std::numeric_limits<double>::min());
+}
+
+// folds the measurements of one sample into the worst values so far; true where a property's
+// worst moved to this sample
+std::vector<bool> update(std::vector<Worst>& worst, const std::vector<identities::Measurement>& m,
+                         int sample, const std::vector<Property>& props) {
+  std::vector<bool> moved(m.size(), false);
+  for (size_t p = 0; p < m.size(); ++p) {
     Worst& w = worst[p];
-    if (!std::isfinite(e[p]) && !(props[p].lower_bound && e[p] < 0)) {
-      if (w.finite) w = {0, sample, false};
+    const bool lower = props[p].lower_bound;
+    if ((!std::isfinite(m[p].error) && !(lower && m[p].error < 0)) || std::isnan(m[p].tolerance)) {
+      if (w.finite) w = {0, m[p].tolerance, 0, sample, false}, moved[p] = true;
       continue;
     }
-    const bool worse = w.sample < 0 || (props[p].lower_bound ? e[p] < w.value : e[p] > w.value);
-    if (w.finite && worse) w = {e[p], sample, true};
+    const double r = lower ? 0 : ratio(m[p]);
+    const bool worse = w.sample < 0 || (lower ? m[p].error < w.value : r > w.ratio);
+    if (w.finite && worse) w = {m[p].error, m[p].tolerance, r, sample, true}, moved[p] = true;
   }
+  return moved;
 }
 
 // whether a worst value passes its property's tolerance
 bool passes(const Property& p, const Worst& w) {
-  return w.finite && identities::passes(p, w.value);
+  return w.finite && identities::passes(p, identities::Measurement{w.value, w.tolerance});
+}
+
+// the legend of the path comparison rows, and M's eigenvalues where qdd came closest to failing
+std::string path_legend(const Model& model, const std::vector<Property>& props,
+                        const std::vector<Worst>& worst, const identities::PathScales& at_qdd) {
+  int qdd = -1;
+  for (size_t p = 0; p < props.size(); ++p)
+    if (props[p].compares == identities::PathQuantity::qdd) qdd = static_cast<int>(p);
+  if (qdd < 0) return "";
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double tol =
+      identities::path_tolerance_factor * (model.n() + identities::path_tolerance_offset) * eps;
+  std::ostringstream os;
+  os << "recursive = textbook: d = recursive - textbook, max over the entries; a row shows the "
+        "sample of its largest error / tolerance\n"
+     << "  tol = " << identities::path_tolerance_factor << " (n + "
+     << identities::path_tolerance_offset << ") eps = " << fmt(tol, 3) << " (eps = " << fmt(eps, 3)
+     << "): the rounding error bound, relative to the size of the terms summed\n"
+     << "  S_M = max|M| + m rho^2, S_c = S_M + max|c_ijk|, S_g = max|g| + |g0| m rho, "
+        "S_tau = S_M |qdd|_1 + S_c |qd|_1^2 + S_g + max|tau_f|\n"
+     << "  (m = " << fmt(at_qdd.mass, 4)
+     << " kg, the moving mass; rho = the farthest body origin or centre of mass from the root "
+        "origin at the state)\n"
+     << "  qdd, a solve with M, at sample " << worst[static_cast<size_t>(qdd)].sample
+     << ": lambda_min(M) = " << fmt(at_qdd.lambda_min, 3)
+     << ", cond(M) = " << fmt(at_qdd.lambda_max / at_qdd.lambda_min, 3)
+     << ", S_M / lambda_min = " << fmt(at_qdd.M / at_qdd.lambda_min, 3) << "\n";
+  return os.str();
 }
 
 // the report; returns the number of failed properties through `failed`
 std::string report(const Model& model, const CheckOptions& o, const std::vector<Worst>& worst,
-                   int& failed) {
+                   const identities::PathScales& at_qdd, int& failed) {
   Table t({"property", "worst", "at sample", "tolerance", "result", "error measure"},
           {false, true, true, true, false, false});
   failed = 0;
@@ -96,9 +136,11 @@ std::string report(const Model& model, const CheckOptions& o, const std::vector<
       ++checks;
       failed += ok ? 0 : 1;
     }
+    const std::string formula =
+        props[p].tolerance_formula.empty() ? "" : "; tol = " + props[p].tolerance_formula;
     t.add_row({props[p].name, value, std::to_string(worst[p].sample),
-               (props[p].lower_bound ? "> " : "<= ") + fmt(props[p].tolerance, 3), result,
-               props[p].measure});
+               (props[p].lower_bound ? "> " : "<= ") + fmt(worst[p].tolerance, 3), result,
+               props[p].measure + formula});
   }
   const int not_counted = static_cast<int>(props.size()) - checks;
   std::ostringstream os;
@@ -108,7 +150,7 @@ std::string report(const Model& model, const CheckOptions& o, const std::vector<
      << "tolerances are relative; FD = 4th-order 5-point central difference, step 1e-4/max(1, "
         "max|qd|) for M along qd, 1e-3/max(1, max|qd|, max|qdd|) for E along q(t)\n\n"
      << t.str("") << "\n"
-     << expected
+     << path_legend(model, props, worst, at_qdd) << expected
      << (failed ? std::to_string(failed) + " of " + std::to_string(checks) + " checks FAILED"
                 : "all " + std::to_string(checks) + " checks passed")
      << (not_counted ? " (not counted: " + std::to_string(not_counted) +
@@ -186,13 +228,19 @@ void add_check(CLI::App& app, int& status) {
     std::mt19937_64 rng(o->seed);
     const auto& props = identities::properties(o->f);
     std::vector<Worst> worst(props.size());
-    // every sample: a random state, the error of each property
+    State qdd_state;  // the state where qdd came closest to its tolerance
+    // every sample: a random state, the error and tolerance of each property
     for (int k = 0; k < o->samples; ++k) {
       const State s = random_state(model, rng);
-      update(worst, property_errors(model, data, s, o->method, props), k, props);
+      const std::vector<bool> moved =
+          update(worst, measurements(model, data, s, o->method, props), k, props);
+      for (size_t p = 0; p < props.size(); ++p)
+        if (moved[p] && props[p].compares == identities::PathQuantity::qdd) qdd_state = s;
     }
+    const identities::PathScales at_qdd = identities::path_scales(
+        model, data, qdd_state, identities::recursive_quantities(model, data, qdd_state));
     int failed = 0;
-    std::cout << report(model, *o, worst, failed);
+    std::cout << report(model, *o, worst, at_qdd, failed);
     status = failed ? 1 : 0;
   });
 }

@@ -3,13 +3,19 @@
 // suite asserts, from this one implementation.
 //
 //   M symmetric, M positive definite, N = Mdot - 2C skew-symmetric, Mdot = C + C^T = dM/dt,
-//   C(q, 0) = 0, c_ijk = c_jik, dE/dt = qd^T (tau - tau_f), recursive path = textbook path.
+//   C(q, 0) = 0, c_ijk = c_jik, dE/dt = qd^T (tau - tau_f), and recursive path = textbook path
+//   for each of tau, M, C, Mdot, g, c_ijk and ABA's qdd on its own.
 //
 // Every measure computes what it needs at the state on the chosen path (Path::recursive: rnea,
 // crba, recursive::compute_all; Path::lagrange: the lagrange:: functions), writing into `data`,
 // and returns a relative error that must stay <= the property's tolerance (M positive definite:
 // the smallest eigenvalue, which must stay > 0). A measure is NaN when the quantities it is made
 // of are not finite. The measures allocate: they are for checking, not for control loops.
+//
+// The path comparisons have tolerances that depend on the model and the state: the bound that
+// rounding alone can explain, 32 (n + 4) eps times the size of the terms each quantity is summed
+// from (PathScales), and for qdd, a solve with M, also S_M / lambda_min(M). A comparison fails
+// when a path computes another quantity, not because the model is large or ill-conditioned.
 //
 // The Coriolis matrix may be factored two ways (lagrange::Factorization, factorization.hpp). The
 // measures that take a Factorization check the C of that factorization; without one, and for
@@ -19,10 +25,12 @@
 // that property as expected to fail, and checks C' qd = C qd and qd^T N' qd = 0 instead.
 #pragma once
 
+#include <array>
 #include <eldyn/data.hpp>
 #include <eldyn/export.hpp>
 #include <eldyn/lagrange/factorization.hpp>
 #include <eldyn/model.hpp>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -43,10 +51,23 @@ struct State {
 /// The error measure of a property at state s on `path`.
 using Measure = double (*)(const Model& model, Data& data, const State& s, Path path);
 
+/// The tolerance of a property at state s, for a property whose tolerance depends on the state.
+using ToleranceAt = double (*)(const Model& model, Data& data, const State& s, Path path);
+
+/// The quantities that `recursive = textbook path` compares, each on its own: tau (rnea against
+/// lagrange::inverse_dynamics), M, C, Mdot, g, c_ijk (recursive::compute_all against the
+/// textbook's), and qdd (ABA at the textbook tau against the qdd that tau was computed from).
+enum class PathQuantity { tau, M, C, Mdot, g, christoffel, qdd };
+inline constexpr int path_quantity_count = 7;
+
+/// "tau", "M", "C", "Mdot", "g", "c_ijk", "qdd".
+ELDYN_API const char* to_string(PathQuantity q);
+
 /// A property: its name, what its error measure is, its tolerance and the measure itself.
 struct Property {
   std::string name;
   std::string measure;  ///< what error() returns, in words
+  /// the tolerance; NaN for a property whose tolerance depends on the state (tolerance_at)
   double tolerance;
   /// false: error() must stay <= tolerance; true: error() must stay > tolerance (M positive
   /// definite: the smallest eigenvalue, worst = lowest)
@@ -56,6 +77,20 @@ struct Property {
   /// Mdot - 2C' skew-symmetric for the alternative factorization); shown with its error, its
   /// failure expected, never counted as a failed check
   bool expected_to_fail = false;
+  /// the tolerance at the state, for the path comparisons; nullptr: the constant `tolerance`
+  ToleranceAt tolerance_at = nullptr;
+  /// the tolerance's formula in words ("32 (n + 4) eps"); empty for a constant tolerance
+  std::string tolerance_formula = {};
+  /// the quantity this property compares between the paths, if it is a path comparison: the
+  /// measure() of a list evaluates both paths once for all of them
+  std::optional<PathQuantity> compares = std::nullopt;
+};
+
+/// An error measure and the tolerance it must stay within (above, for a lower bound), both at
+/// one state.
+struct Measurement {
+  double error = 0;
+  double tolerance = 0;
 };
 
 /// Every property of the Christoffel factorization, in the order `eldyn check` prints them.
@@ -67,8 +102,19 @@ ELDYN_API const std::vector<Property>& properties();
 /// of the alternative list need Path::lagrange.
 ELDYN_API const std::vector<Property>& properties(lagrange::Factorization f);
 
-/// True when `value` is finite and within p's tolerance.
+/// True when `value` is finite and within p's constant tolerance (false for a property whose
+/// tolerance depends on the state: use its Measurement).
 ELDYN_API bool passes(const Property& p, double value);
+/// True when m.error is finite and within m.tolerance (above it, for a lower bound).
+ELDYN_API bool passes(const Property& p, const Measurement& m);
+
+/// p's error and tolerance at s on `path` (p.error, and p.tolerance_at or p.tolerance).
+ELDYN_API Measurement measure(const Property& p, const Model& model, Data& data, const State& s,
+                              Path path);
+/// The measurement of every property of `props` at s, in order; the path comparisons among them
+/// share one evaluation of each path (paths_difference).
+ELDYN_API std::vector<Measurement> measure(const std::vector<Property>& props, const Model& model,
+                                           Data& data, const State& s, Path path);
 
 /// M symmetric: max|M - M^T| / max|M|.
 ELDYN_API double mass_matrix_asymmetry(const Model& model, Data& data, const State& s, Path path);
@@ -120,11 +166,83 @@ ELDYN_API double factorization_product_error(const Model& model, Data& data, con
 ELDYN_API double velocity_quadratic_form_error(const Model& model, Data& data, const State& s,
                                                Path path, lagrange::Factorization f);
 
-/// recursive = textbook path, whatever `path`: the largest of ||recursive - textbook|| / D over
-/// tau (rnea), M (crba), C, Mdot, g (recursive::compute_all), D = ||M|| (1 + |qd|^2) + ||g||;
-/// of ||c_ijk recursive - textbook|| / ||M|| per k; and of ||qdd (aba at the textbook tau) -
-/// qdd|| / max(||qdd||, 1e-9 (1 + ||qdd||)).
-ELDYN_API double paths_difference(const Model& model, Data& data, const State& s, Path path);
+/// What one path computed at one state, as the path comparison reads it. Its special members
+/// are out of line: its buffers are made and freed by the library (docs/architecture.md, "The
+/// library boundary"); change entries in place, do not resize them.
+struct ELDYN_API PathQuantities {
+  PathQuantities();
+  ~PathQuantities();
+  PathQuantities(const PathQuantities&);
+  PathQuantities(PathQuantities&&) noexcept;
+  PathQuantities& operator=(const PathQuantities&);
+  PathQuantities& operator=(PathQuantities&&) noexcept;
+
+  Eigen::MatrixXd M, C, Mdot;
+  std::vector<Eigen::MatrixXd> christoffel;  ///< christoffel[k](i, j) = c_ijk
+  Eigen::VectorXd g, tau, tau_f;
+  /// recursive path: ABA at the textbook tau (empty when no tau was given); textbook path: the
+  /// state's qdd, the one that tau was computed from
+  Eigen::VectorXd qdd;
+};
+
+/// The textbook path at s: lagrange::inverse_dynamics (M, C, Mdot, c_ijk, g, tau_f, tau), and
+/// qdd = s.qdd.
+ELDYN_API PathQuantities textbook_quantities(const Model& model, Data& data, const State& s);
+
+/// The recursive path at s: rnea (tau), recursive::compute_all (M, C, Mdot, c_ijk, g, tau_f), and
+/// qdd = aba(q, qd, tau_for_qdd) unless tau_for_qdd is empty.
+ELDYN_API PathQuantities recursive_quantities(const Model& model, Data& data, const State& s,
+                                              const Eigen::VectorXd& tau_for_qdd = {});
+
+/// The sizes of the terms each compared quantity is summed from, at one state: what rounding
+/// errors are proportional to. Both paths compute in the root frame in part (the textbook path
+/// its Jacobians, the recursive path its spatial inertias about the root origin), so the terms
+/// grow with the square of the distance from the root origin, not only with the arm's size.
+struct PathScales {
+  double reach = 0;  ///< rho: the largest distance of a body origin or centre of mass from the
+                     ///< root origin at q, m
+  double mass = 0;   ///< m: the mass of the moving bodies, kg
+  double M = 0;      ///< S_M = max|M| + m rho^2
+  double christoffel = 0;                 ///< S_c = S_M + max|c_ijk|
+  double g = 0;                           ///< S_g = max|g| + |g0| m rho
+  double tau = 0;                         ///< S_tau = S_M |qdd|_1 + S_c |qd|_1^2 + S_g + max|tau_f|
+  double lambda_min = 0, lambda_max = 0;  ///< the extreme eigenvalues of M
+};
+
+/// The scales at s of the quantities x (one path's, at s); computes forward_kinematics.
+ELDYN_API PathScales path_scales(const Model& model, Data& data, const State& s,
+                                 const PathQuantities& x);
+
+/// The factor k and the offset n0 of the path comparisons' tolerance k (n + n0) eps: on random
+/// robots of 1 to 200 joints, trees and chains, the errors of both paths stay below
+/// 2.2 (n + 4) eps times their scale (a few roundings per body, and a chain of n transforms), and
+/// k = 32 leaves a margin of more than ten.
+inline constexpr double path_tolerance_factor = 32;
+inline constexpr int path_tolerance_offset = 4;
+
+/// `recursive` against `textbook` at s, quantity by quantity (in PathQuantity order), each as a
+/// relative error with its tolerance there, the scales taken from `recursive` (path_scales):
+///   tau:   max|dtau| / S_tau            C, Mdot: max|dC| / (S_c |qd|_1), max|dMdot| / (S_c |qd|_1)
+///   M:     max|dM| / S_M                g:       max|dg| / S_g
+///   c_ijk: max|dc_ijk| / S_c            all of them <= 32 (n + 4) eps;
+///   qdd:   max|dqdd| / (max|qdd| + S_tau / S_M) <= 32 (n + 4) eps S_M / lambda_min(M), since
+///          the solve with M multiplies the errors of tau (<= k S_tau) and of M (<= k S_M) by
+///          |M^-1| = 1 / lambda_min (+inf where M is not positive definite: that property fails).
+/// An error is NaN when a quantity is not finite (its row fails, and so do the rows whose scale
+/// it enters: S_tau has S_M, S_c and S_g, qdd's has S_tau). The recursive quantities may come from
+/// another model (a deliberately wrong one): the comparison only reads them.
+ELDYN_API std::array<Measurement, path_quantity_count> compare_paths(
+    const Model& model, Data& data, const State& s, const PathQuantities& recursive,
+    const PathQuantities& textbook);
+
+/// recursive = textbook path at s, whatever the Path: both paths evaluated once
+/// (textbook_quantities, recursive_quantities with the textbook tau) and compared
+/// (compare_paths).
+ELDYN_API std::array<Measurement, path_quantity_count> paths_difference(const Model& model,
+                                                                        Data& data, const State& s);
+/// One quantity of it.
+ELDYN_API Measurement paths_difference(const Model& model, Data& data, const State& s,
+                                       PathQuantity q);
 
 /// Steps of the finite differences: of M along qd (mass_matrix_dot_error) and of E along t
 /// (power_balance_error), before the division by the size of the velocities.
