@@ -30,6 +30,7 @@ struct CheckOptions {
   std::string method = "recursive";
   std::string factorization = "christoffel";
   lagrange::Factorization f = lagrange::Factorization::christoffel;  ///< from factorization
+  bool no_friction = false;                                          ///< --no-friction
 };
 
 /// The worst measurement of one property over the samples: the lowest value for a lower bound,
@@ -146,7 +147,8 @@ std::string report(const Model& model, const CheckOptions& o, const std::vector<
   std::ostringstream os;
   os << "eldyn check: " << model.name() << " (n = " << model.n() << "), " << o.samples
      << " random states, seed " << o.seed << ", method " << o.method << ", factorization "
-     << lagrange::to_string(o.f) << "\n"
+     << lagrange::to_string(o.f) << (o.no_friction ? ", friction dropped (--no-friction)" : "")
+     << "\n"
      << "tolerances are relative; FD = 4th-order 5-point central difference, step 1e-4/max(1, "
         "max|qd|) for M along qd, 1e-3/max(1, max|qd|, max|qdd|) for E along q(t)\n\n"
      << t.str("") << "\n"
@@ -221,9 +223,11 @@ void add_check(CLI::App& app, int& status) {
                            "how C is factored out of C qd: christoffel (default) or alternative "
                            "(C' = Mdot - A, whose Mdot - 2C' is not skew-symmetric; textbook path "
                            "only, implies --method lagrange)");
+  add_no_friction_option(*sub, o->no_friction);
   sub->callback([o, sub, &status] {
     o->f = resolve_factorization(*sub, o->method, o->factorization);
-    const Model model = load(o->model);
+    const Model loaded = load(o->model);
+    const Model model = o->no_friction ? without_friction(loaded) : loaded;
     Data data(model);
     std::mt19937_64 rng(o->seed);
     const auto& props = identities::properties(o->f);

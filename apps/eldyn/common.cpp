@@ -148,6 +148,22 @@ lagrange::Factorization resolve_factorization(const CLI::App& sub, std::string& 
   return f;
 }
 
+void add_no_friction_option(CLI::App& sub, bool& no_friction) {
+  sub.add_flag("--no-friction", no_friction,
+               "drop the model's joint friction (viscous, Coulomb, offset): tau_f = 0");
+}
+
+Model without_friction(const Model& model) {
+  std::vector<Body> bodies = model.bodies();
+  for (Body& b : bodies) b.friction = Friction{};
+  return model.with_bodies(std::move(bodies));
+}
+
+bool has_friction(const Model& model) {
+  return std::any_of(model.bodies().begin(), model.bodies().end(),
+                     [](const Body& b) { return !b.friction.is_zero(); });
+}
+
 Model load(const ModelOptions& opts) {
   LoadOptions lo;
   lo.urdf.root = opts.root;

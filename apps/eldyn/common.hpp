@@ -52,6 +52,15 @@ void add_factorization_option(CLI::App& sub, std::string& factorization, const s
 lagrange::Factorization resolve_factorization(const CLI::App& sub, std::string& method,
                                               const std::string& factorization);
 
+/// Registers --no-friction on `sub` (eval, check, simulate: wherever tau is computed).
+void add_no_friction_option(CLI::App& sub, bool& no_friction);
+
+/// The model with every joint's friction removed, tau_f = 0 (Model::with_bodies).
+Model without_friction(const Model& model);
+
+/// True when some joint of the model has friction (tau_f is not always 0).
+bool has_friction(const Model& model);
+
 /// Loads the model the options describe; prints every model warning to stderr as
 /// "warning: ...". Throws ModelError / std::invalid_argument on bad input.
 Model load(const ModelOptions& opts);

@@ -20,7 +20,7 @@ struct EvalOptions {
   std::string method = "recursive";
   std::string factorization = "christoffel";
   lagrange::Factorization f = lagrange::Factorization::christoffel;  ///< from factorization
-  bool json = false, christoffel = false, friction = false;
+  bool json = false, christoffel = false, friction = false, no_friction = false;
 };
 
 /// Everything eval prints.
@@ -30,12 +30,14 @@ struct Result {
   Eigen::MatrixXd M, C, Mdot;
   std::vector<Eigen::MatrixXd> christoffel;  ///< christoffel[k](i, j) = c_ijk
   double K = 0, P = 0;
+  bool has_friction = false;  ///< some joint has friction (after --no-friction: none)
 };
 
 // parses the state (omitted vectors are zero) and computes every quantity
 Result compute(const Model& model, const EvalOptions& o) {
   Result r;
   r.joints = model.joint_names();
+  r.has_friction = has_friction(model);
   r.q = parse_vector("--q", o.q, model.n(), o.q_opt->count() == 0);
   r.qd = parse_vector("--qd", o.qd, model.n(), o.qd_opt->count() == 0);
   r.qdd = parse_vector("--qdd", o.qdd, model.n(), o.qdd_opt->count() == 0);
@@ -115,7 +117,7 @@ std::string json_report(const Result& r, const EvalOptions& o) {
   j["g"] = to_json(r.g);
   j["tau"] = to_json(r.tau), j["Mdot"] = rows_json(r.Mdot);
   j["kinetic_energy"] = r.K, j["potential_energy"] = r.P;
-  if (o.friction) j["tau_f"] = to_json(r.tau_f);
+  if (o.friction || r.has_friction) j["tau_f"] = to_json(r.tau_f);
   if (o.christoffel) j["christoffel"] = christoffel_json(r.christoffel);
   // names that are not valid UTF-8 (a file may hold any bytes) are printed with U+FFFD
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
@@ -130,7 +132,8 @@ std::string text_report(const Model& model, const Result& r, const EvalOptions& 
   std::ostringstream os;
   os << "model " << model.name() << " (n = " << model.n() << "), method " << o.method
      << ", factorization " << lagrange::to_string(o.f) << ", gravity " << fmt(model.gravity().x())
-     << " " << fmt(model.gravity().y()) << " " << fmt(model.gravity().z()) << " m/s^2\n\n"
+     << " " << fmt(model.gravity().y()) << " " << fmt(model.gravity().z()) << " m/s^2"
+     << (o.no_friction ? ", friction dropped (--no-friction)" : "") << "\n\n"
      << "state:\n"
      << format_matrix(state, L, {"q", "qd", "qdd"}) << "\n"
      << "M(q):\n"
@@ -175,10 +178,13 @@ void add_eval(CLI::App& app, int& status) {
                            "(C' = Mdot - A, textbook path only; implies --method lagrange)");
   sub->add_flag("--json", o->json, "print JSON instead of text");
   sub->add_flag("--christoffel", o->christoffel, "also print the Christoffel symbols c_ijk");
-  sub->add_flag("--friction", o->friction, "also print the friction torque tau_f");
+  sub->add_flag("--friction", o->friction,
+                "also print the friction torque tau_f (JSON: always when the model has friction)");
+  add_no_friction_option(*sub, o->no_friction);
   sub->callback([o, sub, &status] {
     o->f = resolve_factorization(*sub, o->method, o->factorization);
-    const Model model = load(o->model);
+    const Model loaded = load(o->model);
+    const Model model = o->no_friction ? without_friction(loaded) : loaded;
     const Result r = compute(model, *o);
     check_finite(r);
     std::cout << (o->json ? json_report(r, *o) : text_report(model, r, *o));

@@ -50,7 +50,7 @@ struct SimulateOptions {
   std::string friction_velocity, stribeck_ratio, stribeck_velocity, max_step;
   std::string omega = "10", kp, kd, lambda;
   std::string out, plot;
-  bool no_saturation = false, json = false;
+  bool no_saturation = false, json = false, no_friction = false;
 };
 
 /// Everything the run is made of, resolved and checked.
@@ -126,13 +126,6 @@ std::uint64_t parse_seed(const std::string& text) {
         "got " +
         text);
   return x;
-}
-
-// the model without friction: --friction none removes it from the plant and the controller
-Model frictionless(const Model& model) {
-  std::vector<Body> bodies = model.bodies();
-  for (Body& b : bodies) b.friction = Friction{};
-  return model.with_bodies(std::move(bodies));
 }
 
 // the start: the middle of each joint's position limits, 0 where it has none
@@ -724,7 +717,8 @@ int run(const CLI::App& sub, const SimulateOptions& o) {
     require_writable("--plot", o.plot);
   }
   Model model = load(o.model);
-  if (!p.sim.friction) model = frictionless(model);
+  // --friction none (or --no-friction) removes it from the plant and the controller
+  if (!p.sim.friction) model = without_friction(model);
   const Model controller_model =
       p.model_error > 0 ? control::with_parameter_error(model, p.model_error, p.seed) : model;
   resolve_vectors(o, model, controller_model, p);
@@ -900,7 +894,15 @@ void add_simulate(CLI::App& app, int& status) {
   sub->add_option("--plot", o->plot, "draw the run with gnuplot into FILE (PNG)")
       ->type_name("FILE");
   sub->add_flag("--json", o->json, "print the summary as JSON");
-  sub->callback([o, sub, &status] { status = run(*sub, *o); });
+  add_no_friction_option(*sub, o->no_friction);
+  sub->callback([o, sub, &status] {
+    // --no-friction is --friction none; with another law it is a contradiction
+    if (o->no_friction && given(*sub, "--friction") && o->friction != "none")
+      throw std::invalid_argument("--no-friction: contradicts --friction " + o->friction +
+                                  " (--no-friction is --friction none)");
+    if (o->no_friction) o->friction = "none";
+    status = run(*sub, *o);
+  });
 }
 
 }  // namespace eldyn::cli
