@@ -1,4 +1,5 @@
 // Forward kinematics, Jacobians and their derivatives (Spong et al. 2006, Sec. 3-4).
+#include <algorithm>
 #include <eldyn/error.hpp>
 #include <eldyn/kinematics.hpp>
 
@@ -57,6 +58,35 @@ Pose frame_pose(const Model& model, Data& data, const VectorRef& q, int frame) {
   const Frame& f = model.frames()[static_cast<size_t>(frame)];
   if (f.body < 0) return f.pose;
   return data.X_world[static_cast<size_t>(f.body)] * f.pose;
+}
+
+std::vector<int> tip_frames(const Model& model) {
+  // the leaf bodies: no body has them as parent
+  std::vector<char> leaf(static_cast<size_t>(model.n()), 1);
+  for (int i = 0; i < model.n(); ++i)
+    if (model.parent(i) >= 0) leaf[static_cast<size_t>(model.parent(i))] = 0;
+  // per leaf body: its welded frames, else its own frame
+  std::vector<std::vector<int>> welded(static_cast<size_t>(model.n()));
+  std::vector<int> own(static_cast<size_t>(model.n()), -1);
+  const std::vector<Frame>& frames = model.frames();
+  for (size_t f = 0; f < frames.size(); ++f) {
+    const int b = frames[f].body;
+    if (b < 0 || !leaf[static_cast<size_t>(b)]) continue;
+    if (frames[f].name == model.body(b).name)
+      own[static_cast<size_t>(b)] = static_cast<int>(f);
+    else
+      welded[static_cast<size_t>(b)].push_back(static_cast<int>(f));
+  }
+  std::vector<int> tips;
+  for (int b = 0; b < model.n(); ++b) {
+    const size_t s = static_cast<size_t>(b);
+    if (!welded[s].empty())
+      tips.insert(tips.end(), welded[s].begin(), welded[s].end());
+    else if (own[s] >= 0)
+      tips.push_back(own[s]);
+  }
+  std::sort(tips.begin(), tips.end());
+  return tips;
 }
 
 namespace detail {

@@ -283,8 +283,8 @@ TEST_F(Cli, EveryBadInputGivesOneLineAndExitCode2) {
       {{"speed", two, "--seconds", "abc"}, {"--seconds"}},
       {{"speed", "/nonexistent/robot.urdf"}, {"/nonexistent/robot.urdf", "no such file"}},
       {{"eval", model("puma560.yaml"), "--root", "link1"}, {"puma560.yaml", "URDF"}},
-      {{"frobnicate", two}, {"frobnicate", "info", "eval", "check", "speed"}},
-      {{}, {"subcommand"}},
+      {{"frobnicate", two}, {"frobnicate", "info", "fk", "jacobian", "eval", "check", "speed"}},
+      {{"--json"}, {"subcommand"}},  // `eldyn` alone prints the usage (test_cli_frames.cpp)
       {{"eval"}, {"MODEL"}},
       {{"info", "/nonexistent/robot.urdf"}, {"/nonexistent/robot.urdf", "no such file"}},
       {{"info", scratch_file("robot.txt", "x")}, {"robot.txt", "format"}},

@@ -3,7 +3,10 @@
 // and the spatial velocity at the root origin.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <eldyn/eldyn.hpp>
+#include <string>
+#include <vector>
 
 #include "random_robot.hpp"
 
@@ -60,6 +63,64 @@ TEST(FrameJacobian, ThreeReferenceFramesMatchTheMotionOfThePose) {
           << model.name() << " seed " << seed << " column " << j;
     }
   }
+}
+
+// the names of the tip frames of a model
+std::vector<std::string> tip_names(const eldyn::Model& model) {
+  std::vector<std::string> names;
+  for (int f : eldyn::tip_frames(model))
+    names.push_back(model.frames()[static_cast<size_t>(f)].name);
+  return names;
+}
+
+// a bundled model
+eldyn::Model bundled(const std::string& file) {
+  return eldyn::load_model(std::string(ELDYN_MODELS_DIR) + "/" + file);
+}
+
+TEST(TipFrames, AreTheEndEffectorsOfTheBundledModels) {
+  using V = std::vector<std::string>;
+  EXPECT_EQ(tip_names(bundled("panda.urdf")), V{"panda_link8"});
+  EXPECT_EQ(tip_names(bundled("ur5.urdf")), (V{"ee_link", "tool0"}));
+  EXPECT_EQ(tip_names(bundled("iiwa14.urdf")), (V{"iiwa_link_ee_kuka", "iiwa_link_ee"}));
+  EXPECT_EQ(tip_names(bundled("two_link.urdf")), V{"tip"});
+  // standard DH: the last DH frame hangs from the last body (modified DH: it is the body)
+  EXPECT_EQ(tip_names(bundled("puma560.yaml")), V{"link6"});
+  // --tip cuts the tree: the Panda up to link 4
+  eldyn::LoadOptions o;
+  o.urdf.tips = {"panda_link4"};
+  const eldyn::Model cut = eldyn::load_model(std::string(ELDYN_MODELS_DIR) + "/panda.urdf", o);
+  EXPECT_EQ(tip_names(cut), V{"panda_link4"});
+}
+
+TEST(TipFrames, OfATreeAreTheTipsOfEveryBranchAndNeverTheRoot) {
+  // world - a - b - (c with welded c_tool, c_camera), b - d (nothing welded), world - w (welded)
+  eldyn::ModelBuilder b("tree", "world");
+  const auto link = [&](const std::string& name, const std::string& parent) {
+    eldyn::LinkSpec l;
+    l.name = name;
+    l.parent = parent;
+    l.joint = {.name = "j_" + name,
+               .type = eldyn::JointKind::revolute,
+               .placement = eldyn::Pose(Eigen::Translation3d(0.1, 0, 0)),
+               .axis = Eigen::Vector3d::UnitY()};
+    l.inertia = {1.0, {0.05, 0, 0}, Eigen::Matrix3d::Identity() * 0.01};
+    b.add_link(l);
+  };
+  link("a", "world");
+  link("b", "a");
+  link("c", "b");
+  link("d", "b");
+  b.add_frame("c_tool", "c", eldyn::Pose::Identity());
+  b.add_frame("c_camera", "c", eldyn::Pose::Identity());
+  b.add_frame("w", "world", eldyn::Pose::Identity());
+  const eldyn::Model model = b.build();
+  std::vector<std::string> tips = tip_names(model);
+  std::sort(tips.begin(), tips.end());
+  EXPECT_EQ(tips, (std::vector<std::string>{"c_camera", "c_tool", "d"}));
+  // in frame order
+  const std::vector<int> f = eldyn::tip_frames(model);
+  EXPECT_TRUE(std::is_sorted(f.begin(), f.end()));
 }
 
 }  // namespace

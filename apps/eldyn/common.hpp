@@ -15,8 +15,10 @@
 
 namespace eldyn::cli {
 
-// --- subcommands (info.cpp, eval.cpp, check.cpp, speed.cpp, simulate.cpp) ---
+// --- subcommands (info.cpp, eval.cpp, check.cpp, speed.cpp, simulate.cpp, frames.cpp) ---
 void add_info(CLI::App& app, int& status);
+void add_fk(CLI::App& app, int& status);        // frames.cpp
+void add_jacobian(CLI::App& app, int& status);  // frames.cpp
 void add_eval(CLI::App& app, int& status);
 void add_check(CLI::App& app, int& status);
 void add_speed(CLI::App& app, int& status);

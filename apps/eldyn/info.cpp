@@ -1,7 +1,9 @@
-// eldyn info MODEL: what the model is made of (joints in q order, bodies, frames, warnings).
+// eldyn info MODEL [--json]: what the model is made of (joints in q order, bodies, frames, tips,
+// warnings), as text or JSON.
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "common.hpp"
@@ -68,6 +70,14 @@ std::string frame_table(const Model& m) {
   return t.str();
 }
 
+// the tip frames (the end effectors), comma-separated
+std::string tips(const Model& m) {
+  std::string s;
+  for (int f : tip_frames(m))
+    s += (s.empty() ? "" : ", ") + m.frames()[static_cast<size_t>(f)].name;
+  return s.empty() ? "none" : s;
+}
+
 // the whole report
 std::string report(const Model& m) {
   double total = 0;
@@ -85,21 +95,101 @@ std::string report(const Model& m) {
      << body_table(m) << "\n"
      << "total mass of moving bodies: " << fmt(total) << " kg\n\n"
      << "frames:\n"
-     << frame_table(m) << "\n"
+     << frame_table(m) << "tips (the end effectors: frames of the bodies no other body hangs "
+     << "from): " << tips(m) << "\n\n"
      << "warnings:" << (m.warnings().empty() ? " none" : "") << "\n";
   for (const std::string& w : m.warnings()) os << "  " << w << "\n";
   return os.str();
+}
+
+using Json = nlohmann::ordered_json;
+
+// a 3-vector as a JSON list
+Json vec3_json(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+// a 3 x 3 matrix as a JSON list of rows
+Json mat3_json(const Eigen::Matrix3d& m) {
+  return {vec3_json(m.row(0)), vec3_json(m.row(1)), vec3_json(m.row(2))};
+}
+
+// a limit, or null when it is absent (infinite)
+Json limit_json(double x) {
+  return std::isinf(x) ? Json(nullptr) : Json(x);
+}
+
+// one joint, in q order
+Json joint_json(const Model& m, int i) {
+  const Body& b = m.body(i);
+  const bool cont = !b.limits.has_position;
+  return {{"index", i},
+          {"name", b.joint_name},
+          {"type", to_string(b.joint_type)},
+          {"axis", vec3_json(b.axis)},
+          {"parent", body_name(m, b.parent)},
+          {"continuous", cont},
+          {"lower", cont ? Json(nullptr) : limit_json(b.limits.lower)},
+          {"upper", cont ? Json(nullptr) : limit_json(b.limits.upper)},
+          {"velocity", limit_json(b.limits.velocity)},
+          {"effort", limit_json(b.limits.effort)},
+          {"rotor_inertia", b.rotor_inertia},
+          {"friction",
+           {{"viscous", b.friction.viscous},
+            {"coulomb_pos", b.friction.coulomb_pos},
+            {"coulomb_neg", b.friction.coulomb_neg},
+            {"offset", b.friction.offset}}}};
+}
+
+// one body: its lumped mass properties in its own frame
+Json body_json(const Model& m, int i) {
+  const Body& b = m.body(i);
+  return {{"index", i},
+          {"name", b.name},
+          {"joint", b.joint_name},
+          {"mass", b.inertia.mass},
+          {"com", vec3_json(b.inertia.com)},
+          {"inertia", mat3_json(b.inertia.inertia)}};
+}
+
+// one frame: its body and its pose in that body's frame
+Json frame_json(const Model& m, const Frame& f) {
+  return {{"name", f.name},
+          {"body", body_name(m, f.body)},
+          {"position", vec3_json(f.pose.translation())},
+          {"rotation", mat3_json(f.pose.linear())}};
+}
+
+// the whole report as JSON (names that are not valid UTF-8 are printed with U+FFFD)
+std::string json_report(const Model& m) {
+  Json j;
+  j["name"] = m.name(), j["source"] = m.source(), j["convention"] = m.convention();
+  j["root"] = m.root_name(), j["n"] = m.n(), j["gravity"] = vec3_json(m.gravity());
+  double total = 0;
+  Json joints = Json::array(), bodies = Json::array(), frames = Json::array(), tip = Json::array();
+  for (int i = 0; i < m.n(); ++i) {
+    joints.push_back(joint_json(m, i));
+    bodies.push_back(body_json(m, i));
+    total += m.body(i).inertia.mass;
+  }
+  for (const Frame& f : m.frames()) frames.push_back(frame_json(m, f));
+  for (int f : tip_frames(m)) tip.push_back(m.frames()[static_cast<size_t>(f)].name);
+  j["joints"] = joints, j["bodies"] = bodies, j["total_mass"] = total;
+  j["frames"] = frames, j["tips"] = tip, j["warnings"] = m.warnings();
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace
 
 void add_info(CLI::App& app, int& status) {
   auto opts = std::make_shared<ModelOptions>();
+  auto json = std::make_shared<bool>(false);
   CLI::App* sub = app.add_subcommand("info", "print the model: joints, bodies, frames, warnings");
   add_model_options(*sub, *opts);
-  sub->callback([opts, &status] {
+  sub->add_flag("--json", *json, "print JSON instead of text");
+  sub->callback([opts, json, &status] {
     const Model model = load(*opts);
-    std::cout << report(model);
+    std::cout << (*json ? json_report(model) : report(model));
     status = 0;
   });
 }

@@ -1,7 +1,7 @@
 // eldyn: the command-line tool. One subcommand per file (info.cpp, eval.cpp, check.cpp,
-// speed.cpp, simulate.cpp).
+// speed.cpp, simulate.cpp; fk and jacobian in frames.cpp).
 // Exit codes: 0 success, 1 a check failed, a result is not finite or a simulation stopped at a
-// joint limit, 2 bad input or usage.
+// joint limit, 2 bad input or usage. `eldyn` alone prints the usage on stderr, exit code 2.
 #include <CLI/CLI.hpp>
 #include <eldyn/eldyn.hpp>
 #include <exception>
@@ -42,9 +42,12 @@ std::string unknown_subcommand(CLI::App& app, int argc, char** argv) {
 int main(int argc, char** argv) {
   CLI::App app{
       "eldyn: rigid-body dynamics of robot arms (M, C, g, tau, identity checks, simulation)"};
+  app.name("eldyn");
   app.require_subcommand(1);
   int status = 0;
   eldyn::cli::add_info(app, status);
+  eldyn::cli::add_fk(app, status);
+  eldyn::cli::add_jacobian(app, status);
   eldyn::cli::add_eval(app, status);
   eldyn::cli::add_check(app, status);
   eldyn::cli::add_speed(app, status);
@@ -53,6 +56,11 @@ int main(int argc, char** argv) {
   eldyn::cli::add_derive(app, status);
   eldyn::cli::add_codegen(app, status);
 #endif
+  // no subcommand: the usage, which lists them, on stderr (nothing was done: exit code 2)
+  if (argc < 2) {
+    std::cerr << app.help();
+    return 2;
+  }
   if (const std::string bad = unknown_subcommand(app, argc, argv); !bad.empty())
     return fail(bad, 2);
   try {

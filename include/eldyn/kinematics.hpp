@@ -12,6 +12,7 @@
 #include <eldyn/export.hpp>
 #include <eldyn/model.hpp>
 #include <eldyn/types.hpp>
+#include <vector>
 
 namespace eldyn {
 
@@ -20,6 +21,15 @@ ELDYN_API void forward_kinematics(const Model& model, Data& data, const VectorRe
 
 /// Pose of a frame in the root frame at q (computes forward_kinematics).
 ELDYN_API Pose frame_pose(const Model& model, Data& data, const VectorRef& q, int frame);
+
+/// The end effectors: the frames at the tips of the kinematic tree, in frame order. A leaf body
+/// (no other body hangs from it) contributes the frames welded to it, or its own frame (the
+/// frame of the link its joint moves, named as the body) when nothing is welded to it; frames on
+/// the fixed root never move and are never tips. The model keeps each frame's body, not which
+/// welded link hangs from which, so every frame welded to a leaf body is a tip, also one that
+/// another welded frame hangs from (a standard DH table's last DH frame and its `tool` frame).
+/// Panda: panda_link8; UR5: ee_link and tool0; a tree: the tips of every branch.
+ELDYN_API std::vector<int> tip_frames(const Model& model);
 
 /// Centre-of-mass Jacobians J_v,i and J_w,i of every body at q into data.Jv, data.Jw (computes
 /// forward_kinematics). O(n^2).
