@@ -213,10 +213,11 @@ struct PathScales {
 ELDYN_API PathScales path_scales(const Model& model, Data& data, const State& s,
                                  const PathQuantities& x);
 
-/// The factor k and the offset n0 of the path comparisons' tolerance k (n + n0) eps: on random
-/// robots of 1 to 200 joints, trees and chains, the errors of both paths stay below
-/// 2.2 (n + 4) eps times their scale (a few roundings per body, and a chain of n transforms), and
-/// k = 32 leaves a margin of more than ten.
+/// The factor k and the offset n0 of the path comparisons' tolerance k (n + n0) eps: over 5000
+/// states of 1000 random trees of 1 to 10 joints, random trees of 20 to 60 joints, chains of 100
+/// and 200, the bundled arms, a chain with a tiny distal link and one placed 1e6 m from the
+/// root origin, the errors of both paths stay below 1.6 (n + 4) eps times their scale (a few
+/// roundings per body, and a chain of n transforms): k = 32 leaves a margin of twenty.
 inline constexpr double path_tolerance_factor = 32;
 inline constexpr int path_tolerance_offset = 4;
 
