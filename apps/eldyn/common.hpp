@@ -15,8 +15,10 @@
 
 namespace eldyn::cli {
 
-// --- subcommands (info.cpp, eval.cpp, check.cpp, speed.cpp, simulate.cpp) ---
+// --- subcommands (info.cpp, eval.cpp, check.cpp, speed.cpp, simulate.cpp, frames.cpp) ---
 void add_info(CLI::App& app, int& status);
+void add_fk(CLI::App& app, int& status);        // frames.cpp
+void add_jacobian(CLI::App& app, int& status);  // frames.cpp
 void add_eval(CLI::App& app, int& status);
 void add_check(CLI::App& app, int& status);
 void add_speed(CLI::App& app, int& status);
@@ -51,6 +53,15 @@ void add_factorization_option(CLI::App& sub, std::string& factorization, const s
 /// is an error with --method recursive (std::invalid_argument naming both options).
 lagrange::Factorization resolve_factorization(const CLI::App& sub, std::string& method,
                                               const std::string& factorization);
+
+/// Registers --no-friction on `sub` (eval, check, simulate: wherever tau is computed).
+void add_no_friction_option(CLI::App& sub, bool& no_friction);
+
+/// The model with every joint's friction removed, tau_f = 0 (Model::with_bodies).
+Model without_friction(const Model& model);
+
+/// True when some joint of the model has friction (tau_f is not always 0).
+bool has_friction(const Model& model);
 
 /// Loads the model the options describe; prints every model warning to stderr as
 /// "warning: ...". Throws ModelError / std::invalid_argument on bad input.
