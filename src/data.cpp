@@ -83,10 +83,12 @@ Data::Data(const Model& model)
 
 void Data::reserve_christoffel() {
   reserve_tensor(christoffel, n, "the Christoffel symbols");
+  if (mimic_) mimic_->full.reserve_christoffel();  // the full model's, reduced from
 }
 
 void Data::reserve_mass_matrix_derivatives() {
   reserve_tensor(dM, n, "dM/dq");
+  if (mimic_) mimic_->full.reserve_mass_matrix_derivatives();
 }
 
 void Data::reserve_mass_matrix_inverse() {

@@ -62,7 +62,8 @@ target_include_directories(eldyn_alloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(eldyn_alloc_tests PRIVATE eldyn GTest::gtest_main)
 target_compile_options(eldyn_alloc_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(eldyn_alloc_tests PRIVATE
-  ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+  ELDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(eldyn_alloc_tests DISCOVERY_TIMEOUT 60)
 foreach(v IN LISTS ELDYN_VARIANTS)
   eldyn_variant_traits(${v} tag flags runs)

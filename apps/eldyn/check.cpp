@@ -187,7 +187,7 @@ double uniform(std::mt19937_64& rng, double lo, double hi) {
 State random_state(const Model& model, std::mt19937_64& rng) {
   State s{Eigen::VectorXd(model.n()), Eigen::VectorXd(model.n()), Eigen::VectorXd(model.n())};
   for (int i = 0; i < model.n(); ++i) {
-    const Body& b = model.body(i);
+    const Body& b = model.coordinate_joint(i);
     const auto [lo, hi] = position_range(b);
     const double v = b.joint_type == JointType::prismatic ? std::min(2.0, hi - lo) : 2.0;
     s.q[i] = uniform(rng, lo, hi);

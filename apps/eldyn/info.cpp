@@ -43,7 +43,7 @@ std::string joint_table(const Model& m) {
            "friction"},
           {true, false, false, false, false, true, true, true, true, true, false});
   for (int i = 0; i < m.n(); ++i) {
-    const Body& b = m.body(i);
+    const Body& b = m.coordinate_joint(i);
     const bool cont = !b.limits.has_position;
     t.add_row({std::to_string(i), b.joint_name, to_string(b.joint_type), vec3(b.axis),
                body_name(m, b.parent), cont ? "continuous" : limit(b.limits.lower),
@@ -56,11 +56,32 @@ std::string joint_table(const Model& m) {
 // the body table: lumped mass and centre of mass in the body frame
 std::string body_table(const Model& m) {
   Table t({"#", "body", "moved by", "mass", "com (body frame)"}, {true, false, false, true, false});
-  for (int i = 0; i < m.n(); ++i) {
+  for (int i = 0; i < m.num_bodies(); ++i) {
     const Body& b = m.body(i);
     t.add_row({std::to_string(i), b.name, b.joint_name, fmt(b.inertia.mass), vec3(b.inertia.com)});
   }
   return t.str();
+}
+
+// the mimic joints: q_j = multiplier q_master + offset, and the coordinate each follows
+std::string mimic_table(const Model& m) {
+  Table t({"joint", "master", "multiplier", "offset", "follows q_i", "as"},
+          {false, false, true, true, true, false});
+  for (const Mimic& mm : m.mimic_joints())
+    t.add_row(
+        {mm.joint, mm.master, fmt(mm.multiplier), fmt(mm.offset), std::to_string(mm.coordinate),
+         fmt(mm.gain) + " q_" + std::to_string(mm.coordinate) + " + " + fmt(mm.total_offset)});
+  return t.str();
+}
+
+// the root: fixed, and the mass held there (floating-base robots are loaded this way)
+std::string root_line(const Model& m) {
+  std::string s = m.root_name() + " (fixed";
+  if (m.root_inertia().mass > 0)
+    s += "; it and the links welded to it hold " + fmt(m.root_inertia().mass) +
+         " kg, which does not enter the dynamics: a floating-base robot is loaded with its root "
+         "held fixed";
+  return s + ")";
 }
 
 // the named frames and the body each is attached to
@@ -86,11 +107,21 @@ std::string report(const Model& m) {
   os << "model:       " << m.name() << "\n"
      << "source:      " << m.source() << "\n"
      << "convention:  " << m.convention() << "\n"
-     << "root:        " << m.root_name() << "\n"
-     << "n:           " << m.n() << "\n"
+     << "root:        " << root_line(m) << "\n"
+     << (m.root_note().empty() ? "" : "             note: " + m.root_note() + "\n")
+     << "n:           " << m.n()
+     << (m.has_mimic_joints()
+             ? " coordinates (" + std::to_string(m.num_bodies()) + " moving joints, " +
+                   std::to_string(m.mimic_joints().size()) + " of them mimic joints)"
+             : "")
+     << "\n"
      << "gravity:     " << vec3(m.gravity()) << " m/s^2\n\n"
      << "joints (q order; limits in rad or m, rad/s or m/s, N m or N; '-' = none):\n"
      << joint_table(m) << "\n"
+     << (m.has_mimic_joints()
+             ? "mimic joints (not coordinates: q_joint = multiplier q_master + offset):\n" +
+                   mimic_table(m) + "\n"
+             : "")
      << "bodies (lumped with the links welded to them; kg, m):\n"
      << body_table(m) << "\n"
      << "total mass of moving bodies: " << fmt(total) << " kg\n\n"
@@ -121,7 +152,7 @@ Json limit_json(double x) {
 
 // one joint, in q order
 Json joint_json(const Model& m, int i) {
-  const Body& b = m.body(i);
+  const Body& b = m.coordinate_joint(i);
   const bool cont = !b.limits.has_position;
   return {{"index", i},
           {"name", b.joint_name},
@@ -167,11 +198,23 @@ std::string json_report(const Model& m) {
   j["root"] = m.root_name(), j["n"] = m.n(), j["gravity"] = vec3_json(m.gravity());
   double total = 0;
   Json joints = Json::array(), bodies = Json::array(), frames = Json::array(), tip = Json::array();
-  for (int i = 0; i < m.n(); ++i) {
-    joints.push_back(joint_json(m, i));
+  for (int i = 0; i < m.n(); ++i) joints.push_back(joint_json(m, i));
+  for (int i = 0; i < m.num_bodies(); ++i) {
     bodies.push_back(body_json(m, i));
     total += m.body(i).inertia.mass;
   }
+  Json mimics = Json::array();
+  for (const Mimic& mm : m.mimic_joints())
+    mimics.push_back({{"joint", mm.joint},
+                      {"master", mm.master},
+                      {"multiplier", mm.multiplier},
+                      {"offset", mm.offset},
+                      {"coordinate", mm.coordinate},
+                      {"gain", mm.gain},
+                      {"total_offset", mm.total_offset}});
+  j["mimic_joints"] = mimics;
+  j["root_mass"] = m.root_inertia().mass;
+  j["root_note"] = m.root_note();
   for (const Frame& f : m.frames()) frames.push_back(frame_json(m, f));
   for (int f : tip_frames(m)) tip.push_back(m.frames()[static_cast<size_t>(f)].name);
   j["joints"] = joints, j["bodies"] = bodies, j["total_mass"] = total;

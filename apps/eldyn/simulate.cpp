@@ -132,7 +132,7 @@ std::uint64_t parse_seed(const std::string& text) {
 Eigen::VectorXd middle_of_limits(const Model& model) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.n());
   for (int i = 0; i < model.n(); ++i) {
-    const JointLimits& l = model.body(i).limits;
+    const JointLimits& l = model.coordinate_joint(i).limits;
     if (l.has_position) q[i] = 0.5 * (l.lower + l.upper);
   }
   return q;
@@ -142,7 +142,7 @@ Eigen::VectorXd middle_of_limits(const Model& model) {
 Eigen::VectorXd per_joint_type(const Model& model, double revolute, double prismatic) {
   Eigen::VectorXd v(model.n());
   for (int i = 0; i < model.n(); ++i)
-    v[i] = model.body(i).joint_type == JointType::prismatic ? prismatic : revolute;
+    v[i] = model.coordinate_joint(i).joint_type == JointType::prismatic ? prismatic : revolute;
   return v;
 }
 
@@ -221,7 +221,7 @@ void resolve_vectors(const SimulateOptions& o, const Model& model, const Model& 
       // q0 + 0.5 rad (0.1 m), clipped into the limits
       p.qgoal = p.q0 + per_joint_type(model, 0.5, 0.1);
       for (int i = 0; i < n; ++i) {
-        const JointLimits& l = model.body(i).limits;
+        const JointLimits& l = model.coordinate_joint(i).limits;
         if (l.has_position) p.qgoal[i] = std::clamp(p.qgoal[i], l.lower, l.upper);
       }
     } else {
@@ -575,7 +575,7 @@ std::string text_summary(const Plan& p, const Model& model, const Result& r,
   const double S = st.scale();
   std::string unit = "rad";
   for (int i = 0; i < model.n(); ++i)
-    if (model.body(i).joint_type == JointType::prismatic) unit = "rad or m";
+    if (model.coordinate_joint(i).joint_type == JointType::prismatic) unit = "rad or m";
   Table t({"", ""});
   t.add_row({"model", model.name() + " (n = " + std::to_string(model.n()) + ")"});
   t.add_row({"controller", controlled ? p.controller : "none (tau = 0)"});
@@ -776,7 +776,7 @@ int run(const CLI::App& sub, const SimulateOptions& o) {
     f.joints = model.joint_names();
     f.columns = columns;
     for (int i = 0; i < model.n(); ++i)
-      f.prismatic = f.prismatic || model.body(i).joint_type == JointType::prismatic;
+      f.prismatic = f.prismatic || model.coordinate_joint(i).joint_type == JointType::prismatic;
     f.reference = p.trajectory != "none";
     f.actuated = p.controller != "none";
     // V on a log axis when it spans more than three decades

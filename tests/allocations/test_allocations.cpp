@@ -358,6 +358,16 @@ TEST(Allocations, NoAlgorithmAllocatesAfterDataIsBuiltOnLargeRandomRobots) {
   eldyn::testing::for_each_state(robots, 1, expect_no_allocation);
 }
 
+TEST(Allocations, NoAlgorithmAllocatesOnModelsWithMimicJoints) {
+  // every algorithm of a model with mimic joints runs on the full model's Data and reduces
+  std::vector<eldyn::testing::TestRobot> robots;
+  for (const char* f : {"/real/kortex_gen3_lite.urdf", "/urdf/panda_with_hand.urdf"})
+    robots.push_back(
+        {eldyn::load_model(std::string(ELDYN_TEST_DATA_DIR) + f), f, 11, std::mt19937_64(11)});
+  for (const auto& r : robots) ASSERT_TRUE(r.model.has_mimic_joints()) << r.name;
+  eldyn::testing::for_each_state(robots, 2, expect_no_allocation);
+}
+
 // p escapes to memory the compiler cannot see: the allocation that made it cannot be elided
 template <class T>
 T* escape(T* p) {

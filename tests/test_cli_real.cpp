@@ -1,0 +1,98 @@
+// The command-line tool on published robot files (tests/data/real): mimic joints in `info`, every
+// problem of a file on its own "error:" line with the flags that fix it, exit 2.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+using namespace eldyn::testing::cli;
+using CliReal = CliTest;
+
+const std::string real = std::string(ELDYN_TEST_DATA_DIR) + "/real/";
+
+std::vector<std::string> lines_of(const std::string& s) {
+  std::vector<std::string> lines;
+  std::istringstream in(s);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+TEST_F(CliReal, InfoListsEachMimicJointWithItsMasterMultiplierAndOffset) {
+  const Outcome r = run({"info", real + "kortex_gen3_lite.urdf"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("n:           7 coordinates (10 moving joints, 3 of them mimic joints)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("mimic joints (not coordinates: q_joint = multiplier q_master + offset):"),
+            std::string::npos);
+  EXPECT_NE(r.out.find("right_finger_tip_joint    right_finger_bottom_joint      -0.676   0.149"),
+            std::string::npos)
+      << r.out;
+  const Outcome j = run({"info", real + "kortex_gen3_lite.urdf", "--json"});
+  ASSERT_EQ(j.code, 0) << j.err;
+  const auto doc = nlohmann::json::parse(j.out);
+  ASSERT_EQ(doc.at("mimic_joints").size(), 3u);
+  EXPECT_EQ(doc["mimic_joints"][0].at("joint"), "right_finger_tip_joint");
+  EXPECT_EQ(doc["mimic_joints"][0].at("master"), "right_finger_bottom_joint");
+  EXPECT_EQ(doc["mimic_joints"][0].at("coordinate"), 6);
+  EXPECT_EQ(doc.at("joints").size(), 7u);
+  EXPECT_EQ(doc.at("bodies").size(), 10u);
+}
+
+TEST_F(CliReal, InfoSaysTheRootIsFixedAndNotesItsInertiaOnce) {
+  const Outcome r = run({"info", real + "erd_anymal_b.urdf"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("root:        base (fixed; it and the links welded to it hold 16.84350876 "
+                       "kg, which does not enter the dynamics: a floating-base robot is loaded "
+                       "with its root held fixed)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("note: root link 'base': inertia tensor violates the triangle inequality"),
+            std::string::npos);
+  EXPECT_EQ(r.err, "");  // no warning on stderr
+  const Outcome e = run({"eval", real + "erd_anymal_b.urdf"});
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_EQ(e.err, "");  // the root's inertia is not repeated by every command
+}
+
+TEST_F(CliReal, EveryProblemOfAFileOnItsOwnLineWithTheFlagsThatFixIt) {
+  const Outcome r = run({"info", real + "erd_romeo.urdf"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "");
+  const std::vector<std::string> l = lines_of(r.err);
+  ASSERT_EQ(l.size(), 3u) << r.err;
+  EXPECT_EQ(l[0], "error: " + real +
+                      "erd_romeo.urdf: link 'RShoulderYawLink': inertia tensor violates the "
+                      "triangle inequality (principal moments 0.000661782 + 0.000679363 < "
+                      "0.00656531) (to accept it knowingly: --allow-nonphysical)");
+  EXPECT_EQ(l[1].rfind("error: " + real + "erd_romeo.urdf: link 'RElbowYawLink': ", 0), 0u);
+  EXPECT_EQ(l[2], "error: " + real +
+                      "erd_romeo.urdf: joints 'LHand', 'RHand': move no mass or inertia that the "
+                      "joints before them do not, so M(q) is singular; lock them: --lock LHand=0 "
+                      "--lock RHand=0");
+  // exactly those fixes load it; check passes
+  const Outcome c = run({"check", real + "erd_romeo.urdf", "--allow-nonphysical", "--lock",
+                         "LHand=0", "--lock", "RHand=0", "--samples", "3"});
+  EXPECT_EQ(c.code, 0) << c.out << c.err;
+}
+
+TEST_F(CliReal, FloatingJointSaysHowToLoadTheRobotWithItsRootFixed) {
+  const Outcome r = run({"info", std::string(ELDYN_TEST_DATA_DIR) + "/bad/floating.urdf"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "error: " + std::string(ELDYN_TEST_DATA_DIR) +
+                       "/bad/floating.urdf: joint 'base_joint': type 'floating' (a free-flying "
+                       "base): eldyn models fixed-base robots; to load the tree below it with its "
+                       "root fixed, make its child 'base' the root (--root base)\n");
+  const Outcome ok =
+      run({"info", std::string(ELDYN_TEST_DATA_DIR) + "/bad/floating.urdf", "--root", "base"});
+  // the floating joint is above the new root: base alone has no moving joint
+  EXPECT_EQ(ok.code, 2);
+  EXPECT_NE(ok.err.find("the model has no moving joint"), std::string::npos) << ok.err;
+}
+
+}  // namespace
