@@ -212,13 +212,12 @@ std::string json_report(const Model& m) {
                       {"coordinate", mm.coordinate},
                       {"gain", mm.gain},
                       {"total_offset", mm.total_offset}});
-  j["mimic_joints"] = mimics;
-  j["root_mass"] = m.root_inertia().mass;
-  j["root_note"] = m.root_note();
   for (const Frame& f : m.frames()) frames.push_back(frame_json(m, f));
   for (int f : tip_frames(m)) tip.push_back(m.frames()[static_cast<size_t>(f)].name);
   j["joints"] = joints, j["bodies"] = bodies, j["total_mass"] = total;
-  j["frames"] = frames, j["tips"] = tip, j["warnings"] = m.warnings();
+  j["frames"] = frames, j["tips"] = tip;
+  j["mimic_joints"] = mimics, j["root_mass"] = m.root_inertia().mass;
+  j["root_note"] = m.root_note(), j["warnings"] = m.warnings();
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
