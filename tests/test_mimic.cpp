@@ -228,13 +228,16 @@ TEST_P(MimicRandom, IdentitiesHoldOnBothPaths) {
   Data d(r.reduced);
   for (int sample = 0; sample < 3; ++sample) {
     const eldyn::testing::State s = eldyn::testing::random_state(r.reduced, rng);
-    for (auto path : {eldyn::identities::Path::recursive, eldyn::identities::Path::lagrange})
-      for (const eldyn::identities::Property& p : eldyn::identities::properties()) {
-        const double e = p.error(r.reduced, d, s, path);
-        EXPECT_TRUE(eldyn::identities::passes(p, e))
-            << p.name << " on the " << eldyn::identities::to_string(path) << " path: " << e
-            << " (seed " << GetParam() << ", sample " << sample << ")";
-      }
+    const auto& props = eldyn::identities::properties();
+    for (auto path : {eldyn::identities::Path::recursive, eldyn::identities::Path::lagrange}) {
+      const std::vector<eldyn::identities::Measurement> mm =
+          eldyn::identities::measure(props, r.reduced, d, s, path);
+      for (size_t i = 0; i < props.size(); ++i)
+        EXPECT_TRUE(eldyn::identities::passes(props[i], mm[i]))
+            << props[i].name << " on the " << eldyn::identities::to_string(path)
+            << " path: " << mm[i].error << " > " << mm[i].tolerance << " (seed " << GetParam()
+            << ", sample " << sample << ")";
+    }
   }
 }
 

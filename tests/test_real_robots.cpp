@@ -146,13 +146,15 @@ TEST_P(RealRobot, IdentitiesHoldOnBothPaths) {
   std::mt19937_64 rng(7);
   for (int sample = 0; sample < 3; ++sample) {
     const eldyn::testing::State s = eldyn::testing::random_state(m, rng);
-    for (auto path : {eldyn::identities::Path::recursive, eldyn::identities::Path::lagrange})
-      for (const eldyn::identities::Property& p : eldyn::identities::properties()) {
-        const double e = p.error(m, d, s, path);
-        EXPECT_TRUE(eldyn::identities::passes(p, e))
-            << f.file << ": " << p.name << " on the " << eldyn::identities::to_string(path)
-            << " path: " << e << " (sample " << sample << ")";
-      }
+    const auto& props = eldyn::identities::properties();
+    for (auto path : {eldyn::identities::Path::recursive, eldyn::identities::Path::lagrange}) {
+      const std::vector<eldyn::identities::Measurement> mm =
+          eldyn::identities::measure(props, m, d, s, path);
+      for (size_t i = 0; i < props.size(); ++i)
+        EXPECT_TRUE(eldyn::identities::passes(props[i], mm[i]))
+            << f.file << ": " << props[i].name << " on the " << eldyn::identities::to_string(path)
+            << " path: " << mm[i].error << " > " << mm[i].tolerance << " (sample " << sample << ")";
+    }
   }
 }
 
