@@ -405,3 +405,32 @@ TEST(MimicUrdf, TheFullModelHasEveryJoint) {
 }
 
 }  // namespace
+
+namespace {
+
+// The energy of the unactuated, frictionless gripper arm is conserved by RK45 on the reduced
+// model: the mimic finger's kinetic and potential energy are in E, its dynamics in qdd.
+TEST(MimicSimulation, EnergyIsConservedOnThePandaWithItsMimicFinger) {
+  const Model m = eldyn::load_urdf(urdfs + "/panda_with_hand.urdf");
+  eldyn::simulation::Options o;
+  o.integrator = eldyn::simulation::Integrator::rk45;
+  o.dt = 0.01;
+  o.duration = 2;
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  o.friction = false;
+  o.position_limits = eldyn::simulation::LimitMode::ignore;
+  eldyn::simulation::Simulator sim(m, o);
+  Eigen::VectorXd q0(8), qd0(8);
+  q0 << 0.1, -0.3, 0.2, -1.8, 0.1, 1.5, 0.4, 0.02;
+  qd0 << 0.5, -0.4, 0.3, 0.2, -0.6, 0.4, 0.8, 0.05;
+  double E0 = 0, drift = 0, scale = 0;
+  sim.run(q0, qd0, [&](const eldyn::simulation::Sample& s) {
+    if (s.t == 0) E0 = s.energy;
+    drift = std::max(drift, std::abs(s.energy - E0));
+    scale = std::max({scale, std::abs(E0), s.kinetic_energy});
+  });
+  EXPECT_LT(drift / scale, 1e-8);
+}
+
+}  // namespace
