@@ -419,12 +419,14 @@ void ModelBuilder::check_nonsingular(const Model& model, const BuildOptions& opt
     q[i] =
         std::clamp(0.3 + 0.17 * i, L.has_position ? L.lower : -1e9, L.has_position ? L.upper : 1e9);
   }
-  const Eigen::MatrixXd G = model.coordinate_map();
-  const Eigen::VectorXd q_bodies = G * q + model.coordinate_offset();
+  // (G only with mimic joints: without, M = M_bodies, and no O(n^3) product for a long chain)
+  const bool mimic = model.has_mimic_joints();
+  const Eigen::MatrixXd G = mimic ? model.coordinate_map() : Eigen::MatrixXd();
+  const Eigen::VectorXd q_bodies = mimic ? Eigen::VectorXd(G * q + model.coordinate_offset()) : q;
   detail::Workspace w(nb);
-  Eigen::MatrixXd M_bodies(nb, nb);
-  kernels::active().mass_matrix(model.tree(), w, q_bodies.data(), M_bodies.data());
-  const Eigen::MatrixXd M = G.transpose() * M_bodies * G;
+  Eigen::MatrixXd M(nb, nb);
+  kernels::active().mass_matrix(model.tree(), w, q_bodies.data(), M.data());
+  if (mimic) M = G.transpose() * M * G;
   if (!M.allFinite()) {
     problems.push_back(source_ +
                        ": M(q) overflows double precision: a mass, an inertia or a "
