@@ -132,6 +132,7 @@ class Reader {
     b.set_source(src_, "MJCF");
     b.set_gravity(gravity());
     for (const std::string& w : compiler_warnings) b.add_warning(src_ + ": MuJoCo: " + w);
+    warn_ignored_constraints(b);
     for (int body = 1; body < m_.nbody; ++body) add_body(b, body);
     return b.build(options_.build);
   }
@@ -209,6 +210,37 @@ class Reader {
     return Pose(Eigen::AngleAxisd(value, axis_of(j)));
   }
 
+  // The active joint equality that couples joint j to another (<equality><joint joint1="j"
+  // joint2="k" polycoef="c0 c1 0 0 0"/>): q_j - q0_j = c0 + c1 (q_k - q0_k), linear; -1 if none.
+  int joint_equality(int j) const {
+    for (int e = 0; e < m_.neq; ++e)
+      if (m_.eq_active[e] && m_.eq_type[e] == mjEQ_JOINT && m_.eq_obj1id[e] == j && is_linear(e))
+        return e;
+    return -1;
+  }
+  bool is_linear(int e) const {
+    const mjtNum* c = m_.eq_data + mjNEQDATA * e;
+    return c[2] == 0 && c[3] == 0 && c[4] == 0;
+  }
+
+  // What eldyn does not model is said: other equality constraints, nonlinear joint couplings,
+  // tendons.
+  void warn_ignored_constraints(ModelBuilder& b) const {
+    for (int e = 0; e < m_.neq; ++e) {
+      if (!m_.eq_active[e]) continue;
+      if (m_.eq_type[e] == mjEQ_JOINT && is_linear(e)) continue;
+      const std::string what = m_.eq_type[e] == mjEQ_JOINT
+                                   ? "a joint coupling with a nonlinear polycoef"
+                                   : "an equality constraint (connect, weld, tendon or distance)";
+      b.add_warning(src_ + ": equality " + std::to_string(e) + ": " + what +
+                    " is not modelled by eldyn (a tree with linear joint couplings only); "
+                    "ignored");
+    }
+    if (m_.ntendon > 0)
+      b.add_warning(src_ + ": " + std::to_string(m_.ntendon) +
+                    " tendon(s) not modelled by eldyn; ignored");
+  }
+
   // The JointSpec of MuJoCo joint j, its frame at `placement` (before the joint's reference):
   // type, axis, armature, damping, frictionloss, limits; a locked joint is fixed at its value.
   JointSpec joint_spec(int j, const Pose& placement) const {
@@ -236,6 +268,20 @@ class Reader {
       s.limits.has_position = true;
       s.limits.lower = m_.jnt_range[2 * j];
       s.limits.upper = m_.jnt_range[2 * j + 1];
+    }
+    // a linear joint equality makes j a mimic joint: q_j = c1 q_k + (q0_j + c0 - c1 q0_k)
+    if (const int e = joint_equality(j); e >= 0) {
+      const mjtNum* c = m_.eq_data + mjNEQDATA * e;
+      const int k = m_.eq_obj2id[e];
+      if (k < 0) {  // joint2 absent: q_j held at q0_j + c0
+        s.type = JointKind::fixed;
+        s.placement = s.placement * motion(j, q0 + c[0]);
+        return s;
+      }
+      const double q0k = m_.qpos0[m_.jnt_qposadr[k]];
+      s.mimic = joint_name(k);
+      s.mimic_multiplier = c[1];
+      s.mimic_offset = q0 + c[0] - c[1] * q0k;
     }
     return s;
   }

@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <eldyn/eldyn.hpp>
 #include <functional>
 #include <initializer_list>
@@ -474,6 +475,77 @@ TEST(MjcfInline, JointSpringIsAWarning) {
   EXPECT_EQ(model.warnings()[0],
             "spring.xml: joint 'j' of body 'b': stiffness 5 N m/rad (a spring) is not modelled by "
             "eldyn; ignored");
+}
+
+// A two-finger gripper on an arm joint: the right finger is coupled to the left by a linear
+// joint equality (MJCF's mimic), with joint references, so q_r = -q_l + 0.01 in qpos.
+const char* kGripper = R"(<mujoco model="gripper"><worldbody>
+  <body name="arm" pos="0 0 0.5"><joint name="shoulder" axis="0 1 0" ref="0.2"/>
+    <geom type="capsule" fromto="0 0 0 0.4 0 0" size="0.03" mass="2"/>
+    <body name="left" pos="0.4 0.02 0"><joint name="fl" type="slide" axis="0 1 0" ref="0.01"/>
+      <geom type="box" size="0.01 0.005 0.02" mass="0.1" pos="0.02 0 0"/></body>
+    <body name="right" pos="0.4 -0.02 0"><joint name="fr" type="slide" axis="0 -1 0"/>
+      <geom type="box" size="0.01 0.005 0.02" mass="0.15" pos="0.02 0 0.01"/></body>
+  </body></worldbody>
+  <equality><joint joint1="fr" joint2="fl" polycoef="0.01 -1 0 0 0"/></equality>
+  <tendon><fixed name="t"><joint joint="fl" coef="1"/></fixed></tendon>
+</mujoco>)";
+
+TEST(MjcfInline, LinearJointEqualityIsAMimicJointCheckedAgainstMuJoCo) {
+  const Model model = eldyn::load_mjcf_string(kGripper, {}, "gripper.xml");
+  ASSERT_EQ(model.n(), 2);
+  ASSERT_EQ(model.mimic_joints().size(), 1u);
+  const eldyn::Mimic& m = model.mimic_joints()[0];
+  EXPECT_EQ(m.joint, "fr");
+  EXPECT_EQ(m.master, "fl");
+  EXPECT_DOUBLE_EQ(m.multiplier, -1);
+  EXPECT_DOUBLE_EQ(m.offset, 0.01 + 0.01);  // q0_r + c0 - c1 q0_l
+  ASSERT_EQ(model.warnings().size(), 1u);
+  EXPECT_EQ(model.warnings()[0], "gripper.xml: 1 tendon(s) not modelled by eldyn; ignored");
+  // MuJoCo on the same file, at qpos = G q + b: M = G^T M_mj G, tau = G^T rne_mj(G q + b, G qd,
+  // G qdd)
+  char err[500] = "";
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  mj_makeEmptyFileVFS(&vfs, "g.xml", static_cast<int>(std::strlen(kGripper)));
+  std::memcpy(vfs.filedata[0], kGripper, std::strlen(kGripper));
+  mjModel* mm = mj_loadXML("g.xml", &vfs, err, sizeof err);
+  ASSERT_NE(mm, nullptr) << err;
+  mjData* md = mj_makeData(mm);
+  const Eigen::MatrixXd G = model.coordinate_map();
+  const Eigen::VectorXd b = model.coordinate_offset();
+  eldyn::Data data(model);
+  const Eigen::Vector2d q(0.3, 0.015), qd(-0.7, 0.2), qdd(1.1, -0.4);
+  const Eigen::VectorXd qf = G * q + b, qdf = G * qd, qddf = G * qdd;
+  for (int i = 0; i < 3; ++i) {
+    md->qpos[i] = qf[i];
+    md->qvel[i] = qdf[i];
+  }
+  mj_forward(mm, md);  // positions, velocities, M (mj_crb); then the acceleration for mj_rne
+  for (int i = 0; i < 3; ++i) md->qacc[i] = qddf[i];
+  Eigen::MatrixXd Mf(3, 3);
+  mj_fullM(mm, Mf.data(), md->qM);  // symmetric: row or column order alike
+  Eigen::VectorXd rne(3);
+  mj_rne(mm, md, 1, rne.data());
+  // armature 0; MuJoCo's damping 0: rne = M qdd + bias
+  eldyn::recursive::mass_matrix(model, data, q);
+  EXPECT_LT((data.M - G.transpose() * Mf * G).norm() / Mf.norm(), 1e-12);
+  eldyn::recursive::inverse_dynamics(model, data, q, qd, qdd);
+  EXPECT_LT((data.tau - G.transpose() * rne).norm() / rne.norm(), 1e-12);
+  mj_deleteData(md);
+  mj_deleteModel(mm);
+  mj_deleteVFS(&vfs);
+}
+
+TEST(MjcfInline, OtherEqualityConstraintsAreWarnedAbout) {
+  std::string xml = kGripper;
+  xml.replace(xml.find("polycoef=\"0.01 -1 0 0 0\""), 24, "polycoef=\"0 -1 0.5 0 0\"");
+  const Model model = eldyn::load_mjcf_string(xml, {}, "gripper.xml");
+  EXPECT_EQ(model.n(), 3);  // the nonlinear coupling is not a mimic joint
+  ASSERT_GE(model.warnings().size(), 1u);
+  EXPECT_EQ(model.warnings()[0],
+            "gripper.xml: equality 0: a joint coupling with a nonlinear polycoef is not modelled "
+            "by eldyn (a tree with linear joint couplings only); ignored");
 }
 
 TEST(MjcfInline, UnnamedBodiesAndJointsGetTheirIndex) {
