@@ -51,7 +51,12 @@ Result compute(const Model& model, const EvalOptions& o) {
       data.tau = data.M * r.qdd + data.C * r.qd + data.g + data.tau_f;
     }
   } else {
-    recursive::compute_all(model, data, r.q, r.qd);
+    // recursive::compute_all without the n^3 tensor unless it is asked for (8 GB at n = 1000)
+    recursive::mass_matrix(model, data, r.q);
+    recursive::gravity(model, data, r.q);
+    recursive::mass_matrix_dot(model, data, r.q, r.qd);
+    friction_torque(model, r.qd, data.tau_f);
+    if (o.christoffel) recursive::christoffel(model, data, r.q);
     rnea(model, data, r.q, r.qd, r.qdd);
   }
   r.M = data.M;
