@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <eldyn/eldyn.hpp>
+#include <eldyn/io/urdf.hpp>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -37,12 +39,11 @@ Results compute(const eldyn::Model& model, eldyn::Data& data,
   return r;
 }
 
-TEST(Threads, SharedModelOwnDataSameBitsAsOneThread) {
-  std::mt19937_64 rng(21);
-  const eldyn::Model model = eldyn::testing::random_robot(rng, {.min_joints = 8, .max_joints = 8});
+// Four threads at once, each with its own Data, against one thread alone afterwards.
+void expect_same_bits_in_every_thread(const eldyn::Model& model, std::mt19937_64& rng,
+                                      const std::string& name) {
   std::vector<eldyn::testing::State> states;
   for (int s = 0; s < 20; ++s) states.push_back(eldyn::testing::random_state(model, rng));
-  // four threads at once, each with its own Data, against one thread alone afterwards
   constexpr int kThreads = 4;
   std::vector<Results> results(kThreads);
   std::vector<std::thread> threads;
@@ -59,8 +60,23 @@ TEST(Threads, SharedModelOwnDataSameBitsAsOneThread) {
     ASSERT_EQ(r.values.size(), reference.values.size());
     for (size_t k = 0; k < r.values.size(); ++k)
       EXPECT_TRUE(r.values[k] == reference.values[k])
-          << model.name() << " seed 21, thread " << t << ", result " << k;
+          << name << ", thread " << t << ", result " << k;
   }
+}
+
+TEST(Threads, SharedModelOwnDataSameBitsAsOneThread) {
+  std::mt19937_64 rng(21);
+  const eldyn::Model model = eldyn::testing::random_robot(rng, {.min_joints = 8, .max_joints = 8});
+  expect_same_bits_in_every_thread(model, rng, "random robot, seed 21");
+}
+
+TEST(Threads, SharedMimicModelOwnDataSameBitsAsOneThread) {
+  // the full model inside is shared too; each Data has its own full-model Data
+  std::mt19937_64 rng(22);
+  const eldyn::Model model =
+      eldyn::load_urdf(std::string(ELDYN_TEST_DATA_DIR) + "/real/kortex_gen3_2f85.urdf");
+  ASSERT_TRUE(model.has_mimic_joints());
+  expect_same_bits_in_every_thread(model, rng, "kortex_gen3_2f85.urdf, seed 22");
 }
 
 }  // namespace
