@@ -48,6 +48,7 @@ if(TARGET eldyn_symbolic)
   target_compile_options(eldyn_symbolic_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
   target_compile_definitions(eldyn_symbolic_tests PRIVATE
     ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    ELDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     ELDYN_CLI="$<$<TARGET_EXISTS:eldyn_cli>:$<TARGET_FILE:eldyn_cli>>")
   if(TARGET eldyn_cli)
     add_dependencies(eldyn_symbolic_tests eldyn_cli)

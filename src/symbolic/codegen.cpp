@@ -650,6 +650,10 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
     throw ArgumentError("codegen: name '" + name + "' is not a C identifier");
   if (d.symbolic_parameters)
     throw ArgumentError("codegen: the derivation has symbolic parameters (numbers needed)");
+  if (model.has_mimic_joints() || d.n != model.n())
+    throw ArgumentError(
+        "codegen: the derivation is not of this model (or the model has mimic "
+        "joints, which the symbolic engine does not derive)");
   const size_t n = static_cast<size_t>(d.n);
   // the variables, outermost first: qdd, qd, the Coulomb indicators, then joint by joint
   std::vector<Variable> qdd, qd, coulomb, joints;

@@ -238,6 +238,21 @@ TEST(Symbolic, IdentitiesHoldExactly) {
   }
 }
 
+TEST(Symbolic, MimicModelsAreRefusedNamingTheJoint) {
+  const std::string path = std::string(ELDYN_TEST_DATA_DIR) + "/urdf/panda_with_hand.urdf";
+  const eldyn::Model m = eldyn::load_model(path);
+  ASSERT_TRUE(m.has_mimic_joints());
+  try {
+    eldyn::symbolic::derive(m);
+    ADD_FAILURE() << "no error";
+  } catch (const eldyn::ArgumentError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path +
+                  ": joint 'panda_finger_joint2' is a mimic joint: the symbolic engine derives "
+                  "models without mimic joints (lock the mimic joints to derive the rest)");
+  }
+}
+
 TEST(Symbolic, PumaJointSumsAndStructure) {
   const eldyn::Model model = eldyn::load_model(kModels + "/puma560.yaml");
   const Derivation d = eldyn::symbolic::derive(model);
