@@ -255,48 +255,54 @@ constexpr unsigned kAll = M | dM | christoffel_symbols | C | Mdot | g | tau_f;
 
 }  // namespace
 
-void mass_matrix(const Model& model, Data& data, const VectorRef& q) {
+// f on the full model at q_b (and qd_b), then the outputs reduced
+template <class F>
+void on_full(const Model& model, Data& data, const VectorRef& q, unsigned outputs, F f) {
   MimicWork& w = work(model, data, q);
-  eldyn::lagrange::mass_matrix(model.full_model(), w.full, w.q);
-  reduce_outputs(model, data, M);
+  f(model.full_model(), w.full, w.q);
+  reduce_outputs(model, data, outputs);
+}
+template <class F>
+void on_full(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
+             unsigned outputs, F f) {
+  MimicWork& w = work(model, data, q, qd);
+  f(model.full_model(), w.full, w.q, w.qd);
+  reduce_outputs(model, data, outputs);
+}
+
+void mass_matrix(const Model& model, Data& data, const VectorRef& q) {
+  on_full(model, data, q, M, [](auto&... a) { eldyn::lagrange::mass_matrix(a...); });
 }
 
 void mass_matrix_derivatives(const Model& model, Data& data, const VectorRef& q) {
-  MimicWork& w = work(model, data, q);
-  eldyn::lagrange::mass_matrix_derivatives(model.full_model(), w.full, w.q);
-  reduce_outputs(model, data, M | dM);
+  on_full(model, data, q, M | dM,
+          [](auto&... a) { eldyn::lagrange::mass_matrix_derivatives(a...); });
 }
 
 void christoffel(const Model& model, Data& data, const VectorRef& q) {
-  MimicWork& w = work(model, data, q);
-  eldyn::lagrange::christoffel(model.full_model(), w.full, w.q);
-  reduce_outputs(model, data, M | dM | christoffel_symbols);
+  on_full(model, data, q, M | dM | christoffel_symbols,
+          [](auto&... a) { eldyn::lagrange::christoffel(a...); });
 }
 
 void coriolis_matrix(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
-  MimicWork& w = work(model, data, q, qd);
-  eldyn::lagrange::coriolis_matrix(model.full_model(), w.full, w.q, w.qd);
-  reduce_outputs(model, data, M | dM | christoffel_symbols | C);
+  on_full(model, data, q, qd, M | dM | christoffel_symbols | C,
+          [](auto&... a) { eldyn::lagrange::coriolis_matrix(a...); });
 }
 
 void alternative_coriolis_matrix(const Model& model, Data& data, const VectorRef& q,
                                  const VectorRef& qd) {
   // C' is linear in dM/dq and qd: C' = G^T C'_bodies(G qd) G
-  MimicWork& w = work(model, data, q, qd);
-  eldyn::lagrange::alternative_coriolis_matrix(model.full_model(), w.full, w.q, w.qd);
-  reduce_outputs(model, data, M | dM | C);
+  on_full(model, data, q, qd, M | dM | C,
+          [](auto&... a) { eldyn::lagrange::alternative_coriolis_matrix(a...); });
 }
 
 void mass_matrix_dot(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
-  MimicWork& w = work(model, data, q, qd);
-  eldyn::lagrange::mass_matrix_dot(model.full_model(), w.full, w.q, w.qd);
-  reduce_outputs(model, data, M | dM | Mdot);
+  on_full(model, data, q, qd, M | dM | Mdot,
+          [](auto&... a) { eldyn::lagrange::mass_matrix_dot(a...); });
 }
 
 void gravity(const Model& model, Data& data, const VectorRef& q) {
-  MimicWork& w = work(model, data, q);
-  eldyn::lagrange::gravity(model.full_model(), w.full, w.q);
-  reduce_outputs(model, data, g);
+  on_full(model, data, q, g, [](auto&... a) { eldyn::lagrange::gravity(a...); });
 }
 
 double potential_energy(const Model& model, Data& data, const VectorRef& q) {
@@ -317,9 +323,7 @@ void generalized_forces(const Model& model, Data& data, const VectorRef& q,
 }
 
 void compute_all(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
-  MimicWork& w = work(model, data, q, qd);
-  eldyn::lagrange::compute_all(model.full_model(), w.full, w.q, w.qd);
-  reduce_outputs(model, data, kAll);
+  on_full(model, data, q, qd, kAll, [](auto&... a) { eldyn::lagrange::compute_all(a...); });
 }
 
 void inverse_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli_runner.hpp"  // scratch files
+#include "model_error.hpp"
 
 namespace {
 
@@ -20,16 +21,7 @@ const std::string formats_read =
 using eldyn::testing::cli::scratch_file;
 using eldyn::testing::cli::slurp;
 
-// The message of the ModelError that f throws ("" when it throws none).
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const eldyn::ModelError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no ModelError thrown";
-  return "";
-}
+using eldyn::testing::error_of;
 
 const std::string mujoco_text =
     "<mujoco model=\"m\"><worldbody><body name=\"b\"><joint name=\"j\" axis=\"0 1 0\"/>"

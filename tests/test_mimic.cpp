@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 
+#include "model_error.hpp"
 #include "random_robot.hpp"
 
 namespace {
@@ -274,15 +275,7 @@ std::string gripper_urdf(const std::string& mimic, const std::string& extra = ""
          mimic + R"(</joint>)" + extra + R"(</robot>)";
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const eldyn::ModelError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no ModelError thrown";
-  return "";
-}
+using eldyn::testing::error_of;
 
 TEST(MimicUrdf, GripperHasThreeCoordinatesAndFollowsTheMultiplier) {
   const Model m = eldyn::load_urdf_string(

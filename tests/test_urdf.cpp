@@ -9,6 +9,8 @@
 #include <initializer_list>
 #include <string>
 
+#include "model_error.hpp"
+
 namespace {
 
 const std::string models = ELDYN_MODELS_DIR;
@@ -21,16 +23,7 @@ double total_mass(const eldyn::Model& model) {
   return m;
 }
 
-// The message of the ModelError that f throws ("" when it throws none).
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const eldyn::ModelError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no ModelError thrown";
-  return "";
-}
+using eldyn::testing::error_of;
 
 void expect_contains(const std::string& message, std::initializer_list<const char*> parts) {
   for (const char* part : parts)

@@ -27,6 +27,7 @@
 
 #include "cli_runner.hpp"
 #include "expect.hpp"
+#include "model_error.hpp"
 
 namespace {
 
@@ -42,16 +43,7 @@ const std::string mjcf = data + "/mjcf";
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// The message of the ModelError that f throws ("" when it throws none).
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const eldyn::ModelError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no ModelError thrown";
-  return "";
-}
+using eldyn::testing::error_of;
 
 void expect_contains(const std::string& message, std::initializer_list<std::string> parts) {
   for (const std::string& part : parts)
