@@ -306,7 +306,7 @@ PathScales path_scales(const Model& model, Data& data, const State& state,
   PathScales k;
   // rho: the farthest body origin or centre of mass; m: the moving mass
   forward_kinematics(model, data, s.q);
-  for (int i = 0; i < model.n(); ++i) {
+  for (int i = 0; i < model.num_bodies(); ++i) {
     const size_t b = static_cast<size_t>(i);
     k.reach = std::max({k.reach, data.X_world[b].translation().norm(), data.com_world[b].norm()});
     k.mass += model.body(i).inertia.mass;

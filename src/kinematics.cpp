@@ -65,12 +65,12 @@ Pose frame_pose(const Model& model, Data& data, const VectorRef& q, int frame) {
 
 std::vector<int> tip_frames(const Model& model) {
   // the leaf bodies: no body has them as parent
-  std::vector<char> leaf(static_cast<size_t>(model.n()), 1);
-  for (int i = 0; i < model.n(); ++i)
+  std::vector<char> leaf(static_cast<size_t>(model.num_bodies()), 1);
+  for (int i = 0; i < model.num_bodies(); ++i)
     if (model.parent(i) >= 0) leaf[static_cast<size_t>(model.parent(i))] = 0;
   // per leaf body: its welded frames, else its own frame
-  std::vector<std::vector<int>> welded(static_cast<size_t>(model.n()));
-  std::vector<int> own(static_cast<size_t>(model.n()), -1);
+  std::vector<std::vector<int>> welded(static_cast<size_t>(model.num_bodies()));
+  std::vector<int> own(static_cast<size_t>(model.num_bodies()), -1);
   const std::vector<Frame>& frames = model.frames();
   for (size_t f = 0; f < frames.size(); ++f) {
     const int b = frames[f].body;
@@ -81,7 +81,7 @@ std::vector<int> tip_frames(const Model& model) {
       welded[static_cast<size_t>(b)].push_back(static_cast<int>(f));
   }
   std::vector<int> tips;
-  for (int b = 0; b < model.n(); ++b) {
+  for (int b = 0; b < model.num_bodies(); ++b) {
     const size_t s = static_cast<size_t>(b);
     if (!welded[s].empty())
       tips.insert(tips.end(), welded[s].begin(), welded[s].end());

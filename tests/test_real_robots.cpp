@@ -230,6 +230,15 @@ TEST(RealRobotMessages, MimicFingersOfTheGen3LiteFollowTheirMaster) {
         << mm.joint;
 }
 
+TEST(RealRobotMessages, TipFramesOfAMimicModelIncludeTheMimicFingers) {
+  // the leaf bodies of a model with mimic joints are counted over every body, not over q
+  const eldyn::Model m = eldyn::load_urdf(real + "kortex_gen3_lite.urdf");
+  std::vector<std::string> tips;
+  for (int f : eldyn::tip_frames(m)) tips.push_back(m.frames()[static_cast<size_t>(f)].name);
+  EXPECT_NE(std::find(tips.begin(), tips.end(), "left_finger_dist_link"), tips.end());
+  EXPECT_NE(std::find(tips.begin(), tips.end(), "right_finger_dist_link"), tips.end());
+}
+
 TEST(RealRobotMessages, TheTipsDropASubTreeWithAWarning) {
   eldyn::UrdfOptions o;
   o.tips = {"panda_link7"};
