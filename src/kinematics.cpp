@@ -208,9 +208,10 @@ void com_jacobians(const Model& model, Data& data, const VectorRef& q) {
 void point_jacobian(const Model& model, Data& data, const VectorRef& q, int body,
                     const Eigen::Vector3d& p_world, Eigen::Ref<Matrix6X> J) {
   check_point_query(model, data, body, J);
-  check_vector("q", q, model.n());
-  if (model.has_mimic_joints()) [[unlikely]]
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_vector("q", q, model.n());  // (forward_kinematics checks it on the other path)
     return mimic::point_jacobian(model, data, q, body, p_world, J);
+  }
   forward_kinematics(model, data, q);
   detail::point_jacobian(model, data, body, p_world, J);
 }
@@ -219,9 +220,10 @@ void point_jacobian_derivative(const Model& model, Data& data, const VectorRef& 
                                const Eigen::Vector3d& p_world, int k, Eigen::Ref<Matrix6X> dJ) {
   check_point_query(model, data, body, dJ);
   check_index("k", k, model.n());
-  check_vector("q", q, model.n());
-  if (model.has_mimic_joints()) [[unlikely]]
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_vector("q", q, model.n());  // (forward_kinematics checks it on the other path)
     return mimic::point_jacobian_derivative(model, data, q, body, p_world, k, dJ);
+  }
   forward_kinematics(model, data, q);
   detail::point_jacobian_derivative(model, data, body, p_world, k, dJ);
 }
@@ -230,9 +232,10 @@ void point_jacobian_dot(const Model& model, Data& data, const VectorRef& q, cons
                         int body, const Eigen::Vector3d& p_world, Eigen::Ref<Matrix6X> Jdot) {
   check_point_query(model, data, body, Jdot);
   check_vector("qd", qd, model.n());
-  check_vector("q", q, model.n());
-  if (model.has_mimic_joints()) [[unlikely]]
+  if (model.has_mimic_joints()) [[unlikely]] {
+    check_vector("q", q, model.n());  // (forward_kinematics checks it on the other path)
     return mimic::point_jacobian_dot(model, data, q, qd, body, p_world, Jdot);
+  }
   forward_kinematics(model, data, q);
   detail::point_jacobian_dot(model, data, body, p_world, qd, Jdot);
 }

@@ -133,9 +133,6 @@ Body body_of(const LinkSpec& link, int parent, const Pose& X, const BuildOptions
   return b;
 }
 
-// What ends the message of a non-physical inertia (and tells it from the fatal problems).
-constexpr const char* kNonphysicalMark = " (to accept it knowingly: ";
-
 // The problems as one message, one line each.
 std::string lines(const std::vector<std::string>& problems) {
   std::string s;
@@ -222,13 +219,10 @@ Model ModelBuilder::build(const BuildOptions& options) const {
   model.gravity_ = gravity_;
   // every problem of the links at once; then those of the mimic joints and of M
   std::vector<std::string> problems;
+  size_t nonphysical = 0;  // of the problems: a non-physical inertia (finite) still lets M be
+                           // checked, so its problems come with M's
   const std::vector<std::vector<int>> children =
-      check_links(options, length, model.warnings_, problems);
-  // a non-physical inertia (finite) still lets M be checked: its problems come with M's
-  const size_t nonphysical =
-      static_cast<size_t>(std::count_if(problems.begin(), problems.end(), [](const std::string& p) {
-        return p.find(kNonphysicalMark) != std::string::npos;
-      }));
+      check_links(options, length, model.warnings_, problems, nonphysical);
   if (problems.size() > nonphysical) throw ModelError(lines(problems));
   place_links(children, options, model);
   if (model.num_bodies() == 0) throw ModelError(source_ + ": the model has no moving joint");
@@ -256,7 +250,8 @@ void ModelBuilder::check_root(Model& model, double length) const {
 
 std::vector<std::vector<int>> ModelBuilder::check_links(const BuildOptions& options, double length,
                                                         std::vector<std::string>& warnings,
-                                                        std::vector<std::string>& problems) const {
+                                                        std::vector<std::string>& problems,
+                                                        size_t& nonphysical) const {
   const std::string src = source_ + ": ";
   // names are unique, parents exist: children lists in insertion order (last entry: the root)
   std::map<std::string, int> index;
@@ -291,10 +286,11 @@ std::vector<std::vector<int>> ModelBuilder::check_links(const BuildOptions& opti
     if (!v.fatal.empty()) problems.push_back(src + element_of(link) + ": " + v.fatal);
     if (v.nonphysical.empty()) continue;
     const std::string msg = src + element_of(link) + ": " + v.nonphysical;
-    if (!(options.allow_nonphysical_inertia || link.allow_nonphysical_inertia))
-      problems.push_back(msg + kNonphysicalMark + allow_nonphysical_option(options.vocabulary) +
-                         ")");
-    else
+    if (!(options.allow_nonphysical_inertia || link.allow_nonphysical_inertia)) {
+      problems.push_back(
+          msg + " (to accept it knowingly: " + allow_nonphysical_option(options.vocabulary) + ")");
+      ++nonphysical;
+    } else
       warnings.push_back(msg + "; accepted as published");
   }
   return children;

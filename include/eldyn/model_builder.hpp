@@ -119,7 +119,8 @@ class ELDYN_API ModelBuilder {
   void check_root(Model& model, double length) const;
   std::vector<std::vector<int>> check_links(const BuildOptions& options, double length,
                                             std::vector<std::string>& warnings,
-                                            std::vector<std::string>& problems) const;
+                                            std::vector<std::string>& problems,
+                                            size_t& nonphysical) const;
   void place_links(const std::vector<std::vector<int>>& children, const BuildOptions& options,
                    Model& model) const;
   void resolve_mimics(Model& model, std::vector<std::string>& problems) const;

@@ -767,40 +767,32 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
     OperationCount ops;
     std::string body = fb.emit(s.outputs, ops);
     std::string what = s.what;
-    if (std::string(s.suffix) == "mass_matrix" && source != Source::closed_form) {
-      // the composite-rigid-body algorithm on symbols, when it is cheaper than the closed form
-      FunctionBuilder rb(*s.vars);
-      OperationCount rops;
-      const std::vector<std::vector<int>> Mn = crba_mass_matrix(rb, model, d);
-      std::vector<int> roots;
-      for (size_t i = 0; i < n; ++i)
-        for (size_t j = i; j < n; ++j) roots.push_back(Mn[i][j]);
-      std::string rbody = rb.emit(s.outputs, roots, rops);
-      if (source == Source::recursive || rops.adds + rops.muls < ops.adds + ops.muls) {
-        body = std::move(rbody);
-        ops = rops;
-        what += "; from the composite-rigid-body algorithm on symbols";
-      } else {
-        what += "; from the closed form";
+    // M and tau: the composite-rigid-body and the recursive Newton-Euler algorithm on symbols,
+    // when they are asked for or cheaper than the closed form
+    const std::string suffix = s.suffix;
+    if (suffix == "mass_matrix" || suffix == "inverse_dynamics") {
+      const bool crba = suffix == "mass_matrix";
+      std::string from = "; from the closed form";
+      if (source != Source::closed_form) {
+        FunctionBuilder rb(*s.vars);
+        OperationCount rops;
+        std::vector<int> roots;
+        if (crba) {
+          const std::vector<std::vector<int>> Mn = crba_mass_matrix(rb, model, d);
+          for (size_t i = 0; i < n; ++i)
+            for (size_t j = i; j < n; ++j) roots.push_back(Mn[i][j]);
+        } else {
+          roots = rnea_tau(rb, model, d);
+        }
+        std::string rbody = rb.emit(s.outputs, roots, rops);
+        if (source == Source::recursive || rops.adds + rops.muls < ops.adds + ops.muls) {
+          body = std::move(rbody);
+          ops = rops;
+          from = crba ? "; from the composite-rigid-body algorithm on symbols"
+                      : "; from the recursive Newton-Euler algorithm on symbols";
+        }
       }
-    } else if (std::string(s.suffix) == "mass_matrix") {
-      what += "; from the closed form";
-    }
-    if (std::string(s.suffix) == "inverse_dynamics" && source != Source::closed_form) {
-      // the recursive Newton-Euler algorithm on symbols, when it is cheaper than the closed form
-      FunctionBuilder rb(*s.vars);
-      OperationCount rops;
-      const std::vector<int> roots = rnea_tau(rb, model, d);
-      std::string rbody = rb.emit(s.outputs, roots, rops);
-      if (source == Source::recursive || rops.adds + rops.muls < ops.adds + ops.muls) {
-        body = std::move(rbody);
-        ops = rops;
-        what += "; from the recursive Newton-Euler algorithm on symbols";
-      } else {
-        what += "; from the closed form";
-      }
-    } else if (std::string(s.suffix) == "inverse_dynamics") {
-      what += "; from the closed form";
+      what += from;
     }
     const std::string fn = name + "_" + s.suffix;
     code.functions.push_back({fn, ops});
