@@ -9,6 +9,7 @@
 - chain<N>.urdf (N = 10, 20, 30, 40): N revolute joints about x, y, z, x, ... each 0.1 m
   above the previous one along z; link masses, centres of mass and inertias random but seeded
   and physical (positive principal moments obeying the triangle inequality, rotated).
+  `gen_models.py --chain N FILE` writes the N-DoF chain alone into FILE.
 - tree20.urdf: a branched 20-DoF tree: a 4-joint trunk t1..t4, then 4 branches a, b, c, d of
   4 joints each hanging from t4 (depth 8), written in depth-first order, axes x, y, z cycling.
 All numbers are printed with repr() (shortest round-trip) so every parser reads the same
@@ -17,6 +18,7 @@ doubles.
 import math
 import os
 import random
+import sys
 import xml.etree.ElementTree as ET
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -145,6 +147,12 @@ def tree20():
 
 
 def main():
+    # `gen_models.py --chain N FILE`: only the N-DoF chain, into FILE (the 1000-DoF chain of
+    # docs/performance.md, too large to keep in the repository)
+    if len(sys.argv) == 4 and sys.argv[1] == "--chain":
+        with open(sys.argv[3], "w") as f:
+            f.write(chain(int(sys.argv[2])))
+        return
     os.makedirs(OUT, exist_ok=True)
     for name in ("panda", "ur5", "iiwa14"):
         copy_robot(name)

@@ -23,10 +23,16 @@ endif()
 target_link_libraries(eldyn_tests PRIVATE yaml-cpp)
 gtest_discover_tests(eldyn_tests DISCOVERY_TIMEOUT 60)
 
-# The whole suite once more on every other kernel variant this machine runs (ELDYN_ISA forces
-# the variant; the unprefixed run above uses the one the dispatch chooses).
+# The whole suite once more on every kernel variant this machine runs (ELDYN_ISA forces the
+# variant; the unprefixed run above uses the one the dispatch chooses), when there is a choice:
+# a build with one variant (-DELDYN_NATIVE=ON) would run the same twice.
+set(ELDYN_TEST_VARIANTS ${ELDYN_VARIANTS})
+list(LENGTH ELDYN_VARIANTS ELDYN_VARIANT_COUNT)
+if(ELDYN_VARIANT_COUNT LESS 2)
+  set(ELDYN_TEST_VARIANTS "")
+endif()
 include(CheckCXXSourceRuns)
-foreach(v IN LISTS ELDYN_VARIANTS)
+foreach(v IN LISTS ELDYN_TEST_VARIANTS)
   eldyn_variant_traits(${v} tag flags runs)
   check_cxx_source_runs("int main() { __builtin_cpu_init(); return (${runs}) ? 0 : 1; }"
                         ELDYN_CPU_RUNS_${tag})
@@ -66,13 +72,24 @@ target_compile_definitions(eldyn_alloc_tests PRIVATE
   ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   ELDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(eldyn_alloc_tests DISCOVERY_TIMEOUT 60)
-foreach(v IN LISTS ELDYN_VARIANTS)
+foreach(v IN LISTS ELDYN_TEST_VARIANTS)
   eldyn_variant_traits(${v} tag flags runs)
   if(ELDYN_CPU_RUNS_${tag})
     gtest_discover_tests(eldyn_alloc_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "isa_${v}/"
                          PROPERTIES ENVIRONMENT ELDYN_ISA=${v})
   endif()
 endforeach()
+
+# One shared Model, several threads with their own Data: its own executable, so that the
+# ThreadSanitizer job (scripts/sanitize thread) builds only this and the library.
+add_executable(eldyn_thread_tests threads/test_threads.cpp)
+target_include_directories(eldyn_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eldyn_thread_tests PRIVATE eldyn GTest::gtest_main Threads::Threads)
+target_compile_options(eldyn_thread_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(eldyn_thread_tests PRIVATE
+  ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+  ELDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(eldyn_thread_tests DISCOVERY_TIMEOUT 60)
 
 # The library's private pieces against their references: the packed algebra against
 # spatial.hpp, the vectorized sin/cos against libm (compiled here, with the test's flags).

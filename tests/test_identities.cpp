@@ -115,9 +115,14 @@ Model random_chain(int n, std::uint64_t seed) {
   return eldyn::testing::random_robot(rng, o);
 }
 
-TEST(PathComparison, PassesOnA50And200JointChain) {
+TEST(PathComparison, PassesOnA50JointChain) {
   expect_check_passes(random_chain(50, 50), 1, 3);
-  expect_check_passes(random_chain(200, 200), 2, 1);  // the textbook path: ~1 s per state
+}
+
+// the textbook path: ~1 s per state (the sanitizer job leaves it out: 400 s there, and no code
+// that the 50-joint chain does not run)
+TEST(PathComparison, PassesOnA200JointChain) {
+  expect_check_passes(random_chain(200, 200), 2, 1);
 }
 
 // seven joints with random axes and placements, the last link tiny: M's smallest eigenvalue is

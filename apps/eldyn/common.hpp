@@ -1,7 +1,7 @@
 // Shared pieces of the eldyn command-line tool: model options, number parsing, text output.
 //
 // Every subcommand registers itself with add_<name>(app, status); its callback throws on bad
-// input (eldyn::ModelError, std::invalid_argument, CLI::Error) and main() turns the exception
+// input (eldyn::ModelError, std::invalid_argument, CLI::Error) and run() turns the exception
 // into one "error: ..." line on stderr and exit code 2. `status` receives the exit code of a
 // run that completed (0, or 1 when a check failed or a result is not finite).
 #pragma once
@@ -14,6 +14,10 @@
 #include <vector>
 
 namespace eldyn::cli {
+
+/// Parses and runs a command line (argv[0] is the program's name): the exit code, every error
+/// printed as "error: ..." lines on stderr (run.cpp).
+int run(int argc, char** argv);
 
 // --- subcommands (info.cpp, eval.cpp, check.cpp, speed.cpp, simulate.cpp, frames.cpp) ---
 void add_info(CLI::App& app, int& status);

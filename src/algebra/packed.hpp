@@ -66,11 +66,13 @@ struct ArticulatedInertia {
 static_assert(sizeof(Transform) == 7 * 32 && sizeof(BackTransform) == 4 * 32);
 static_assert(sizeof(Inertia) == 5 * 32 && sizeof(ArticulatedInertia) == 12 * 32);
 
-/// The unit vectors e_0, e_1, e_2 (constants: writing one lane of a vector in memory and
-/// reading the vector back stalls the store-to-load forwarding).
-inline constexpr Vec kUnit[3] = {{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}};
-
 inline namespace ELDYN_ISA {
+
+/// The unit vectors e_0, e_1, e_2 (constants: writing one lane of a vector in memory and
+/// reading the vector back stalls the store-to-load forwarding). In the instruction set's
+/// namespace like everything here: a compiler that keeps the array as a symbol (clang -O1) keeps
+/// one per variant.
+inline constexpr Vec kUnit[3] = {{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}};
 
 #define ELDYN_PACKED inline __attribute__((always_inline))
 

@@ -73,6 +73,85 @@ int nesting_depth(const std::string& xml, int limit) {
 
 constexpr int kMaxXmlDepth = 1000;
 
+// Breaks the shared-pointer cycles that a closed loop would leave in urdfdom's model (each link
+// of the loop owning the next as a child), which would leak the whole model. structure_problems
+// keeps loops from urdfdom; this is the second line of defence.
+void break_cycles(const urdf::ModelInterface& m) {
+  for (const auto& [name, link] : m.links_) {
+    link->child_links.clear();
+    link->child_joints.clear();
+  }
+}
+
+// break_cycles when the model is no longer needed, however the loader leaves
+struct CycleBreaker {
+  const urdf::ModelInterface& m;
+  ~CycleBreaker() { break_cycles(m); }
+};
+
+// Every place where the links and joints of <robot> do not form one tree, all at once: a joint
+// whose parent is its child, a link that is the child of two joints (a closed loop), links that
+// no root reaches (a loop of their own). Read from the XML before urdfdom sees it: urdfdom
+// links a loop into shared-pointer cycles and leaks them when it then fails (a second root).
+std::vector<std::string> structure_problems(const std::string& xml) {
+  std::vector<std::string> problems;
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) return problems;  // urdfdom says what is wrong
+  auto attribute = [](const TiXmlElement* e, const char* child, const char* name) {
+    const TiXmlElement* c = child ? e->FirstChildElement(child) : e;
+    const char* v = c ? c->Attribute(name) : nullptr;
+    return std::string(v ? v : "");
+  };
+  std::vector<std::string> links;
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l;
+       l = l->NextSiblingElement("link"))
+    links.push_back(attribute(l, nullptr, "name"));
+  std::map<std::string, std::vector<std::string>> parents;   // link -> joints it is the child of
+  std::map<std::string, std::vector<std::string>> children;  // link -> its child links
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
+    const std::string name = attribute(j, nullptr, "name"), parent = attribute(j, "parent", "link"),
+                      child = attribute(j, "child", "link");
+    if (parent.empty() || child.empty()) continue;  // urdfdom says what is missing
+    if (parent == child) {
+      problems.push_back("joint '" + name + "': its parent and its child are the same link '" +
+                         child + "'");
+      continue;
+    }
+    parents[child].push_back(name);
+    children[parent].push_back(child);
+  }
+  for (const auto& [link, joints] : parents)
+    if (joints.size() > 1)
+      problems.push_back("link '" + link + "' is the child of " + std::to_string(joints.size()) +
+                         " joints ('" + joints[0] + "', '" + joints[1] +
+                         "'): a closed kinematic loop (eldyn reads tree-shaped robots)");
+  if (!problems.empty()) return problems;
+  // reached from the roots (the links that are no joint's child), through child joints
+  std::vector<std::string> roots, stack;
+  for (const std::string& l : links)
+    if (!parents.count(l)) roots.push_back(l);
+  std::set<std::string> reached;
+  stack = roots;
+  while (!stack.empty()) {
+    const std::string l = stack.back();
+    stack.pop_back();
+    if (!reached.insert(l).second) continue;
+    for (const std::string& c : children[l]) stack.push_back(c);
+  }
+  std::string lost;
+  for (const std::string& l : links)
+    if (!reached.count(l)) lost += (lost.empty() ? "'" : ", '") + l + "'";
+  if (!lost.empty())
+    problems.push_back("link" + std::string(lost.find(',') == std::string::npos ? " " : "s ") +
+                       lost + " not connected to " +
+                       (roots.size() == 1 ? "the root link '" + roots[0] + "'" : "a root link") +
+                       " (a closed loop of joints)");
+  return problems;
+}
+
 // urdfdom's model, or ModelError "<source>: not a valid URDF: <urdfdom's errors>". urdfdom
 // ignores some failures it logs (a bad <inertial> leaves the link massless), so any logged
 // error rejects the file.
@@ -80,6 +159,8 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
   if (nesting_depth(xml, kMaxXmlDepth) > kMaxXmlDepth)
     throw ModelError(source + ": XML elements nested deeper than " + std::to_string(kMaxXmlDepth) +
                      " levels: not a robot description");
+  if (const std::vector<std::string> problems = structure_problems(xml); !problems.empty())
+    throw ModelError(source + ": " + join(problems));
   std::lock_guard<std::mutex> lock(parse_mutex);
   ErrorCollector collector;
   console_bridge::useOutputHandler(&collector);
@@ -90,61 +171,13 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
     collector.errors.push_back(e.what());
   }
   console_bridge::restorePreviousOutputHandler();
-  if (!model || !collector.errors.empty())
+  if (!model || !collector.errors.empty()) {
+    if (model) break_cycles(*model);  // a loop in a file with other errors: no leak either
     throw ModelError(source + ": not a valid URDF: " +
                      (collector.errors.empty() ? "urdfdom rejected it" : join(collector.errors)));
+  }
   return model;
 }
-
-// Every place where the links and joints do not form one tree below the root, all at once:
-// a joint whose parent is its child, a link that is the child of two joints (a closed loop),
-// links that no chain of joints connects to the root.
-std::vector<std::string> structure_problems(const urdf::ModelInterface& m) {
-  std::vector<std::string> problems;
-  std::map<std::string, std::vector<std::string>> parents;  // link -> joints it is the child of
-  for (const auto& [name, j] : m.joints_) {
-    if (j->parent_link_name == j->child_link_name)
-      problems.push_back("joint '" + name + "': its parent and its child are the same link '" +
-                         j->child_link_name + "'");
-    else
-      parents[j->child_link_name].push_back(name);
-  }
-  for (const auto& [link, joints] : parents)
-    if (joints.size() > 1)
-      problems.push_back("link '" + link + "' is the child of " + std::to_string(joints.size()) +
-                         " joints ('" + joints[0] + "', '" + joints[1] +
-                         "'): a closed kinematic loop (eldyn reads tree-shaped robots)");
-  if (!problems.empty()) return problems;
-  // reachable from the root, through child joints
-  std::set<std::string> reached;
-  std::vector<urdf::LinkConstSharedPtr> stack{m.getRoot()};
-  while (!stack.empty()) {
-    const urdf::LinkConstSharedPtr l = stack.back();
-    stack.pop_back();
-    if (!l || !reached.insert(l->name).second) continue;
-    for (const urdf::LinkSharedPtr& c : l->child_links) stack.push_back(c);
-  }
-  std::string lost;
-  for (const auto& [name, link] : m.links_)
-    if (!reached.count(name)) lost += (lost.empty() ? "'" : ", '") + name + "'";
-  if (!lost.empty())
-    problems.push_back("link" + std::string(lost.find(',') == std::string::npos ? " " : "s ") +
-                       lost + " not connected to the root link '" + m.getRoot()->name +
-                       "' (a closed loop of joints, or a second root)");
-  return problems;
-}
-
-// Breaks the shared-pointer cycles that a closed loop leaves in urdfdom's model (each link of
-// the loop owns the next as a child), which would otherwise leak the whole model.
-struct CycleBreaker {
-  const urdf::ModelInterface& m;
-  ~CycleBreaker() {
-    for (const auto& [name, link] : m.links_) {
-      link->child_links.clear();
-      link->child_joints.clear();
-    }
-  }
-};
 
 // Position of each <joint> element of <robot> in the file.
 std::map<std::string, int> joint_file_order(const std::string& xml) {
@@ -380,8 +413,6 @@ Model load_urdf_string(const std::string& xml, const UrdfOptions& options,
                        const std::string& source) {
   const urdf::ModelInterfaceSharedPtr m = parse(xml, source);
   const CycleBreaker breaker{*m};
-  if (const std::vector<std::string> problems = structure_problems(*m); !problems.empty())
-    throw ModelError(source + ": " + join(problems));
   check_option_names(*m, options, source);
   const std::string root = options.root.empty() ? m->getRoot()->name : options.root;
   // builder: name, root, source, gravity; the root's own inertia is reported only

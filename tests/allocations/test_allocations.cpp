@@ -20,9 +20,18 @@
 
 #include "expect.hpp"
 
+// AddressSanitizer's macro: g++ defines __SANITIZE_ADDRESS__, clang has the feature test
+#if defined(__SANITIZE_ADDRESS__)
+#define ELDYN_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ELDYN_ASAN 1
+#endif
+#endif
+
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(ELDYN_ASAN)
 constexpr bool kCountsMalloc = false;
 #else
 constexpr bool kCountsMalloc = true;
@@ -38,7 +47,7 @@ void count() {
 
 }  // namespace
 
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(ELDYN_ASAN)
 // --- malloc and its family: counted, then glibc's allocator ---
 extern "C" {
 void* __libc_malloc(std::size_t size);
