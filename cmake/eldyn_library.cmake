@@ -54,7 +54,9 @@ function(eldyn_library_flags target)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC Eigen3::Eigen)
-  target_compile_options(${target} PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
+  # -Wno-psabi: the packed algebra's vectors are passed only to always-inlined functions, so no
+  # call ever uses the AVX calling convention that g++ and clang warn about without AVX
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-psabi)
   # One Eigen alignment inside the library, whatever each translation unit's instruction set:
   # heap buffers (Data's members) aligned to 64 bytes, so that a program compiled with AVX or
   # AVX-512, whose Eigen assumes 32 or 64, may read them with aligned loads; fixed-size members

@@ -458,6 +458,17 @@ TEST(DhBadInput, MalformedYaml) {
   EXPECT_MESSAGE(e, ": malformed YAML: ");
 }
 
+TEST(DhBadInput, DeepNestingIsNamed) {
+  // yaml-cpp stops at its depth limit (500 in Debian's 0.7) with the message "bad file": the
+  // depth is named instead
+  const std::string flow = error_of_text("links: " + std::string(100000, '['));
+  EXPECT_MESSAGE(flow, "bad.yaml: line 1: YAML nested ");
+  EXPECT_MESSAGE(flow, " levels deep, the parser's limit: not a DH table");
+  std::string block = "links:\n";
+  for (int i = 0; i < 3000; ++i) block += std::string(2 * i, ' ') + "- a:\n";
+  EXPECT_MESSAGE(error_of_text(block), " levels deep, the parser's limit: not a DH table");
+}
+
 TEST(DhBadInput, EmptyLinks) {
   const std::string e = error_of_text("convention: modified_dh\nname: none\nlinks: []\n");
   EXPECT_MESSAGE(e, "bad.yaml: line 3: 'links' is empty; a DH table needs at least one link");

@@ -1,5 +1,6 @@
 // DH / modified-DH tables in YAML (format: docs/formats.md), read with yaml-cpp and turned
 // into ModelBuilder links. The mapping to body frames is explained in include/eldyn/io/dh.hpp.
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -447,6 +448,10 @@ Model load_dh_yaml_string(const std::string& yaml, const DhOptions& options,
   YAML::Node doc;
   try {
     doc = YAML::Load(yaml);
+  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp says only "bad file"
+    throw ModelError(source + ": line " + std::to_string(e.mark.line + 1) + ": YAML nested " +
+                     std::to_string(e.depth()) +
+                     " levels deep, the parser's limit: not a DH table");
   } catch (const YAML::Exception& e) {
     throw ModelError(source + ": line " + std::to_string(e.mark.line + 1) +
                      ": malformed YAML: " + e.msg);

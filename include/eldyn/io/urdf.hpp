@@ -1,8 +1,9 @@
 // Loading a Model from URDF (parsed by urdfdom, the ROS parser).
 //
 // - revolute and continuous joints are revolute, prismatic is prismatic, fixed joints are
-//   merged into their parent body (mass, centre of mass and inertia lumped); floating, planar
-//   and mimic joints are rejected with a clear error (mimic joints may be locked instead).
+//   merged into their parent body (mass, centre of mass and inertia lumped); floating and
+//   planar joints are rejected with a clear error; a mimic joint follows its master
+//   (q_j = multiplier q_master + offset) and is not a coordinate of q (Model::mimic_joints).
 // - <inertial> is taken in the link frame with its <origin> offset; links without <inertial>
 //   are massless.
 // - <dynamics damping="b" friction="f"> become viscous friction b and Coulomb friction
@@ -15,8 +16,10 @@
 // (not urdfdom's order, which is alphabetical by joint name).
 // Errors: a missing file, anything urdfdom rejects or logs as an error (urdfdom goes on after
 // some of them, e.g. a bad <inertial> would leave the link massless: eldyn refuses the file),
-// unsupported joints, unknown names in the options, and everything ModelBuilder::build
-// rejects. urdfdom's console output is captured while parsing (console_bridge's handler is
+// unsupported joints, links and joints that are not one tree (self-loops, closed loops, links
+// no root reaches: read from the XML before urdfdom sees it), XML nested deeper than 1000
+// levels, files that are not regular or larger than 64 MiB, unknown names in the options, and
+// everything ModelBuilder::build rejects. urdfdom's console output is captured while parsing (console_bridge's handler is
 // global: parses are serialised, and the handler is restored afterwards).
 #pragma once
 
@@ -38,7 +41,7 @@ struct UrdfOptions {
   /// movable joint are dropped.
   std::vector<std::string> tips;
   /// Joints held at a given position (rad or m) and treated as fixed, e.g. the Panda's fingers
-  /// (a mimic joint can be loaded only this way). Naming a fixed joint is an error.
+  /// (locking a master locks its mimic joints too). Naming a fixed joint is an error.
   std::map<std::string, double> locked_joints;
   /// Gravity g0 in the root frame.
   Eigen::Vector3d gravity{0, 0, -9.81};
