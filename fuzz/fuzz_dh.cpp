@@ -10,10 +10,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* bytes, size_t size) {
   const std::string yaml(reinterpret_cast<const char*>(bytes), size);
-  try {
-    eldyn::fuzz::check_outputs(eldyn::load_dh_yaml_string(yaml, {}, "fuzz.yaml"));
-  } catch (const eldyn::ModelError&) {
-  } catch (const eldyn::ResourceError&) {
-  }
+  eldyn::fuzz::check_loader([&] { return eldyn::load_dh_yaml_string(yaml, {}, "fuzz.yaml"); });
   return 0;
 }

@@ -11,10 +11,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* bytes, size_t size) {
   const std::string xml(reinterpret_cast<const char*>(bytes), size);
-  try {
-    eldyn::fuzz::check_outputs(eldyn::load_urdf_string(xml, {}, "fuzz.urdf"));
-  } catch (const eldyn::ModelError&) {
-  } catch (const eldyn::ResourceError&) {
-  }
+  eldyn::fuzz::check_loader([&] { return eldyn::load_urdf_string(xml, {}, "fuzz.urdf"); });
   return 0;
 }

@@ -1,6 +1,6 @@
-// What a fuzz target asks of a model the loaders accepted: every algorithm of both paths runs
-// at a state inside the limits, and every number it gives is finite. A violation aborts, which
-// libFuzzer reports as a crash with the input that caused it.
+// What a fuzz target asks of a loader (check_loader) and of a model it accepted: every algorithm of
+// both paths runs at a state inside the limits, and every number it gives is finite. A violation
+// aborts, which libFuzzer reports as a crash with the input that caused it.
 #pragma once
 
 #include <algorithm>
@@ -39,6 +39,18 @@ inline void check_outputs(const Model& model) {
   require_finite(data.tau, "tau (rnea)");
   lagrange::inverse_dynamics(model, data, q, qd, qdd);
   require_finite(data.tau, "tau (textbook path)");
+}
+
+// The loaders' contract: `load()` either gives a model whose outputs are finite, or throws
+// ModelError (a bad file) or ResourceError (a model too large to hold). Any other exception
+// escapes, and libFuzzer reports it.
+template <class Load>
+void check_loader(Load&& load) {
+  try {
+    check_outputs(load());
+  } catch (const ModelError&) {
+  } catch (const ResourceError&) {
+  }
 }
 
 }  // namespace eldyn::fuzz

@@ -17,6 +17,8 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "file.hpp"
 
@@ -93,11 +95,8 @@ struct CycleBreaker {
 // whose parent is its child, a link that is the child of two joints (a closed loop), links that
 // no root reaches (a loop of their own). Read from the XML before urdfdom sees it: urdfdom
 // links a loop into shared-pointer cycles and leaks them when it then fails (a second root).
-std::vector<std::string> structure_problems(const std::string& xml) {
+std::vector<std::string> structure_problems(const TiXmlElement* robot) {
   std::vector<std::string> problems;
-  TiXmlDocument doc;
-  doc.Parse(xml.c_str());
-  const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (!robot) return problems;  // urdfdom says what is wrong
   auto attribute = [](const TiXmlElement* e, const char* child, const char* name) {
     const TiXmlElement* c = child ? e->FirstChildElement(child) : e;
@@ -156,11 +155,6 @@ std::vector<std::string> structure_problems(const std::string& xml) {
 // ignores some failures it logs (a bad <inertial> leaves the link massless), so any logged
 // error rejects the file.
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
-  if (nesting_depth(xml, kMaxXmlDepth) > kMaxXmlDepth)
-    throw ModelError(source + ": XML elements nested deeper than " + std::to_string(kMaxXmlDepth) +
-                     " levels: not a robot description");
-  if (const std::vector<std::string> problems = structure_problems(xml); !problems.empty())
-    throw ModelError(source + ": " + join(problems));
   std::lock_guard<std::mutex> lock(parse_mutex);
   ErrorCollector collector;
   console_bridge::useOutputHandler(&collector);
@@ -180,11 +174,8 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
 }
 
 // Position of each <joint> element of <robot> in the file.
-std::map<std::string, int> joint_file_order(const std::string& xml) {
+std::map<std::string, int> joint_file_order(const TiXmlElement* robot) {
   std::map<std::string, int> order;
-  TiXmlDocument doc;
-  doc.Parse(xml.c_str());
-  const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (!robot) return order;
   int i = 0;
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
@@ -334,9 +325,9 @@ std::set<std::string> path_links(const urdf::ModelInterface& m, const std::strin
 // The tree walk: depth-first from the root, children in file order.
 class Walker {
  public:
-  Walker(const urdf::ModelInterface& m, const std::string& xml, const UrdfOptions& options,
-         const std::string& src)
-      : m_(m), order_(joint_file_order(xml)), options_(options), src_(src) {}
+  Walker(const urdf::ModelInterface& m, std::map<std::string, int> order,
+         const UrdfOptions& options, const std::string& src)
+      : m_(m), order_(std::move(order)), options_(options), src_(src) {}
 
   void run(ModelBuilder& b, const std::string& root) {
     if (!options_.tips.empty()) on_path_ = path_links(m_, root, options_.tips, src_);
@@ -411,6 +402,16 @@ class Walker {
 
 Model load_urdf_string(const std::string& xml, const UrdfOptions& options,
                        const std::string& source) {
+  // the nesting bounded before any XML parser sees the text, then the tree from our own parse
+  // (TinyXML, urdfdom's parser), then urdfdom's model
+  if (nesting_depth(xml, kMaxXmlDepth) > kMaxXmlDepth)
+    throw ModelError(source + ": XML elements nested deeper than " + std::to_string(kMaxXmlDepth) +
+                     " levels: not a robot description");
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (const std::vector<std::string> problems = structure_problems(robot); !problems.empty())
+    throw ModelError(source + ": " + join(problems));
   const urdf::ModelInterfaceSharedPtr m = parse(xml, source);
   const CycleBreaker breaker{*m};
   check_option_names(*m, options, source);
@@ -420,7 +421,7 @@ Model load_urdf_string(const std::string& xml, const UrdfOptions& options,
   b.set_source(source, "URDF");
   b.set_gravity(options.gravity);
   b.set_root_inertia(to_inertia(m->getLink(root)->inertial));
-  Walker(*m, xml, options, source).run(b, root);
+  Walker(*m, joint_file_order(robot), options, source).run(b, root);
   return b.build(options.build);
 }
 
