@@ -64,3 +64,10 @@ if(DART_FOUND)
 else()
   message(STATUS "eldyn bench: DART not found, bench_dart not built")
 endif()
+
+# --- the generated code (`eldyn codegen`) beside eldyn's recursive algorithms ---
+if(TARGET eldyn_symbolic)
+  include(codegen/models.cmake)
+else()
+  message(STATUS "eldyn bench: no symbolic engine, bench_codegen not built")
+endif()

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <eldyn/error.hpp>
 #include <eldyn/symbolic/codegen.hpp>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -463,6 +464,87 @@ double value(const ex& e) {
   return GiNaC::ex_to<GiNaC::numeric>(e.evalf()).to_double();
 }
 
+// A body's inertia about its frame's origin, in its axes (graph nodes): mass m, first moment
+// h = m c and rotational inertia I; also the shape of its time derivative (m = 0).
+struct BodyInertia {
+  int m;
+  Algebra::V h;
+  Algebra::R3 I;
+};
+
+// B += the child's inertia-shaped quantity C seen from its parent (R, p: the child's frame in
+// the parent's): h' = R h + m p, I' = R I R^T + m(|p|^2 E - p p^T) + 2 (p . Rh) E - Rh p^T -
+// p Rh^T
+void add_to_parent(const Algebra& A, BodyInertia& B, const BodyInertia& C, const Algebra::R3& R,
+                   const Algebra::V& P) {
+  Graph& g = A.g;
+  const Algebra::V Rh = A.mat(R, C.h);
+  Algebra::R3 IRt;  // I R^T: column k = I (row k of R)
+  for (int k = 0; k < 3; ++k) {
+    const Algebra::V col = A.mat(C.I, R[k]);
+    for (int r = 0; r < 3; ++r) IRt[r][k] = col[r];
+  }
+  const int pp = A.dot(P, P), pRh = A.dot(P, Rh);
+  for (int r = 0; r < 3; ++r) {
+    B.h[r] = g.sum(B.h[r], g.sum(Rh[r], g.product(C.m, P[r])));
+    for (int k = r; k < 3; ++k) {  // symmetric: the upper triangle, mirrored
+      const int RIRt = A.dot(R[r], Algebra::V{IRt[0][k], IRt[1][k], IRt[2][k]});
+      int t = g.difference(r == k ? pp : g.constant(0), g.product(P[r], P[k]));
+      t = g.sum(RIRt, g.product(C.m, t));
+      if (r == k) t = g.sum(t, g.scale(pRh, 2));
+      t = g.difference(t, g.sum(g.product(Rh[r], P[k]), g.product(P[r], Rh[k])));
+      B.I[r][k] = B.I[k][r] = g.sum(B.I[r][k], t);
+    }
+  }
+  B.m = g.sum(B.m, C.m);
+}
+
+
+// The derivation's local transforms (R_i, p_i: frame i in its parent's; entries nested), joint
+// axes and each body's own inertia about its origin, as graph nodes.
+struct Bodies {
+  std::vector<Algebra::R3> R;
+  std::vector<Algebra::V> P, axis;
+  std::vector<BodyInertia> I;
+};
+
+Bodies bodies(FunctionBuilder& fb, const Derivation& d) {
+  Graph& g = fb.graph();
+  const size_t n = static_cast<size_t>(d.n);
+  const auto node = [&](const ex& e) { return fb.horner(d.reduce(e)); };
+  Bodies b{std::vector<Algebra::R3>(n), std::vector<Algebra::V>(n), std::vector<Algebra::V>(n),
+           std::vector<BodyInertia>(n)};
+  for (size_t i = 0; i < n; ++i) {
+    double c[3];
+    for (int r = 0; r < 3; ++r) c[r] = value(d.com[i][r]);
+    const double m = value(d.mass[i]), cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    b.I[i].m = g.constant(m);
+    for (int r = 0; r < 3; ++r) {
+      for (int k = 0; k < 3; ++k) {
+        b.R[i][r][k] = node(d.R_local[i][r][k]);
+        b.I[i].I[r][k] =
+            g.constant(value(d.inertia[i][r][k]) + m * ((r == k ? cc : 0) - c[r] * c[k]));
+      }
+      b.P[i][r] = node(d.p_local[i][r]);
+      b.axis[i][r] = g.constant(value(d.axis[i][r]));
+      b.I[i].h[r] = g.constant(m * c[r]);
+    }
+  }
+  return b;
+}
+
+// The composite inertias IC_i (body i and everything below it, about its origin, in its
+// axes): children into parents.
+std::vector<BodyInertia> composite_inertias(const Algebra& A, const Model& model,
+                                            const Bodies& B) {
+  std::vector<BodyInertia> IC = B.I;
+  for (size_t i = IC.size(); i-- > 0;) {
+    const int parent = model.parent(static_cast<int>(i));
+    if (parent >= 0) add_to_parent(A, IC[static_cast<size_t>(parent)], IC[i], B.R[i], B.P[i]);
+  }
+  return IC;
+}
+
 // M by the composite-rigid-body algorithm run on the graph's nodes, the sum of
 // derivation.cpp's M (composite inertias about each body's origin, in its axes; M_ab =
 // S_a^T X_ab^* I^c_b S_b), constants folded and zeros dropped. Returns the nodes M[a][b].
@@ -471,55 +553,11 @@ std::vector<std::vector<int>> crba_mass_matrix(FunctionBuilder& fb, const Model&
   Graph& g = fb.graph();
   const Algebra A{g};
   using V = Algebra::V;
-  using R3 = Algebra::R3;
   const size_t n = static_cast<size_t>(d.n);
-  const auto node = [&](const ex& e) { return fb.horner(d.reduce(e)); };
-  std::vector<R3> R(n);
-  std::vector<V> P(n), axis(n), h(n);
-  std::vector<R3> I(n);
-  std::vector<double> mass(n);
-  for (size_t i = 0; i < n; ++i) {
-    double c[3];
-    for (int r = 0; r < 3; ++r) c[r] = value(d.com[i][r]);
-    const double m = value(d.mass[i]), cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-    mass[i] = m;
-    for (int r = 0; r < 3; ++r) {
-      for (int k = 0; k < 3; ++k) {
-        R[i][r][k] = node(d.R_local[i][r][k]);
-        I[i][r][k] = g.constant(value(d.inertia[i][r][k]) + m * ((r == k ? cc : 0) - c[r] * c[k]));
-      }
-      P[i][r] = node(d.p_local[i][r]);
-      axis[i][r] = g.constant(value(d.axis[i][r]));
-      h[i][r] = g.constant(m * c[r]);
-    }
-  }
-  // children into parents: h' = R h + m p, I' = R I R^T + m(|p|^2 E - p p^T) + 2 (p . Rh) E -
-  // Rh p^T - p Rh^T
-  for (size_t i = n; i-- > 0;) {
-    const int parent = model.parent(static_cast<int>(i));
-    if (parent < 0) continue;
-    const size_t u = static_cast<size_t>(parent);
-    const V Rh = A.mat(R[i], h[i]);
-    R3 IRt;  // I R^T: row r = I row r times R^T, i.e. (R I^T)^T ... column k = I R[k]
-    for (int k = 0; k < 3; ++k) {
-      const V col = A.mat(I[i], R[i][k]);  // (I R^T) column k = I (row k of R)
-      for (int r = 0; r < 3; ++r) IRt[r][k] = col[r];
-    }
-    const int m = g.constant(mass[i]);
-    const int pp = A.dot(P[i], P[i]), pRh = A.dot(P[i], Rh);
-    for (int r = 0; r < 3; ++r) {
-      h[u][r] = g.sum(h[u][r], g.sum(Rh[r], g.product(m, P[i][r])));
-      for (int k = 0; k < 3; ++k) {
-        const int RIRt = A.dot(R[i][r], V{IRt[0][k], IRt[1][k], IRt[2][k]});
-        int t = g.difference(r == k ? pp : g.constant(0), g.product(P[i][r], P[i][k]));
-        t = g.sum(RIRt, g.product(m, t));
-        if (r == k) t = g.sum(t, g.scale(pRh, 2));
-        t = g.difference(t, g.sum(g.product(Rh[r], P[i][k]), g.product(P[i][r], Rh[k])));
-        I[u][r][k] = g.sum(I[u][r][k], t);
-      }
-    }
-    mass[u] += mass[i];
-  }
+  const Bodies B = bodies(fb, d);
+  const std::vector<Algebra::R3>& R = B.R;
+  const std::vector<V>&P = B.P, &axis = B.axis;
+  const std::vector<BodyInertia> Ic = composite_inertias(A, model, B);
   std::vector<std::vector<int>> M(n, std::vector<int>(n, g.constant(0)));
   const auto project = [&](size_t j, const V& f, const V& nm) {
     return A.dot(axis[j], d.types[j] == JointType::revolute ? nm : f);
@@ -527,11 +565,11 @@ std::vector<std::vector<int>> crba_mass_matrix(FunctionBuilder& fb, const Model&
   for (size_t b = 0; b < n; ++b) {
     V f, nm;
     if (d.types[b] == JointType::revolute) {
-      f = A.cross(axis[b], h[b]);
-      nm = A.mat(I[b], axis[b]);
+      f = A.cross(axis[b], Ic[b].h);
+      nm = A.mat(Ic[b].I, axis[b]);
     } else {
-      f = A.scaled(axis[b], g.constant(mass[b]));
-      nm = A.cross(h[b], axis[b]);
+      f = A.scaled(axis[b], Ic[b].m);
+      nm = A.cross(Ic[b].h, axis[b]);
     }
     M[b][b] = g.sum(project(b, f, nm), g.constant(value(d.rotor_inertia[b])));
     for (int j = static_cast<int>(b); model.parent(j) >= 0; j = model.parent(j)) {
@@ -543,6 +581,142 @@ std::vector<std::vector<int>> crba_mass_matrix(FunctionBuilder& fb, const Model&
     }
   }
   return M;
+}
+
+// Spatial motion (w, u: angular velocity, velocity of the frame's origin) and force (n: moment
+// about the origin, f) vectors of graph nodes, in one body's axes.
+struct Motion3 {
+  Algebra::V w, u;
+};
+struct Force3 {
+  Algebra::V n, f;
+};
+
+// C by Echeandia & Wensing's Algorithm 1 (the numeric one is src/recursive/coriolis.cpp) in
+// body coordinates on the graph's nodes: v_i, Sdot_i = v_i x S_i root to leaves; leaves to
+// root the composites IC_j, dIC_j/dt and hC_j = sum I_k v_k, and F1 = IC_j Sdot_j + BC_j S_j,
+// F2 = IC_j S_j, F3 = BC_j^T S_j (BC_j S_j, BC_j^T S_j = 1/2 dIC_j/dt S_j +- 1/2 S_j x* hC_j),
+// carried to every ancestor i: C_ij = S_i . F1, C_ji = Sdot_i . F2 + S_i . F3. Returns the
+// nodes C[k][j].
+std::vector<std::vector<int>> coriolis_matrix_recursive(FunctionBuilder& fb, const Model& model,
+                                                        const Derivation& d) {
+  Graph& g = fb.graph();
+  const Algebra A{g};
+  using V = Algebra::V;
+  const size_t n = static_cast<size_t>(d.n);
+  const Bodies B = bodies(fb, d);
+  const int zero = g.constant(0);
+  const V O{zero, zero, zero};
+  const auto revolute = [&](size_t i) { return d.types[i] == JointType::revolute; };
+  const auto S = [&](size_t i) {
+    return revolute(i) ? Motion3{B.axis[i], O} : Motion3{O, B.axis[i]};
+  };
+  const auto half = [&](const V& a) { return V{g.scale(a[0], 0.5), g.scale(a[1], 0.5),
+                                               g.scale(a[2], 0.5)}; };
+  const auto minus = [&](const V& a, const V& b) {
+    return V{g.difference(a[0], b[0]), g.difference(a[1], b[1]), g.difference(a[2], b[2])};
+  };
+  // I v = (I w + h x u, w x h + m u)
+  const auto apply = [&](const BodyInertia& I, const Motion3& v) {
+    return Force3{A.vadd(A.mat(I.I, v.w), A.cross(I.h, v.u)),
+                  A.vadd(A.cross(v.w, I.h), A.scaled(v.u, I.m))};
+  };
+  // dI/dt of I moving with v: m' = 0, h' = w x h + m u, I' = [w] I - I [w] - [u][h] - [h][u]
+  // (column k: w x I e_k - I (w x e_k) - u h_k - h u_k + 2 (u . h) e_k)
+  const auto rate = [&](const BodyInertia& I, const Motion3& v) {
+    BodyInertia out{zero, A.vadd(A.cross(v.w, I.h), A.scaled(v.u, I.m)), {}};
+    const int uh2 = g.scale(A.dot(v.u, I.h), 2);
+    for (int k = 0; k < 3; ++k) {
+      V e = O;
+      e[static_cast<size_t>(k)] = g.constant(1);
+      const V col = V{I.I[0][k], I.I[1][k], I.I[2][k]};
+      V c = minus(A.cross(v.w, col), A.mat(I.I, A.cross(v.w, e)));
+      c = minus(c, A.vadd(A.scaled(v.u, I.h[k]), A.scaled(I.h, v.u[k])));
+      c[static_cast<size_t>(k)] = g.sum(c[static_cast<size_t>(k)], uh2);
+      for (int r = 0; r <= k; ++r) out.I[r][k] = out.I[k][r] = c[static_cast<size_t>(r)];
+    }
+    return out;
+  };
+  const auto fsum = [&](const Force3& a, const Force3& b) {
+    return Force3{A.vadd(a.n, b.n), A.vadd(a.f, b.f)};
+  };
+  const auto dot = [&](const Motion3& m, const Force3& f) {
+    return g.sum(A.dot(m.w, f.n), A.dot(m.u, f.f));
+  };
+  // a child's force in its parent's axes: (R n + p x R f, R f)
+  const auto up = [&](const Force3& F, size_t c) {
+    const V f = A.mat(B.R[c], F.f);
+    return Force3{A.vadd(A.mat(B.R[c], F.n), A.cross(B.P[c], f)), f};
+  };
+  // root to leaves: v_i = X_i v_p + S_i qd_i, Sdot_i = v_i x S_i, each body's I, dI/dt, I v
+  std::vector<Motion3> v(n), Sdot(n);
+  const std::vector<BodyInertia> IC = composite_inertias(A, model, B);
+  std::vector<BodyInertia> ICdot(n);
+  std::vector<Force3> hC(n);
+  for (size_t i = 0; i < n; ++i) {
+    const int parent = model.parent(static_cast<int>(i));
+    Motion3 vi{O, O};
+    if (parent >= 0) {  // (R^T w_p, R^T (u_p + w_p x p))
+      const Motion3& vp = v[static_cast<size_t>(parent)];
+      vi = {A.mat_t(B.R[i], vp.w), A.mat_t(B.R[i], A.vadd(vp.u, A.cross(vp.w, B.P[i])))};
+    }
+    const V aqd = A.scaled(B.axis[i], fb.horner(d.qd[i]));
+    (revolute(i) ? vi.w : vi.u) = A.vadd(revolute(i) ? vi.w : vi.u, aqd);
+    v[i] = vi;
+    Sdot[i] = revolute(i) ? Motion3{A.cross(vi.w, B.axis[i]), A.cross(vi.u, B.axis[i])}
+                          : Motion3{O, A.cross(vi.w, B.axis[i])};
+    ICdot[i] = rate(B.I[i], vi);
+    hC[i] = apply(B.I[i], vi);
+  }
+  std::vector<std::vector<int>> C(n, std::vector<int>(n, zero));
+  for (size_t j = n; j-- > 0;) {
+    const Motion3 Sj = S(j);
+    // A = 1/2 dIC_j/dt S_j, B = 1/2 S_j x* hC_j = 1/2 (a_w x n + a_u x f, a_w x f)
+    const Force3 Ah = apply(ICdot[j], Sj);
+    const Force3 a{half(Ah.n), half(Ah.f)};
+    const Force3 b{half(A.vadd(A.cross(Sj.w, hC[j].n), A.cross(Sj.u, hC[j].f))),
+                   half(A.cross(Sj.w, hC[j].f))};
+    Force3 F1 = fsum(fsum(apply(IC[j], Sdot[j]), a), b), F2 = apply(IC[j], Sj),
+           F3{minus(a.n, b.n), minus(a.f, b.f)};
+    C[j][j] = dot(Sj, F1);
+    for (int c = static_cast<int>(j); model.parent(c) >= 0; c = model.parent(c)) {
+      const size_t cu = static_cast<size_t>(c), i = static_cast<size_t>(model.parent(c));
+      F1 = up(F1, cu);
+      F2 = up(F2, cu);
+      F3 = up(F3, cu);
+      C[i][j] = dot(S(i), F1);
+      C[j][i] = g.sum(dot(Sdot[i], F2), dot(S(i), F3));
+    }
+    // dIC_p/dt += dIC_j/dt, hC_p += hC_j (IC: composite_inertias)
+    const int parent = model.parent(static_cast<int>(j));
+    if (parent < 0) continue;
+    const size_t p = static_cast<size_t>(parent);
+    add_to_parent(A, ICdot[p], ICdot[j], B.R[j], B.P[j]);
+    hC[p] = fsum(hC[p], up(hC[j], j));
+  }
+  return C;
+}
+
+// g by the composite inertias (RNEA at rest): the base's acceleration a_0 = -g0 carried into
+// each body's axes, a_i = R_i^T a_p, and g_j = S_j . IC_j (0, a_j), IC_j (0, a) = (h x a, m a)
+// with h and m of the composite. Returns the n nodes g_j.
+std::vector<int> gravity_recursive(FunctionBuilder& fb, const Model& model, const Derivation& d) {
+  Graph& g = fb.graph();
+  const Algebra A{g};
+  const size_t n = static_cast<size_t>(d.n);
+  const Bodies B = bodies(fb, d);
+  const std::vector<BodyInertia> IC = composite_inertias(A, model, B);
+  std::vector<Algebra::V> a(n);
+  std::vector<int> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    const int parent = model.parent(static_cast<int>(i));
+    Algebra::V ap;
+    for (int r = 0; r < 3; ++r) ap[static_cast<size_t>(r)] = g.constant(-value(d.gravity[r]));
+    a[i] = A.mat_t(B.R[i], parent < 0 ? ap : a[static_cast<size_t>(parent)]);
+    out[i] = d.types[i] == JointType::revolute ? A.dot(B.axis[i], A.cross(IC[i].h, a[i]))
+                                               : A.dot(B.axis[i], A.scaled(a[i], IC[i].m));
+  }
+  return out;
 }
 
 std::vector<int> rnea_tau(FunctionBuilder& fb, const Model& model, const Derivation& d) {
@@ -685,43 +859,65 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
     return std::string(a) + "[" + idx(i * n + j) + "]";
   };
 
+  // a function: its outputs' closed forms and, where there is one, the recursive algorithm
+  // on symbols that gives the same outputs (the cheaper of the two is emitted)
   struct Spec {
     const char* suffix;
     const char* args;
     const char* what;
     const std::vector<Variable>* vars;
     std::vector<Output> outputs;
+    std::function<std::vector<int>(FunctionBuilder&)> recursive = {};
+    const char* algorithm = "";
   };
-  std::vector<Spec> specs;
-  {
-    Spec s{"mass_matrix",
-           "const double* q, double* M",
-           "M(q), row-major, rotor inertia included",
-           &v_q,
-           {}};
+  // the roots of M's upper triangle, C (row by row) and g, as the outputs list them
+  const auto upper = [n](const std::vector<std::vector<int>>& X) {
+    std::vector<int> r;
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i; j < n; ++j) r.push_back(X[i][j]);
+    return r;
+  };
+  const auto full = [n](const std::vector<std::vector<int>>& X) {
+    std::vector<int> r;
+    for (size_t k = 0; k < n; ++k)
+      for (size_t j = 0; j < n; ++j) r.push_back(X[k][j]);
+    return r;
+  };
+  const auto M_recursive = [&](FunctionBuilder& b) { return upper(crba_mass_matrix(b, model, d)); };
+  const auto C_recursive = [&](FunctionBuilder& b) {
+    return full(coriolis_matrix_recursive(b, model, d));
+  };
+  const auto g_recursive = [&](FunctionBuilder& b) { return gravity_recursive(b, model, d); };
+  const auto M_outputs = [&] {
+    std::vector<Output> out;
     for (size_t i = 0; i < n; ++i)
       for (size_t j = i; j < n; ++j) {
         Output o{{at("M", i, j)}, d.M[i][j]};
         if (j != i) o.targets.push_back(at("M", j, i));
-        s.outputs.push_back(o);
+        out.push_back(o);
       }
-    specs.push_back(s);
-  }
-  {
-    Spec s{"coriolis_matrix",
-           "const double* q, const double* qd, double* C",
-           "C(q, qd), row-major, C_kj = sum_i c_ijk qd_i",
-           &v_qd,
-           {}};
+    return out;
+  };
+  const auto C_outputs = [&] {
+    std::vector<Output> out;
     for (size_t k = 0; k < n; ++k)
-      for (size_t j = 0; j < n; ++j) s.outputs.push_back({{at("C", k, j)}, d.reduce(d.C[k][j])});
-    specs.push_back(s);
-  }
-  {
-    Spec s{"gravity", "const double* q, double* g", "g(q) = dP/dq", &v_q, {}};
-    for (size_t k = 0; k < n; ++k) s.outputs.push_back({{"g[" + idx(k) + "]"}, d.g[k]});
-    specs.push_back(s);
-  }
+      for (size_t j = 0; j < n; ++j) out.push_back({{at("C", k, j)}, d.reduce(d.C[k][j])});
+    return out;
+  };
+  const auto g_outputs = [&] {
+    std::vector<Output> out;
+    for (size_t k = 0; k < n; ++k) out.push_back({{"g[" + idx(k) + "]"}, d.g[k]});
+    return out;
+  };
+  std::vector<Spec> specs;
+  specs.push_back({"mass_matrix", "const double* q, double* M",
+                   "M(q), row-major, rotor inertia included", &v_q, M_outputs(), M_recursive,
+                   "the composite-rigid-body algorithm"});
+  specs.push_back({"coriolis_matrix", "const double* q, const double* qd, double* C",
+                   "C(q, qd), row-major, C_kj = sum_i c_ijk qd_i", &v_qd, C_outputs(),
+                   C_recursive, "the Coriolis-matrix recursion (Echeandia & Wensing)"});
+  specs.push_back({"gravity", "const double* q, double* g", "g(q) = dP/dq", &v_q, g_outputs(),
+                   g_recursive, "the composite inertias"});
   {
     Spec s{"inverse_dynamics",
            "const double* q, const double* qd, const double* qdd, double* tau",
@@ -730,6 +926,8 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
            {}};
     for (size_t k = 0; k < n; ++k)
       s.outputs.push_back({{"tau[" + idx(k) + "]"}, d.reduce(d.tau[k])});
+    s.recursive = [&](FunctionBuilder& b) { return rnea_tau(b, model, d); };
+    s.algorithm = "the recursive Newton-Euler algorithm";
     specs.push_back(s);
   }
   {
@@ -745,6 +943,25 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
           if (j != i) o.targets.push_back("c[" + idx((j * n + i) * n + k) + "]");
           s.outputs.push_back(o);
         }
+    specs.push_back(s);
+  }
+  {
+    // M, C and g in one call: one set of sines and cosines, the composite inertias shared
+    Spec s{"mass_coriolis_gravity",
+           "const double* q, const double* qd, double* M, double* C, double* g",
+           "M(q), C(q, qd) and g(q) in one call (as the three functions above), sharing the sines, "
+           "cosines and composite inertias",
+           &v_qd,
+           M_outputs()};
+    for (const auto& part : {C_outputs(), g_outputs()})
+      s.outputs.insert(s.outputs.end(), part.begin(), part.end());
+    s.recursive = [&](FunctionBuilder& b) {
+      std::vector<int> roots = M_recursive(b);
+      for (const auto& part : {C_recursive(b), g_recursive(b)})
+        roots.insert(roots.end(), part.begin(), part.end());
+      return roots;
+    };
+    s.algorithm = "CRBA, the Coriolis-matrix recursion and the composite inertias";
     specs.push_back(s);
   }
 
@@ -767,29 +984,17 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
     OperationCount ops;
     std::string body = fb.emit(s.outputs, ops);
     std::string what = s.what;
-    // M and tau: the composite-rigid-body and the recursive Newton-Euler algorithm on symbols,
-    // when they are asked for or cheaper than the closed form
-    const std::string suffix = s.suffix;
-    if (suffix == "mass_matrix" || suffix == "inverse_dynamics") {
-      const bool crba = suffix == "mass_matrix";
+    // the recursive algorithm on symbols, when it is asked for or cheaper than the closed form
+    if (s.recursive) {
       std::string from = "; from the closed form";
       if (source != Source::closed_form) {
         FunctionBuilder rb(*s.vars);
         OperationCount rops;
-        std::vector<int> roots;
-        if (crba) {
-          const std::vector<std::vector<int>> Mn = crba_mass_matrix(rb, model, d);
-          for (size_t i = 0; i < n; ++i)
-            for (size_t j = i; j < n; ++j) roots.push_back(Mn[i][j]);
-        } else {
-          roots = rnea_tau(rb, model, d);
-        }
-        std::string rbody = rb.emit(s.outputs, roots, rops);
+        std::string rbody = rb.emit(s.outputs, s.recursive(rb), rops);
         if (source == Source::recursive || rops.adds + rops.muls < ops.adds + ops.muls) {
           body = std::move(rbody);
           ops = rops;
-          from = crba ? "; from the composite-rigid-body algorithm on symbols"
-                      : "; from the recursive Newton-Euler algorithm on symbols";
+          from = std::string("; from ") + s.algorithm + " on symbols";
         }
       }
       what += from;

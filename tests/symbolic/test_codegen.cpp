@@ -1,7 +1,8 @@
 // Generated code (eldyn::symbolic::generate_cpp, `eldyn codegen`): the generator's output for
 // the bundled arms and random robots, compiled with g++ -O2 into a shared object, loaded with
 // dlopen and compared with the numeric textbook path (eldyn::lagrange) at 1000 random states;
-// the CLI writes the header with the five extern "C" functions and rejects bad options.
+// the CLI writes the header with the five extern "C" functions of the issue and the combined
+// mass_coriolis_gravity, and rejects bad options.
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
@@ -35,6 +36,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 using Fq = void (*)(const double*, double*);
 using Fqqd = void (*)(const double*, const double*, double*);
 using Fqqdqdd = void (*)(const double*, const double*, const double*, double*);
+using Fmcg = void (*)(const double*, const double*, double*, double*, double*);
 
 // the generated functions of one model, compiled and loaded
 struct Library {
@@ -42,6 +44,7 @@ struct Library {
   Fq mass_matrix = nullptr, gravity = nullptr, christoffel = nullptr;
   Fqqd coriolis_matrix = nullptr;
   Fqqdqdd inverse_dynamics = nullptr;
+  Fmcg mass_coriolis_gravity = nullptr;
   ~Library() {
     if (handle) dlclose(handle);
   }
@@ -88,8 +91,9 @@ bool build(const eldyn::Model& model, const std::string& name, Library& lib,
   lib.christoffel = reinterpret_cast<Fq>(sym("christoffel"));
   lib.coriolis_matrix = reinterpret_cast<Fqqd>(sym("coriolis_matrix"));
   lib.inverse_dynamics = reinterpret_cast<Fqqdqdd>(sym("inverse_dynamics"));
+  lib.mass_coriolis_gravity = reinterpret_cast<Fmcg>(sym("mass_coriolis_gravity"));
   return lib.mass_matrix && lib.gravity && lib.christoffel && lib.coriolis_matrix &&
-         lib.inverse_dynamics;
+         lib.inverse_dynamics && lib.mass_coriolis_gravity;
 }
 
 // ||a - b|| / max(||b||, floor)
@@ -110,7 +114,8 @@ void expect_agrees(const eldyn::Model& model, const Library& lib, int states, st
   std::uniform_real_distribution<double> U(-1, 1);
   std::vector<double> M(N * N), C(N * N), g(N), tau(N), c(N * N * N);
   std::vector<double> Mn(N * N), Cn(N * N), gn(N), taun(N), cn(N * N * N);
-  double worst[5] = {0, 0, 0, 0, 0};
+  std::vector<double> M3(N * N), C3(N * N), g3(N);  // from mass_coriolis_gravity
+  double worst[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   for (int s = 0; s < states; ++s) {
     Eigen::VectorXd q(n), qd(n), qdd(n);
     for (int i = 0; i < n; ++i) {
@@ -126,6 +131,7 @@ void expect_agrees(const eldyn::Model& model, const Library& lib, int states, st
     lib.gravity(q.data(), g.data());
     lib.inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
     lib.christoffel(q.data(), c.data());
+    lib.mass_coriolis_gravity(q.data(), qd.data(), M3.data(), C3.data(), g3.data());
     for (int a = 0; a < n; ++a) {
       gn[static_cast<size_t>(a)] = data.g[a];
       taun[static_cast<size_t>(a)] = data.tau[a];
@@ -137,12 +143,19 @@ void expect_agrees(const eldyn::Model& model, const Library& lib, int states, st
       }
     }
     const double m = data.M.norm(), v = qd.norm();
-    const double e[5] = {rel(M, Mn, m), rel(C, Cn, m * (1 + v)), rel(g, gn, m),
-                         rel(tau, taun, m * (1 + v * v) + data.g.norm()), rel(c, cn, m)};
-    for (int i = 0; i < 5; ++i) worst[i] = std::max(worst[i], e[i]);
+    const double e[8] = {rel(M, Mn, m),
+                         rel(C, Cn, m * (1 + v)),
+                         rel(g, gn, m),
+                         rel(tau, taun, m * (1 + v * v) + data.g.norm()),
+                         rel(c, cn, m),
+                         rel(M3, Mn, m),
+                         rel(C3, Cn, m * (1 + v)),
+                         rel(g3, gn, m)};
+    for (int i = 0; i < 8; ++i) worst[i] = std::max(worst[i], e[i]);
   }
-  const char* names[5] = {"M", "C", "g", "tau", "c_ijk"};
-  for (int i = 0; i < 5; ++i)
+  const char* names[8] = {"M", "C", "g", "tau", "c_ijk", "M of mass_coriolis_gravity",
+                          "C of mass_coriolis_gravity", "g of mass_coriolis_gravity"};
+  for (int i = 0; i < 8; ++i)
     EXPECT_LT(worst[i], 1e-10) << what << ": " << names[i] << ", worst of " << states << " states";
 }
 
@@ -210,7 +223,7 @@ TEST(Codegen, NamesAreCIdentifiers) {
 
 using CodegenCli = CliTest;
 
-TEST_F(CodegenCli, WritesTheHeaderWithTheFiveExternCFunctions) {
+TEST_F(CodegenCli, WritesTheHeaderWithTheExternCFunctions) {
   const fs::path dir = scratch() / "cli";
   const Outcome r =
       run({"codegen", model("two_link.urdf"), "--lang", "cpp", "--out", dir.string()});
@@ -226,7 +239,9 @@ TEST_F(CodegenCli, WritesTheHeaderWithTheFiveExternCFunctions) {
         "void two_link_planar_gravity(const double* q, double* g);",
         "void two_link_planar_inverse_dynamics(const double* q, const double* qd, const double* "
         "qdd, double* tau);",
-        "void two_link_planar_christoffel(const double* q, double* c);"})
+        "void two_link_planar_christoffel(const double* q, double* c);",
+        "void two_link_planar_mass_coriolis_gravity(const double* q, const double* qd, double* M, "
+        "double* C, double* g);"})
     EXPECT_NE(h.find(want), std::string::npos) << want << "\n" << h;
   // the sine and cosine of each joint once; the operation counts on stdout and in the source
   const std::string cpp = slurp(dir / "two_link_planar.cpp");
