@@ -622,19 +622,22 @@ std::vector<std::vector<int>> coriolis_matrix_recursive(FunctionBuilder& fb, con
                   A.vadd(A.cross(v.w, I.h), A.scaled(v.u, I.m))};
   };
   // dI/dt of I moving with v: m' = 0, h' = w x h + m u, I' = [w] I - I [w] - [u][h] - [h][u]
-  // (column k: w x I e_k - I (w x e_k) - u h_k - h u_k + 2 (u . h) e_k)
+  // = X + X^T - u h^T - h u^T + 2 (u . h) E with X = [w] I (column k: w x I e_k; I symmetric)
   const auto rate = [&](const BodyInertia& I, const Motion3& v) {
     BodyInertia out{zero, A.vadd(A.cross(v.w, I.h), A.scaled(v.u, I.m)), {}};
     const int uh2 = g.scale(A.dot(v.u, I.h), 2);
+    Algebra::R3 X;
     for (int k = 0; k < 3; ++k) {
-      V e = O;
-      e[static_cast<size_t>(k)] = g.constant(1);
-      const V col = V{I.I[0][k], I.I[1][k], I.I[2][k]};
-      V c = minus(A.cross(v.w, col), A.mat(I.I, A.cross(v.w, e)));
-      c = minus(c, A.vadd(A.scaled(v.u, I.h[k]), A.scaled(I.h, v.u[k])));
-      c[static_cast<size_t>(k)] = g.sum(c[static_cast<size_t>(k)], uh2);
-      for (int r = 0; r <= k; ++r) out.I[r][k] = out.I[k][r] = c[static_cast<size_t>(r)];
+      const V c = A.cross(v.w, V{I.I[0][k], I.I[1][k], I.I[2][k]});
+      for (int r = 0; r < 3; ++r) X[r][k] = c[static_cast<size_t>(r)];
     }
+    for (int r = 0; r < 3; ++r)
+      for (int k = r; k < 3; ++k) {
+        int t = g.difference(g.sum(X[r][k], X[k][r]),
+                             g.sum(g.product(v.u[r], I.h[k]), g.product(I.h[r], v.u[k])));
+        if (r == k) t = g.sum(t, uh2);
+        out.I[r][k] = out.I[k][r] = t;
+      }
     return out;
   };
   const auto fsum = [&](const Force3& a, const Force3& b) {
