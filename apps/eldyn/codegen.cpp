@@ -74,21 +74,34 @@ void add_codegen(CLI::App& app, int& status) {
       j["source"] = cpp_path.string();
       j["seconds"] = seconds;
       j["functions"] = nlohmann::json::array();
-      for (const auto& f : code.functions)
-        j["functions"].push_back({{"name", f.name},
-                                  {"adds", f.ops.adds},
-                                  {"muls", f.ops.muls},
-                                  {"trig", f.ops.trig},
-                                  {"temporaries", f.ops.temporaries}});
+      for (const auto& f : code.functions) {
+        nlohmann::json fj = {{"name", f.name},
+                             {"adds", f.ops.adds},
+                             {"muls", f.ops.muls},
+                             {"trig", f.ops.trig},
+                             {"temporaries", f.ops.temporaries},
+                             {"source", f.source},
+                             {"closed_form_operations", f.closed_form.adds + f.closed_form.muls}};
+        if (f.recursive.adds + f.recursive.muls > 0)
+          fj["recursive_operations"] = f.recursive.adds + f.recursive.muls;
+        j["functions"].push_back(fj);
+      }
       std::cout << j.dump(2) << "\n";
     } else {
       std::cout << "wrote " << h_path.string() << " and " << cpp_path.string() << " (n = " << code.n
                 << ", " << fmt(seconds, 3) << " s)\n";
-      Table t({"function", "adds", "muls", "sin/cos", "temporaries"},
-              {false, true, true, true, true});
-      for (const auto& f : code.functions)
+      // the counts of both forms where there is a recursive one: the cheaper is emitted
+      Table t({"function", "adds", "muls", "sin/cos", "temporaries", "closed form", "recursive"},
+              {false, true, true, true, true, true, true});
+      for (const auto& f : code.functions) {
+        const size_t cf = f.closed_form.adds + f.closed_form.muls,
+                     rec = f.recursive.adds + f.recursive.muls;
+        const bool closed = f.source == "closed form";
         t.add_row({f.name, std::to_string(f.ops.adds), std::to_string(f.ops.muls),
-                   std::to_string(f.ops.trig), std::to_string(f.ops.temporaries)});
+                   std::to_string(f.ops.trig), std::to_string(f.ops.temporaries),
+                   std::to_string(cf) + (closed ? " *" : ""),
+                   rec ? std::to_string(rec) + (closed ? "" : " *") : "-"});
+      }
       std::cout << t.str();
     }
     status = 0;

@@ -700,6 +700,78 @@ std::vector<std::vector<int>> coriolis_matrix_recursive(FunctionBuilder& fb, con
   return C;
 }
 
+// The Christoffel symbols by Echeandia & Wensing's Algorithm 2 (the numeric one is
+// src/recursive/christoffel.cpp) in body coordinates on the graph's nodes: for every body d,
+// in d's axes, its ancestors' axes S_m (carried down the tree, S_m in d = X_d S_m in d's
+// parent), F = IC_d S_d and per ancestor G_m = IC_d S_m, T_m = S_m x S_d, P_m = S_m x* F; for
+// ancestors i = chain[a], j = chain[b], a <= b: Y = T_a . G_b + T_b . G_a, Q = S_j . P_a and
+// c_ijd = c_jid = -(Y + Q)/2, c_idj = c_dij = (Y + Q)/2 (j != d), c_jdi = c_dji = (Y - Q)/2
+// (a < b). Returns the nodes c[i][j][k] = c_ijk.
+std::vector<std::vector<std::vector<int>>> christoffel_recursive(FunctionBuilder& fb,
+                                                                 const Model& model,
+                                                                 const Derivation& d) {
+  Graph& g = fb.graph();
+  const Algebra A{g};
+  using V = Algebra::V;
+  const size_t n = static_cast<size_t>(d.n);
+  const Bodies B = bodies(fb, d);
+  const std::vector<BodyInertia> IC = composite_inertias(A, model, B);
+  const int zero = g.constant(0);
+  const V O{zero, zero, zero};
+  const auto mcross = [&](const Motion3& a, const Motion3& b) {  // a x b
+    return Motion3{A.cross(a.w, b.w), A.vadd(A.cross(a.w, b.u), A.cross(a.u, b.w))};
+  };
+  const auto fcross = [&](const Motion3& a, const Force3& f) {  // a x* f
+    return Force3{A.vadd(A.cross(a.w, f.n), A.cross(a.u, f.f)), A.cross(a.w, f.f)};
+  };
+  const auto apply = [&](const BodyInertia& I, const Motion3& v) {  // I v
+    return Force3{A.vadd(A.mat(I.I, v.w), A.cross(I.h, v.u)),
+                  A.vadd(A.cross(v.w, I.h), A.scaled(v.u, I.m))};
+  };
+  const auto dot = [&](const Motion3& m, const Force3& f) {
+    return g.sum(A.dot(m.w, f.n), A.dot(m.u, f.f));
+  };
+  // S[d]: the axes of d's ancestors, root first, d last, in d's axes
+  std::vector<std::vector<Motion3>> S(n);
+  std::vector<std::vector<size_t>> chain(n);
+  for (size_t i = 0; i < n; ++i) {
+    const int parent = model.parent(static_cast<int>(i));
+    if (parent >= 0) {
+      const size_t p = static_cast<size_t>(parent);
+      chain[i] = chain[p];
+      for (const Motion3& m : S[p])  // (R^T w, R^T (u + w x p))
+        S[i].push_back({A.mat_t(B.R[i], m.w), A.mat_t(B.R[i], A.vadd(m.u, A.cross(m.w, B.P[i])))});
+    }
+    chain[i].push_back(i);
+    S[i].push_back(d.types[i] == JointType::revolute ? Motion3{B.axis[i], O}
+                                                     : Motion3{O, B.axis[i]});
+  }
+  std::vector<std::vector<std::vector<int>>> c(
+      n, std::vector<std::vector<int>>(n, std::vector<int>(n, zero)));
+  for (size_t k = 0; k < n; ++k) {
+    const std::vector<Motion3>& Sk = S[k];
+    const size_t L = Sk.size();
+    const Force3 F = apply(IC[k], Sk[L - 1]);
+    std::vector<Force3> G(L), P(L);
+    std::vector<Motion3> T(L);
+    for (size_t a = 0; a < L; ++a) {
+      G[a] = apply(IC[k], Sk[a]);
+      T[a] = mcross(Sk[a], Sk[L - 1]);
+      P[a] = fcross(Sk[a], F);
+    }
+    for (size_t b = 0; b < L; ++b)
+      for (size_t a = 0; a <= b; ++a) {
+        const size_t i = chain[k][a], j = chain[k][b];
+        const int Y = g.sum(dot(T[a], G[b]), dot(T[b], G[a])), Q = dot(Sk[b], P[a]);
+        const int R = g.sum(Y, Q);
+        c[i][j][k] = c[j][i][k] = g.scale(R, -0.5);
+        if (b + 1 < L) c[i][k][j] = c[k][i][j] = g.scale(R, 0.5);
+        if (a < b) c[j][k][i] = c[k][j][i] = g.scale(g.difference(Y, Q), 0.5);
+      }
+  }
+  return c;
+}
+
 // g by the composite inertias (RNEA at rest): the base's acceleration a_0 = -g0 carried into
 // each body's axes, a_i = R_i^T a_p, and g_j = S_j . IC_j (0, a_j), IC_j (0, a) = (h x a, m a)
 // with h and m of the composite. Returns the n nodes g_j.
@@ -946,6 +1018,15 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
           if (j != i) o.targets.push_back("c[" + idx((j * n + i) * n + k) + "]");
           s.outputs.push_back(o);
         }
+    s.recursive = [&](FunctionBuilder& b) {
+      const auto c = christoffel_recursive(b, model, d);
+      std::vector<int> roots;
+      for (size_t i = 0; i < n; ++i)
+        for (size_t j = i; j < n; ++j)
+          for (size_t k = 0; k < n; ++k) roots.push_back(c[i][j][k]);
+      return roots;
+    };
+    s.algorithm = "the Christoffel recursion (Echeandia & Wensing)";
     specs.push_back(s);
   }
   {
@@ -988,22 +1069,28 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
     std::string body = fb.emit(s.outputs, ops);
     std::string what = s.what;
     // the recursive algorithm on symbols, when it is asked for or cheaper than the closed form
+    GeneratedFunction gf{name + "_" + s.suffix, ops, "closed form", ops, {}};
     if (s.recursive) {
-      std::string from = "; from the closed form";
+      std::string from = "\n// from the closed form";
       if (source != Source::closed_form) {
         FunctionBuilder rb(*s.vars);
-        OperationCount rops;
-        std::string rbody = rb.emit(s.outputs, s.recursive(rb), rops);
-        if (source == Source::recursive || rops.adds + rops.muls < ops.adds + ops.muls) {
+        std::string rbody = rb.emit(s.outputs, s.recursive(rb), gf.recursive);
+        const OperationCount& r = gf.recursive;
+        from += " (" + std::to_string(ops.adds + ops.muls) + " operations; " + s.algorithm +
+                " on symbols: " + std::to_string(r.adds + r.muls) + ")";
+        if (source == Source::recursive || r.adds + r.muls < ops.adds + ops.muls) {
           body = std::move(rbody);
-          ops = rops;
-          from = std::string("; from ") + s.algorithm + " on symbols";
+          ops = r;
+          gf.source = s.algorithm;
+          from = std::string("\n// from ") + s.algorithm + " on symbols (the closed form: " +
+                 std::to_string(gf.closed_form.adds + gf.closed_form.muls) + " operations)";
         }
       }
       what += from;
     }
-    const std::string fn = name + "_" + s.suffix;
-    code.functions.push_back({fn, ops});
+    gf.ops = ops;
+    const std::string fn = gf.name;
+    code.functions.push_back(gf);
     h << "/// " << s.what << "\n"
       << "void " << fn << "(" << s.args << ");\n";
     src << "\n// " << what << "\n// operations: " << ops.adds << " adds, " << ops.muls << " muls, "

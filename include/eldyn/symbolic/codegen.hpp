@@ -28,7 +28,14 @@ struct OperationCount {
 
 struct GeneratedFunction {
   std::string name;  ///< "NAME_mass_matrix", ...
-  OperationCount ops;
+  OperationCount ops;  ///< of the emitted code
+  /// Where the emitted code comes from: "closed form", or the recursive algorithm on symbols
+  /// ("the composite-rigid-body algorithm", "the Coriolis-matrix recursion (Echeandia &
+  /// Wensing)", ...).
+  std::string source;
+  OperationCount closed_form;  ///< the closed form's count
+  OperationCount recursive;    ///< the recursive algorithm's (zero where there is none or
+                               ///< Source::closed_form skipped it)
 };
 
 /// The two files of a generated model.
@@ -36,7 +43,8 @@ struct GeneratedCode {
   std::string name;  ///< NAME: the prefix of every symbol, the files' stem
   int n = 0;
   std::string header, source;  ///< NAME.h, NAME.cpp
-  /// mass_matrix, coriolis_matrix, gravity, inverse_dynamics, christoffel
+  /// mass_matrix, coriolis_matrix, gravity, inverse_dynamics, christoffel,
+  /// mass_coriolis_gravity
   std::vector<GeneratedFunction> functions;
 };
 
@@ -47,15 +55,18 @@ ELDYN_API bool is_c_identifier(const std::string& s);
 /// before it, an empty name becomes "robot".
 ELDYN_API std::string c_identifier(const std::string& s);
 
-/// Where the generated M and tau come from (C, g and the Christoffel symbols: the closed form).
+/// Where each generated function comes from.
 enum class Source {
   cheaper,      ///< whichever of the two below takes fewer operations, per function
-  closed_form,  ///< the derivation's M and tau, nested and hash-consed like C and g
-  recursive,    ///< the composite-rigid-body (M) and Newton-Euler (tau) algorithms on symbols
+  closed_form,  ///< the derivation's expressions, nested and hash-consed
+  /// the recursive algorithms on symbols: composite-rigid-body (M), Newton-Euler (tau), the
+  /// Coriolis-matrix and Christoffel recursions of Echeandia & Wensing (C, c_ijk), the
+  /// composite inertias (g)
+  recursive,
 };
 
 /// The C++ code of `d` = derive(model) (numeric parameters) under the prefix `name` (a C
-/// identifier), M and tau from `source`. Throws ArgumentError for a bad name or symbolic
+/// identifier), every function from `source`. Throws ArgumentError for a bad name or symbolic
 /// parameters.
 ELDYN_API GeneratedCode generate_cpp(const Model& model, const Derivation& d,
                                      const std::string& name, Source source = Source::cheaper);
