@@ -1,6 +1,7 @@
-// eldyn codegen MODEL --lang cpp --out DIR [--name NAME]: the model's M, C, g, tau and
-// Christoffel tensor as plain C++17 (DIR/NAME.h, DIR/NAME.cpp), from the symbolic engine
-// (libeldyn_symbolic, docs/derive.md); prints the operation counts of each function.
+// eldyn codegen MODEL --lang cpp --out DIR [--name NAME] [--symbolic-params]: the model's M,
+// C, g, tau and Christoffel tensor as plain C++17 (DIR/NAME.h, DIR/NAME.cpp), from the
+// symbolic engine (libeldyn_symbolic, docs/derive.md); prints the operation counts of each
+// function.
 #include <chrono>
 #include <eldyn/symbolic/codegen.hpp>
 #include <eldyn/symbolic/derivation.hpp>
@@ -22,6 +23,7 @@ void add_codegen(CLI::App& app, int& status) {
     std::string out;
     std::string name;
     bool json = false;
+    bool symbolic_params = false;
   };
   auto opts = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
@@ -44,6 +46,9 @@ void add_codegen(CLI::App& app, int& status) {
                   "prefix of the functions and stem of the files (default: the robot's name)")
       ->type_name("NAME");
   sub->add_flag("--json", opts->json, "print the operation counts as JSON");
+  sub->add_flag("--symbolic-params", opts->symbolic_params,
+                "keep the parameters (masses, lengths, inertias, friction, g0) as an argument p "
+                "of every function instead of folding the model's numbers in");
   sub->callback([opts, &status] {
     namespace fs = std::filesystem;
     if (!opts->name.empty() && !symbolic::is_c_identifier(opts->name))
@@ -58,7 +63,9 @@ void add_codegen(CLI::App& app, int& status) {
     std::ofstream h(h_path), cpp(cpp_path);
     if (!h || !cpp) throw std::invalid_argument("--out: cannot write into '" + opts->out + "'");
     const auto t0 = std::chrono::steady_clock::now();
-    const symbolic::Derivation d = symbolic::derive(model);
+    symbolic::DerivationOptions dopt;
+    dopt.symbolic_parameters = opts->symbolic_params;
+    const symbolic::Derivation d = symbolic::derive(model, dopt);
     const symbolic::GeneratedCode code = symbolic::generate_cpp(model, d, name);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -73,6 +80,7 @@ void add_codegen(CLI::App& app, int& status) {
       j["header"] = h_path.string();
       j["source"] = cpp_path.string();
       j["seconds"] = seconds;
+      j["parameters"] = code.parameters;
       j["functions"] = nlohmann::json::array();
       for (const auto& f : code.functions) {
         nlohmann::json fj = {{"name", f.name},

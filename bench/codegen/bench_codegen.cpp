@@ -120,9 +120,10 @@ bool check(Robot& r, const GeneratedFunctions& f, const char* impl) {
     }
   }
   const double worst = std::max({eM, eC, eg, et, ec, e3});
-  std::printf("check %-10s %-17s max relative difference from eldyn: M %.1e C %.1e g %.1e "
-              "tau %.1e c_ijk %.1e MCg %.1e%s\n",
-              r.gen->name, impl, eM, eC, eg, et, ec, e3, worst > 1e-9 ? "  MISMATCH" : "");
+  std::printf(
+      "check %-10s %-17s max relative difference from eldyn: M %.1e C %.1e g %.1e "
+      "tau %.1e c_ijk %.1e MCg %.1e%s\n",
+      r.gen->name, impl, eM, eC, eg, et, ec, e3, worst > 1e-9 ? "  MISMATCH" : "");
   return worst <= 1e-9;
 }
 
@@ -173,7 +174,8 @@ void register_eldyn(Robot* r) {
   add(p + "C/eldyn",
       [&m, &d, &S](int i) { eldyn::recursive::coriolis_matrix(m, d, S[i].q, S[i].qd); });
   add(p + "g/eldyn", [&m, &d, &S](int i) { eldyn::recursive::gravity(m, d, S[i].q); });
-  add(p + "christoffel/eldyn", [&m, &d, &S](int i) { eldyn::recursive::christoffel(m, d, S[i].q); });
+  add(p + "christoffel/eldyn",
+      [&m, &d, &S](int i) { eldyn::recursive::christoffel(m, d, S[i].q); });
 }
 
 }  // namespace

@@ -499,7 +499,6 @@ void add_to_parent(const Algebra& A, BodyInertia& B, const BodyInertia& C, const
   B.m = g.sum(B.m, C.m);
 }
 
-
 // The derivation's local transforms (R_i, p_i: frame i in its parent's; entries nested), joint
 // axes and each body's own inertia about its origin, as graph nodes.
 struct Bodies {
@@ -511,23 +510,24 @@ struct Bodies {
 Bodies bodies(FunctionBuilder& fb, const Derivation& d) {
   Graph& g = fb.graph();
   const size_t n = static_cast<size_t>(d.n);
+  // numbers fold into constants; symbolic parameters are variables of the graph
   const auto node = [&](const ex& e) { return fb.horner(d.reduce(e)); };
   Bodies b{std::vector<Algebra::R3>(n), std::vector<Algebra::V>(n), std::vector<Algebra::V>(n),
            std::vector<BodyInertia>(n)};
   for (size_t i = 0; i < n; ++i) {
-    double c[3];
-    for (int r = 0; r < 3; ++r) c[r] = value(d.com[i][r]);
-    const double m = value(d.mass[i]), cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-    b.I[i].m = g.constant(m);
+    const Vec3& c = d.com[i];
+    const ex& m = d.mass[i];
+    const ex cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    b.I[i].m = node(m);
     for (int r = 0; r < 3; ++r) {
       for (int k = 0; k < 3; ++k) {
         b.R[i][r][k] = node(d.R_local[i][r][k]);
-        b.I[i].I[r][k] =
-            g.constant(value(d.inertia[i][r][k]) + m * ((r == k ? cc : 0) - c[r] * c[k]));
+        // about the body's origin: I_c + m (|c|^2 E - c c^T)
+        b.I[i].I[r][k] = node(d.inertia[i][r][k] + m * ((r == k ? cc : ex(0)) - c[r] * c[k]));
       }
       b.P[i][r] = node(d.p_local[i][r]);
       b.axis[i][r] = g.constant(value(d.axis[i][r]));
-      b.I[i].h[r] = g.constant(m * c[r]);
+      b.I[i].h[r] = node(m * c[r]);
     }
   }
   return b;
@@ -535,8 +535,7 @@ Bodies bodies(FunctionBuilder& fb, const Derivation& d) {
 
 // The composite inertias IC_i (body i and everything below it, about its origin, in its
 // axes): children into parents.
-std::vector<BodyInertia> composite_inertias(const Algebra& A, const Model& model,
-                                            const Bodies& B) {
+std::vector<BodyInertia> composite_inertias(const Algebra& A, const Model& model, const Bodies& B) {
   std::vector<BodyInertia> IC = B.I;
   for (size_t i = IC.size(); i-- > 0;) {
     const int parent = model.parent(static_cast<int>(i));
@@ -571,7 +570,7 @@ std::vector<std::vector<int>> crba_mass_matrix(FunctionBuilder& fb, const Model&
       f = A.scaled(axis[b], Ic[b].m);
       nm = A.cross(Ic[b].h, axis[b]);
     }
-    M[b][b] = g.sum(project(b, f, nm), g.constant(value(d.rotor_inertia[b])));
+    M[b][b] = g.sum(project(b, f, nm), fb.horner(d.rotor_inertia[b]));
     for (int j = static_cast<int>(b); model.parent(j) >= 0; j = model.parent(j)) {
       const size_t u = static_cast<size_t>(j);
       f = A.mat(R[u], f);
@@ -611,8 +610,9 @@ std::vector<std::vector<int>> coriolis_matrix_recursive(FunctionBuilder& fb, con
   const auto S = [&](size_t i) {
     return revolute(i) ? Motion3{B.axis[i], O} : Motion3{O, B.axis[i]};
   };
-  const auto half = [&](const V& a) { return V{g.scale(a[0], 0.5), g.scale(a[1], 0.5),
-                                               g.scale(a[2], 0.5)}; };
+  const auto half = [&](const V& a) {
+    return V{g.scale(a[0], 0.5), g.scale(a[1], 0.5), g.scale(a[2], 0.5)};
+  };
   const auto minus = [&](const V& a, const V& b) {
     return V{g.difference(a[0], b[0]), g.difference(a[1], b[1]), g.difference(a[2], b[2])};
   };
@@ -786,7 +786,7 @@ std::vector<int> gravity_recursive(FunctionBuilder& fb, const Model& model, cons
   for (size_t i = 0; i < n; ++i) {
     const int parent = model.parent(static_cast<int>(i));
     Algebra::V ap;
-    for (int r = 0; r < 3; ++r) ap[static_cast<size_t>(r)] = g.constant(-value(d.gravity[r]));
+    for (int r = 0; r < 3; ++r) ap[static_cast<size_t>(r)] = fb.horner(-d.gravity[r]);
     a[i] = A.mat_t(B.R[i], parent < 0 ? ap : a[static_cast<size_t>(parent)]);
     out[i] = d.types[i] == JointType::revolute ? A.dot(B.axis[i], A.cross(IC[i].h, a[i]))
                                                : A.dot(B.axis[i], A.scaled(a[i], IC[i].m));
@@ -800,9 +800,8 @@ std::vector<int> rnea_tau(FunctionBuilder& fb, const Model& model, const Derivat
   using R3 = std::array<V, 3>;
   const size_t n = static_cast<size_t>(d.n);
   const auto node = [&](const ex& e) { return fb.horner(d.reduce(e)); };
-  const auto constant = [&](const ex& e) {
-    return g.constant(GiNaC::ex_to<GiNaC::numeric>(e.evalf()).to_double());
-  };
+  // a parameter: a constant, or with symbolic parameters a polynomial in them
+  const auto constant = [&](const ex& e) { return fb.horner(d.reduce(e)); };
   const auto vadd = [&](const V& a, const V& b) {
     return V{g.sum(a[0], b[0]), g.sum(a[1], b[1]), g.sum(a[2], b[2])};
   };
@@ -897,8 +896,6 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
                            Source source) {
   if (!is_c_identifier(name))
     throw ArgumentError("codegen: name '" + name + "' is not a C identifier");
-  if (d.symbolic_parameters)
-    throw ArgumentError("codegen: the derivation has symbolic parameters (numbers needed)");
   if (model.has_mimic_joints() || d.n != model.n())
     throw ArgumentError(
         "codegen: the derivation is not of this model (or the model has mimic "
@@ -928,8 +925,22 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
     for (const auto* p : parts) out.insert(out.end(), p->begin(), p->end());
     return out;
   };
-  const std::vector<Variable> v_q = joints, v_qd = concat({&qd, &joints}),
-                              v_all = concat({&qdd, &qd, &coulomb, &joints});
+  // symbolic parameters: p[k], innermost (the coefficients of each monomial of the state are
+  // polynomials in them)
+  std::vector<Variable> params;
+  for (size_t k = 0; k < d.parameters.size(); ++k)
+    params.push_back({d.parameters[k].symbol, "p[" + idx(k) + "]", "", false});
+  const std::vector<Variable> v_q = concat({&joints, &params}),
+                              v_qd = concat({&qd, &joints, &params}),
+                              v_all = concat({&qdd, &qd, &coulomb, &joints, &params});
+  // with symbolic parameters every function takes p after the state: (q, [qd, qdd,] p, out...)
+  const bool symbolic = !params.empty();
+  const auto signature = [symbolic](const std::string& args) {
+    const size_t out = args.find(", double*");
+    return symbolic && out != std::string::npos
+               ? args.substr(0, out) + ", const double* p" + args.substr(out)
+               : args;
+  };
   const auto at = [&](const char* a, size_t i, size_t j) {
     return std::string(a) + "[" + idx(i * n + j) + "]";
   };
@@ -989,8 +1000,8 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
                    "M(q), row-major, rotor inertia included", &v_q, M_outputs(), M_recursive,
                    "the composite-rigid-body algorithm"});
   specs.push_back({"coriolis_matrix", "const double* q, const double* qd, double* C",
-                   "C(q, qd), row-major, C_kj = sum_i c_ijk qd_i", &v_qd, C_outputs(),
-                   C_recursive, "the Coriolis-matrix recursion (Echeandia & Wensing)"});
+                   "C(q, qd), row-major, C_kj = sum_i c_ijk qd_i", &v_qd, C_outputs(), C_recursive,
+                   "the Coriolis-matrix recursion (Echeandia & Wensing)"});
   specs.push_back({"gravity", "const double* q, double* g", "g(q) = dP/dq", &v_q, g_outputs(),
                    g_recursive, "the composite inertias"});
   {
@@ -1035,8 +1046,7 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
            "const double* q, const double* qd, double* M, double* C, double* g",
            "M(q), C(q, qd) and g(q) in one call (as the three functions above), sharing the sines, "
            "cosines and composite inertias",
-           &v_qd,
-           M_outputs()};
+           &v_qd, M_outputs()};
     for (const auto& part : {C_outputs(), g_outputs()})
       s.outputs.insert(s.outputs.end(), part.begin(), part.end());
     s.recursive = [&](FunctionBuilder& b) {
@@ -1059,10 +1069,38 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
     << " values (rad, m).\n"
     << "//   M(q) qdd + C(q, qd) qd + g(q) + tau_f(qd) = tau\n"
     << "#ifndef " << name << "_H\n#define " << name << "_H\n\n"
-    << "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n"
-    << "enum { " << name << "_dof = " << n << " };\n\n";
+    << "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
   src << "// " << name << ".cpp: generated by `eldyn codegen` (docs/derive.md); plain C++17.\n"
       << "#include \"" << name << ".h\"\n\n#include <cmath>\n";
+  if (!symbolic) {
+    h << "enum { " << name << "_dof = " << n << " };\n\n";
+  } else {
+    // the parameters: their order, names, meanings and the model's values
+    const size_t P = params.size();
+    h << "enum { " << name << "_dof = " << n << ", " << name << "_num_parameters = " << P
+      << " };\n\n"
+      << "// The model's parameters p[0 .. " << P - 1
+      << "], the last argument before the outputs of every function\n"
+      << "// (the model's zero parameters are not among them: they are 0 in the code):\n";
+    src << "\nconst char* const " << name << "_parameter_names[" << name
+        << "_num_parameters] = {\n";
+    std::ostringstream values;
+    for (size_t k = 0; k < P; ++k) {
+      const Parameter& par = d.parameters[k];
+      char shown[32];
+      std::snprintf(shown, sizeof shown, "%.12g", par.value);
+      h << "//   p[" << k << "] = " << par.symbol.get_name() << ": " << par.meaning << " (" << shown
+        << ")\n";
+      src << "    \"" << par.symbol.get_name() << "\",\n";
+      values << "    " << literal(par.value) << ",\n";
+      code.parameters.push_back(par.symbol.get_name());
+    }
+    src << "};\nconst double " << name << "_parameter_values[" << name << "_num_parameters] = {\n"
+        << values.str() << "};\n";
+    h << "/// The names of p[k] (\"m1\", \"a2\", ...) and their values in the model.\n"
+      << "extern const char* const " << name << "_parameter_names[" << name << "_num_parameters];\n"
+      << "extern const double " << name << "_parameter_values[" << name << "_num_parameters];\n\n";
+  }
   for (const Spec& s : specs) {
     FunctionBuilder fb(*s.vars);
     OperationCount ops;
@@ -1091,13 +1129,13 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
     gf.ops = ops;
     const std::string fn = gf.name;
     code.functions.push_back(gf);
+    const std::string args = signature(s.args);
     h << "/// " << s.what << "\n"
-      << "void " << fn << "(" << s.args << ");\n";
+      << "void " << fn << "(" << args << ");\n";
     src << "\n// " << what << "\n// operations: " << ops.adds << " adds, " << ops.muls << " muls, "
         << ops.trig << " sin/cos, " << ops.temporaries << " temporaries\n"
-        << "void " << fn << "(" << s.args << ") {\n";
-    const std::string args(s.args);
-    for (const char* a : {"qdd", "qd", "q"}) {
+        << "void " << fn << "(" << args << ") {\n";
+    for (const char* a : {"qdd", "qd", "q", "p"}) {
       const std::string decl = std::string("const double* ") + a + ",";
       if (args.find(decl) != std::string::npos &&
           body.find(std::string(a) + "[") == std::string::npos)

@@ -561,10 +561,14 @@ Derivation derive(const Model& model, const DerivationOptions& options) {
 // --- evaluation ---
 
 Evaluator::Evaluator(const Derivation& d, const std::vector<double>& q,
-                     const std::vector<double>& qd, const std::vector<double>& qdd) {
+                     const std::vector<double>& qd, const std::vector<double>& qdd,
+                     const std::vector<double>& parameters) {
   const size_t n = static_cast<size_t>(d.n);
   if (q.size() != n || (!qd.empty() && qd.size() != n) || (!qdd.empty() && qdd.size() != n))
     throw ArgumentError("symbolic::Evaluator: expected " + std::to_string(n) + " values");
+  if (!parameters.empty() && parameters.size() != d.parameters.size())
+    throw ArgumentError("symbolic::Evaluator: expected " + std::to_string(d.parameters.size()) +
+                        " parameter values, got " + std::to_string(parameters.size()));
   for (size_t i = 0; i < n; ++i) {
     values_[d.s[i]] = std::sin(q[i]);
     values_[d.c[i]] = std::cos(q[i]);
@@ -582,7 +586,8 @@ Evaluator::Evaluator(const Derivation& d, const std::vector<double>& q,
     values_[a.s] = std::sin(x);
     values_[a.c] = std::cos(x);
   }
-  for (const Parameter& p : d.parameters) values_[p.symbol] = p.value;
+  for (size_t k = 0; k < d.parameters.size(); ++k)
+    values_[d.parameters[k].symbol] = parameters.empty() ? d.parameters[k].value : parameters[k];
 }
 
 double Evaluator::operator()(const ex& e) const {

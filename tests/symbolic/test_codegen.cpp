@@ -50,13 +50,10 @@ struct Library {
   }
 };
 
-// generates `name` for the model into its own directory, compiles it with g++ -O2 and loads it
-bool build(const eldyn::Model& model, const std::string& name, Library& lib,
-           eldyn::symbolic::Source source = eldyn::symbolic::Source::cheaper) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const eldyn::symbolic::Derivation d = eldyn::symbolic::derive(model);
-  const eldyn::symbolic::GeneratedCode code = eldyn::symbolic::generate_cpp(model, d, name, source);
-  const double generate = seconds_since(t0);
+// writes the code into its own directory, compiles it with g++ -O2 -Wall -Wextra into a shared
+// object (no warning, under 30 s) and loads it; null on failure
+void* compile_and_load(const eldyn::symbolic::GeneratedCode& code, double generate) {
+  const std::string& name = code.name;
   const fs::path dir = scratch() / name;
   fs::create_directories(dir);
   std::ofstream(dir / (name + ".h")) << code.header;
@@ -75,11 +72,21 @@ bool build(const eldyn::Model& model, const std::string& name, Library& lib,
               << "*";
   std::cout << std::endl;
   EXPECT_EQ(rc, 0) << name << ":\n" << slurp(log);
-  if (rc != 0) return false;
+  if (rc != 0) return nullptr;
   EXPECT_LT(compile, 30.0) << name << ": g++ -O2 took " << compile << " s";
   EXPECT_TRUE(slurp(log).empty()) << name << ": warnings of g++ -Wall -Wextra:\n" << slurp(log);
-  lib.handle = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
-  EXPECT_NE(lib.handle, nullptr) << dlerror();
+  void* handle = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
+  EXPECT_NE(handle, nullptr) << dlerror();
+  return handle;
+}
+
+// generates `name` for the model, compiles it with g++ -O2 and loads it
+bool build(const eldyn::Model& model, const std::string& name, Library& lib,
+           eldyn::symbolic::Source source = eldyn::symbolic::Source::cheaper) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const eldyn::symbolic::Derivation d = eldyn::symbolic::derive(model);
+  const eldyn::symbolic::GeneratedCode code = eldyn::symbolic::generate_cpp(model, d, name, source);
+  lib.handle = compile_and_load(code, seconds_since(t0));
   if (!lib.handle) return false;
   const auto sym = [&](const char* what) {
     void* p = dlsym(lib.handle, (name + "_" + what).c_str());
@@ -153,8 +160,14 @@ void expect_agrees(const eldyn::Model& model, const Library& lib, int states, st
                          rel(g3, gn, m)};
     for (int i = 0; i < 8; ++i) worst[i] = std::max(worst[i], e[i]);
   }
-  const char* names[8] = {"M", "C", "g", "tau", "c_ijk", "M of mass_coriolis_gravity",
-                          "C of mass_coriolis_gravity", "g of mass_coriolis_gravity"};
+  const char* names[8] = {"M",
+                          "C",
+                          "g",
+                          "tau",
+                          "c_ijk",
+                          "M of mass_coriolis_gravity",
+                          "C of mass_coriolis_gravity",
+                          "g of mass_coriolis_gravity"};
   for (int i = 0; i < 8; ++i)
     EXPECT_LT(worst[i], 1e-10) << what << ": " << names[i] << ", worst of " << states << " states";
 }
@@ -201,6 +214,131 @@ TEST(Codegen, GeneratedCodeAgreesWithTheTextbookPathOnRandomRobots) {
   EXPECT_GT(prismatic, 0);
   EXPECT_GT(coulomb, 0);
   EXPECT_GT(rotor, 0);
+}
+
+// The code generated with symbolic parameters: every function takes p after the state.
+struct ParametricLibrary {
+  void* handle = nullptr;
+  void (*mass_matrix)(const double*, const double*, double*) = nullptr;
+  void (*coriolis_matrix)(const double*, const double*, const double*, double*) = nullptr;
+  void (*gravity)(const double*, const double*, double*) = nullptr;
+  void (*inverse_dynamics)(const double*, const double*, const double*, const double*,
+                           double*) = nullptr;
+  void (*christoffel)(const double*, const double*, double*) = nullptr;
+  void (*mass_coriolis_gravity)(const double*, const double*, const double*, double*, double*,
+                                double*) = nullptr;
+  const double* values = nullptr;
+  const char* const* names = nullptr;
+  ~ParametricLibrary() {
+    if (handle) dlclose(handle);
+  }
+};
+
+// symbolic parameters: at the model's values the code agrees with lagrange:: (1e-10); at
+// perturbed values (every p_k times 1 + U(-0.2, 0.2)) with the derivation's closed forms
+// evaluated at them (symbolic::Evaluator), M and tau from CRBA and RNEA on symbols
+void expect_parametric_agrees(const eldyn::Model& model, const std::string& name, int states,
+                              std::uint64_t seed) {
+  const auto t0 = std::chrono::steady_clock::now();
+  eldyn::symbolic::DerivationOptions opt;
+  opt.symbolic_parameters = true;
+  const eldyn::symbolic::Derivation d = eldyn::symbolic::derive(model, opt);
+  const eldyn::symbolic::GeneratedCode code = eldyn::symbolic::generate_cpp(model, d, name);
+  ASSERT_EQ(code.parameters.size(), d.parameters.size());
+  ASSERT_FALSE(code.parameters.empty());
+  ParametricLibrary lib;
+  lib.handle = compile_and_load(code, seconds_since(t0));
+  ASSERT_NE(lib.handle, nullptr);
+  const auto sym = [&](const char* what) { return dlsym(lib.handle, (name + "_" + what).c_str()); };
+  lib.mass_matrix = reinterpret_cast<decltype(lib.mass_matrix)>(sym("mass_matrix"));
+  lib.coriolis_matrix = reinterpret_cast<decltype(lib.coriolis_matrix)>(sym("coriolis_matrix"));
+  lib.gravity = reinterpret_cast<decltype(lib.gravity)>(sym("gravity"));
+  lib.inverse_dynamics = reinterpret_cast<decltype(lib.inverse_dynamics)>(sym("inverse_dynamics"));
+  lib.christoffel = reinterpret_cast<decltype(lib.christoffel)>(sym("christoffel"));
+  lib.mass_coriolis_gravity =
+      reinterpret_cast<decltype(lib.mass_coriolis_gravity)>(sym("mass_coriolis_gravity"));
+  lib.values = static_cast<const double*>(sym("parameter_values"));
+  lib.names = static_cast<const char* const*>(sym("parameter_names"));
+  ASSERT_TRUE(lib.mass_matrix && lib.coriolis_matrix && lib.gravity && lib.inverse_dynamics &&
+              lib.christoffel && lib.mass_coriolis_gravity && lib.values && lib.names);
+  const size_t P = d.parameters.size();
+  for (size_t k = 0; k < P; ++k) {
+    EXPECT_EQ(lib.values[k], d.parameters[k].value) << name << " p[" << k << "]";
+    EXPECT_EQ(std::string(lib.names[k]), d.parameters[k].symbol.get_name());
+  }
+  const int n = model.n();
+  const size_t N = static_cast<size_t>(n);
+  eldyn::Data data(model);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::vector<double> M(N * N), C(N * N), g(N), tau(N), c(N * N * N);
+  std::vector<double> M3(N * N), C3(N * N), g3(N);
+  double worst_model = 0, worst_perturbed = 0;
+  for (int s = 0; s < states; ++s) {
+    std::vector<double> q(N), qd(N), qdd(N), p(lib.values, lib.values + P);
+    for (size_t i = 0; i < N; ++i) {
+      q[i] = M_PI * U(rng);
+      qd[i] = U(rng);
+      qdd[i] = U(rng);
+    }
+    const bool perturbed = s % 2 == 1;
+    if (perturbed)
+      for (double& x : p) x *= 1 + 0.2 * U(rng);
+    lib.mass_matrix(q.data(), p.data(), M.data());
+    lib.coriolis_matrix(q.data(), qd.data(), p.data(), C.data());
+    lib.gravity(q.data(), p.data(), g.data());
+    lib.inverse_dynamics(q.data(), qd.data(), qdd.data(), p.data(), tau.data());
+    lib.christoffel(q.data(), p.data(), c.data());
+    lib.mass_coriolis_gravity(q.data(), qd.data(), p.data(), M3.data(), C3.data(), g3.data());
+    std::vector<double> Mr(N * N), Cr(N * N), gr(N), taur(N), cr(N * N * N);
+    if (!perturbed) {  // the numeric textbook path
+      const Eigen::Map<const Eigen::VectorXd> qv(q.data(), n), qdv(qd.data(), n),
+          qddv(qdd.data(), n);
+      eldyn::lagrange::inverse_dynamics(model, data, qv, qdv, qddv);
+      for (int a = 0; a < n; ++a) {
+        gr[static_cast<size_t>(a)] = data.g[a];
+        taur[static_cast<size_t>(a)] = data.tau[a];
+        for (int b = 0; b < n; ++b) {
+          Mr[static_cast<size_t>(a * n + b)] = data.M(a, b);
+          Cr[static_cast<size_t>(a * n + b)] = data.C(a, b);
+          for (int k = 0; k < n; ++k)
+            cr[static_cast<size_t>((a * n + b) * n + k)] = data.christoffel[k](a, b);
+        }
+      }
+    } else {  // the closed forms at the perturbed parameters
+      const eldyn::symbolic::Evaluator at(d, q, qd, qdd, p);
+      for (size_t a = 0; a < N; ++a) {
+        gr[a] = at(d.g[a]);
+        taur[a] = at(d.tau[a]);
+        for (size_t b = 0; b < N; ++b) {
+          Mr[a * N + b] = at(d.M[a][b]);
+          Cr[a * N + b] = at(d.C[a][b]);
+          for (size_t k = 0; k < N; ++k) cr[(a * N + b) * N + k] = at(d.christoffel[a][b][k]);
+        }
+      }
+    }
+    double m = 0;
+    for (const double x : Mr) m = std::max(m, std::abs(x));
+    const double e = std::max({rel(M, Mr, m), rel(C, Cr, m), rel(g, gr, m), rel(tau, taur, m),
+                               rel(c, cr, m), rel(M3, Mr, m), rel(C3, Cr, m), rel(g3, gr, m)});
+    double& worst = perturbed ? worst_perturbed : worst_model;
+    worst = std::max(worst, e);
+  }
+  EXPECT_LT(worst_model, 1e-10) << name << ": at the model's parameters";
+  EXPECT_LT(worst_perturbed, 1e-10) << name << ": at perturbed parameters";
+}
+
+TEST(Codegen, SymbolicParametersAreAnArgumentOfEveryFunction) {
+  for (const char* file : {"two_link.urdf", "puma560.yaml", "stanford.yaml"}) {
+    const eldyn::Model model = eldyn::load_model(std::string(ELDYN_MODELS_DIR) + "/" + file);
+    expect_parametric_agrees(
+        model, "p_" + eldyn::symbolic::c_identifier(fs::path(file).stem().string()), 100, 5300);
+  }
+  eldyn::testing::RandomRobotOptions opt;
+  opt.max_joints = 3;
+  opt.min_joints = 2;
+  for (eldyn::testing::TestRobot& robot : eldyn::testing::random_robots(5400, 2, opt))
+    expect_parametric_agrees(robot.model, "p_random" + std::to_string(robot.seed), 100, robot.seed);
 }
 
 TEST(Codegen, NamesAreCIdentifiers) {
@@ -254,6 +392,20 @@ TEST_F(CodegenCli, WritesTheHeaderWithTheExternCFunctions) {
   ASSERT_EQ(j.code, 0) << j.err;
   EXPECT_TRUE(fs::exists(dir / "arm2.h"));
   EXPECT_NE(j.out.find("\"arm2_mass_matrix\""), std::string::npos) << j.out;
+  EXPECT_NE(j.out.find("\"recursive_operations\""), std::string::npos) << j.out;
+  // --symbolic-params: p after the state, the parameters listed and declared
+  const Outcome p = run({"codegen", model("two_link.urdf"), "--out", dir.string(), "--name",
+                         "arm2p", "--symbolic-params", "--json"});
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_NE(p.out.find("\"m1\""), std::string::npos) << p.out;
+  const std::string hp = slurp(dir / "arm2p.h");
+  for (const char* want :
+       {"arm2p_num_parameters = 12", "p[4] = m1: mass of body 1 (2)",
+        "extern const double arm2p_parameter_values[arm2p_num_parameters];",
+        "void arm2p_gravity(const double* q, const double* p, double* g);",
+        "void arm2p_inverse_dynamics(const double* q, const double* qd, const double* qdd, const "
+        "double* p, double* tau);"})
+    EXPECT_NE(hp.find(want), std::string::npos) << want << "\n" << hp;
 }
 
 TEST_F(CodegenCli, BadInputIsOneLineAndExitCodeTwo) {

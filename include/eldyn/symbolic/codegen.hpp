@@ -27,7 +27,7 @@ struct OperationCount {
 };
 
 struct GeneratedFunction {
-  std::string name;  ///< "NAME_mass_matrix", ...
+  std::string name;    ///< "NAME_mass_matrix", ...
   OperationCount ops;  ///< of the emitted code
   /// Where the emitted code comes from: "closed form", or the recursive algorithm on symbols
   /// ("the composite-rigid-body algorithm", "the Coriolis-matrix recursion (Echeandia &
@@ -46,6 +46,9 @@ struct GeneratedCode {
   /// mass_matrix, coriolis_matrix, gravity, inverse_dynamics, christoffel,
   /// mass_coriolis_gravity
   std::vector<GeneratedFunction> functions;
+  /// With symbolic parameters: the names of p[0], p[1], ... (every function takes p); empty
+  /// with the model's numbers folded in.
+  std::vector<std::string> parameters;
 };
 
 /// True when s is a C identifier ([A-Za-z_][A-Za-z0-9_]*).
@@ -65,9 +68,11 @@ enum class Source {
   recursive,
 };
 
-/// The C++ code of `d` = derive(model) (numeric parameters) under the prefix `name` (a C
-/// identifier), every function from `source`. Throws ArgumentError for a bad name or symbolic
-/// parameters.
+/// The C++ code of `d` = derive(model) under the prefix `name` (a C identifier), every
+/// function from `source`. With d.symbolic_parameters, the parameters are not folded in: every
+/// function takes them as `const double* p` after the state (d.parameters' order; NAME.h
+/// lists them and declares NAME_parameter_names and NAME_parameter_values, the model's).
+/// Throws ArgumentError for a bad name or a derivation of another model.
 ELDYN_API GeneratedCode generate_cpp(const Model& model, const Derivation& d,
                                      const std::string& name, Source source = Source::cheaper);
 

@@ -128,9 +128,10 @@ ELDYN_API Derivation derive(const Model& model, const DerivationOptions& options
 /// Values of the symbols of a derivation at one state, to evaluate its expressions with.
 class ELDYN_API Evaluator {
  public:
-  /// q, qd, qdd of n values (qd and qdd may be empty: zeros); parameters at their values.
+  /// q, qd, qdd of n values (qd and qdd may be empty: zeros); the symbolic parameters at
+  /// `parameters` (one per d.parameters, in order), or at the model's values when it is empty.
   Evaluator(const Derivation& d, const std::vector<double>& q, const std::vector<double>& qd = {},
-            const std::vector<double>& qdd = {});
+            const std::vector<double>& qdd = {}, const std::vector<double>& parameters = {});
   /// The value of e (a polynomial in the derivation's symbols, or a pretty() form).
   double operator()(const GiNaC::ex& e) const;
 
