@@ -16,6 +16,11 @@
 
 namespace eldyn::cli {
 
+namespace {
+// beyond this many joints `--source cheaper` forms no closed-form c_ijk, C and tau
+constexpr int kClosedFormDynamicsJoints = 8;
+}  // namespace
+
 void add_codegen(CLI::App& app, int& status) {
   struct Options {
     ModelOptions model;
@@ -24,6 +29,7 @@ void add_codegen(CLI::App& app, int& status) {
     std::string name;
     bool json = false;
     bool symbolic_params = false;
+    std::string source = "cheaper";
   };
   auto opts = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
@@ -46,6 +52,13 @@ void add_codegen(CLI::App& app, int& status) {
                   "prefix of the functions and stem of the files (default: the robot's name)")
       ->type_name("NAME");
   sub->add_flag("--json", opts->json, "print the operation counts as JSON");
+  sub->add_option("--source", opts->source,
+                  "where each function comes from: cheaper (the closed form or the recursive "
+                  "algorithm on symbols, whichever takes fewer operations; beyond 8 joints the "
+                  "recursive one for C, tau and c_ijk), closed-form or recursive")
+      ->type_name("S")
+      ->check(CLI::IsMember({"cheaper", "closed-form", "recursive"}))
+      ->capture_default_str();
   sub->add_flag("--symbolic-params", opts->symbolic_params,
                 "keep the parameters (masses, lengths, inertias, friction, g0) as an argument p "
                 "of every function instead of folding the model's numbers in");
@@ -65,8 +78,16 @@ void add_codegen(CLI::App& app, int& status) {
     const auto t0 = std::chrono::steady_clock::now();
     symbolic::DerivationOptions dopt;
     dopt.symbolic_parameters = opts->symbolic_params;
+    const symbolic::Source source = opts->source == "recursive"     ? symbolic::Source::recursive
+                                    : opts->source == "closed-form" ? symbolic::Source::closed_form
+                                                                    : symbolic::Source::cheaper;
+    // the closed forms of c_ijk, C and tau of long chains take minutes and GBs and are never
+    // the cheaper ones there (docs/derive.md, "Figures")
+    dopt.closed_form_dynamics =
+        source == symbolic::Source::closed_form ||
+        (source == symbolic::Source::cheaper && model.n() <= kClosedFormDynamicsJoints);
     const symbolic::Derivation d = symbolic::derive(model, dopt);
-    const symbolic::GeneratedCode code = symbolic::generate_cpp(model, d, name);
+    const symbolic::GeneratedCode code = symbolic::generate_cpp(model, d, name, source);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     h << code.header;
@@ -89,7 +110,9 @@ void add_codegen(CLI::App& app, int& status) {
                              {"trig", f.ops.trig},
                              {"temporaries", f.ops.temporaries},
                              {"source", f.source},
-                             {"closed_form_operations", f.closed_form.adds + f.closed_form.muls}};
+                             {"closed_form_operations", nullptr}};
+        if (f.closed_form.adds + f.closed_form.muls > 0)
+          fj["closed_form_operations"] = f.closed_form.adds + f.closed_form.muls;
         if (f.recursive.adds + f.recursive.muls > 0)
           fj["recursive_operations"] = f.recursive.adds + f.recursive.muls;
         j["functions"].push_back(fj);
@@ -107,7 +130,7 @@ void add_codegen(CLI::App& app, int& status) {
         const bool closed = f.source == "closed form";
         t.add_row({f.name, std::to_string(f.ops.adds), std::to_string(f.ops.muls),
                    std::to_string(f.ops.trig), std::to_string(f.ops.temporaries),
-                   std::to_string(cf) + (closed ? " *" : ""),
+                   cf ? std::to_string(cf) + (closed ? " *" : "") : "-",
                    rec ? std::to_string(rec) + (closed ? "" : " *") : "-"});
       }
       std::cout << t.str();

@@ -984,10 +984,14 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
       }
     return out;
   };
+  // without the closed-form dynamics (DerivationOptions::closed_form_dynamics) C, tau and
+  // c_ijk come from the recursions alone: their outputs have no closed form
+  const bool closed = !d.christoffel.empty();
   const auto C_outputs = [&] {
     std::vector<Output> out;
     for (size_t k = 0; k < n; ++k)
-      for (size_t j = 0; j < n; ++j) out.push_back({{at("C", k, j)}, d.reduce(d.C[k][j])});
+      for (size_t j = 0; j < n; ++j)
+        out.push_back({{at("C", k, j)}, closed ? d.reduce(d.C[k][j]) : ex(0)});
     return out;
   };
   const auto g_outputs = [&] {
@@ -1011,7 +1015,7 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
            &v_all,
            {}};
     for (size_t k = 0; k < n; ++k)
-      s.outputs.push_back({{"tau[" + idx(k) + "]"}, d.reduce(d.tau[k])});
+      s.outputs.push_back({{"tau[" + idx(k) + "]"}, closed ? d.reduce(d.tau[k]) : ex(0)});
     s.recursive = [&](FunctionBuilder& b) { return rnea_tau(b, model, d); };
     s.algorithm = "the recursive Newton-Euler algorithm";
     specs.push_back(s);
@@ -1025,7 +1029,8 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
     for (size_t i = 0; i < n; ++i)
       for (size_t j = i; j < n; ++j)
         for (size_t k = 0; k < n; ++k) {
-          Output o{{"c[" + idx((i * n + j) * n + k) + "]"}, d.christoffel[i][j][k]};
+          Output o{{"c[" + idx((i * n + j) * n + k) + "]"},
+                   closed ? d.christoffel[i][j][k] : ex(0)};
           if (j != i) o.targets.push_back("c[" + idx((j * n + i) * n + k) + "]");
           s.outputs.push_back(o);
         }
@@ -1101,16 +1106,29 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
       << "extern const char* const " << name << "_parameter_names[" << name << "_num_parameters];\n"
       << "extern const double " << name << "_parameter_values[" << name << "_num_parameters];\n\n";
   }
+  if (!closed && source == Source::closed_form)
+    throw ArgumentError(
+        "codegen: the derivation has no closed-form dynamics (closed_form_dynamics = false)");
   for (const Spec& s : specs) {
+    const std::string suffix = s.suffix;
+    // M and g always have their closed form; C, tau, c_ijk (and M, C, g together) only with
+    // the closed-form dynamics
+    const bool has_closed = closed || suffix == "mass_matrix" || suffix == "gravity";
     FunctionBuilder fb(*s.vars);
     OperationCount ops;
-    std::string body = fb.emit(s.outputs, ops);
+    std::string body = has_closed ? fb.emit(s.outputs, ops) : "";
     std::string what = s.what;
     // the recursive algorithm on symbols, when it is asked for or cheaper than the closed form
-    GeneratedFunction gf{name + "_" + s.suffix, ops, "closed form", ops, {}};
+    GeneratedFunction gf{name + "_" + s.suffix, ops, has_closed ? "closed form" : "", ops, {}};
     if (s.recursive) {
       std::string from = "\n// from the closed form";
-      if (source != Source::closed_form) {
+      if (!has_closed) {
+        FunctionBuilder rb(*s.vars);
+        body = rb.emit(s.outputs, s.recursive(rb), gf.recursive);
+        ops = gf.recursive;
+        gf.source = s.algorithm;
+        from = std::string("\n// from ") + s.algorithm + " on symbols (the closed form not formed)";
+      } else if (source != Source::closed_form) {
         FunctionBuilder rb(*s.vars);
         std::string rbody = rb.emit(s.outputs, s.recursive(rb), gf.recursive);
         const OperationCount& r = gf.recursive;

@@ -251,6 +251,18 @@ Mat3 joint_rotation(const Vec3& a, const ex& s, const ex& c) {
 
 }  // namespace
 
+namespace {
+
+// tau_f,k = b_k qd_k + the Coulomb term + the offset
+ex friction(const Derivation& d, size_t k) {
+  const CoulombSymbols& cs = d.coulomb[k];
+  const ex coulomb = cs.symmetric ? d.coulomb_pos[k] * cs.sign
+                                  : d.coulomb_pos[k] * cs.positive + d.coulomb_neg[k] * cs.negative;
+  return (d.viscous[k] * d.qd[k] + coulomb + d.friction_offset[k]).expand();
+}
+
+}  // namespace
+
 Derivation derive(const Model& model, const DerivationOptions& options) {
   if (model.has_mimic_joints())
     throw ArgumentError(model.source() + ": joint '" + model.mimic_joints()[0].joint +
@@ -518,6 +530,10 @@ Derivation derive(const Model& model, const DerivationOptions& options) {
   for (size_t i = 0; i < N; ++i) P -= d.mass[i] * dot(d.gravity, d.p_c[i]);
   d.P = d.reduce(P);
   for (int k = 0; k < n; ++k) d.g.push_back(d.diff_q(d.P, k));
+  if (!options.closed_form_dynamics) {
+    for (size_t k = 0; k < N; ++k) d.tau_f.push_back(friction(d, k));
+    return d;
+  }
   // dM/dq_k, c_ijk, C, Mdot
   d.dM.assign(N, ExMatrix(N, std::vector<ex>(N, ex(0))));
   for (int k = 0; k < n; ++k)
@@ -546,11 +562,7 @@ Derivation derive(const Model& model, const DerivationOptions& options) {
     }
   // tau = M qdd + C qd + g + tau_f
   for (size_t k = 0; k < N; ++k) {
-    const CoulombSymbols& cs = d.coulomb[k];
-    const ex coulomb = cs.symmetric
-                           ? d.coulomb_pos[k] * cs.sign
-                           : d.coulomb_pos[k] * cs.positive + d.coulomb_neg[k] * cs.negative;
-    d.tau_f.push_back((d.viscous[k] * d.qd[k] + coulomb + d.friction_offset[k]).expand());
+    d.tau_f.push_back(friction(d, k));
     ex t = d.g[k] + d.tau_f[k];
     for (size_t j = 0; j < N; ++j) t += d.M[k][j] * d.qdd[j] + d.C[k][j] * d.qd[j];
     d.tau.push_back(t);

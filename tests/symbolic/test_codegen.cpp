@@ -82,9 +82,12 @@ void* compile_and_load(const eldyn::symbolic::GeneratedCode& code, double genera
 
 // generates `name` for the model, compiles it with g++ -O2 and loads it
 bool build(const eldyn::Model& model, const std::string& name, Library& lib,
-           eldyn::symbolic::Source source = eldyn::symbolic::Source::cheaper) {
+           eldyn::symbolic::Source source = eldyn::symbolic::Source::cheaper,
+           bool closed_form_dynamics = true) {
   const auto t0 = std::chrono::steady_clock::now();
-  const eldyn::symbolic::Derivation d = eldyn::symbolic::derive(model);
+  eldyn::symbolic::DerivationOptions opt;
+  opt.closed_form_dynamics = closed_form_dynamics;
+  const eldyn::symbolic::Derivation d = eldyn::symbolic::derive(model, opt);
   const eldyn::symbolic::GeneratedCode code = eldyn::symbolic::generate_cpp(model, d, name, source);
   lib.handle = compile_and_load(code, seconds_since(t0));
   if (!lib.handle) return false;
@@ -214,6 +217,25 @@ TEST(Codegen, GeneratedCodeAgreesWithTheTextbookPathOnRandomRobots) {
   EXPECT_GT(prismatic, 0);
   EXPECT_GT(coulomb, 0);
   EXPECT_GT(rotor, 0);
+}
+
+TEST(Codegen, ALongChainComesFromTheRecursionsAlone) {
+  // the 10-joint chain of docs/derive.md without the closed-form c_ijk, C and tau (which take
+  // minutes and GBs there): M and g compared with their closed forms, C, tau and c_ijk from the
+  // recursions alone
+  const eldyn::Model model =
+      eldyn::load_model(std::string(ELDYN_TEST_DATA_DIR) + "/symbolic/random_chain10.urdf");
+  ASSERT_EQ(model.n(), 10);
+  Library lib;
+  ASSERT_TRUE(build(model, "chain10", lib, eldyn::symbolic::Source::cheaper, false));
+  expect_agrees(model, lib, 200, 5500, "random_chain10.urdf");
+  // nothing to choose from: asking for the closed form is an error
+  eldyn::symbolic::DerivationOptions opt;
+  opt.closed_form_dynamics = false;
+  const eldyn::Model two = eldyn::load_model(std::string(ELDYN_MODELS_DIR) + "/two_link.urdf");
+  EXPECT_THROW(eldyn::symbolic::generate_cpp(two, eldyn::symbolic::derive(two, opt), "x",
+                                             eldyn::symbolic::Source::closed_form),
+               eldyn::ArgumentError);
 }
 
 // The code generated with symbolic parameters: every function takes p after the state.
@@ -417,6 +439,8 @@ TEST_F(CodegenCli, BadInputIsOneLineAndExitCodeTwo) {
         std::vector<std::string>{"codegen", model("two_link.urdf"), "--out", dir, "--name",
                                  "1bad-name"},
         std::vector<std::string>{"codegen", model("two_link.urdf")},
+        std::vector<std::string>{"codegen", model("two_link.urdf"), "--out", dir, "--source",
+                                 "numeric"},
         std::vector<std::string>{"codegen", "no/such/model.urdf", "--out", dir}}) {
     const Outcome r = run(args);
     EXPECT_EQ(r.code, 2) << args.back();

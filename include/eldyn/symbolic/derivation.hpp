@@ -57,6 +57,10 @@ struct DerivationOptions {
   /// Parameters as symbols (m_i, r_{ci,x}, I_{i,xx}, a_i, d_i or p_{i,x}, I_{r,i}, b_i, f_{c,i},
   /// g_0) instead of the model's numbers.
   bool symbolic_parameters = false;
+  /// false: stop after the kinematics, M, K, P, g and tau_f; dM, christoffel, C, Mdot and tau
+  /// stay empty. For code generation from the recursive algorithms alone (codegen of long
+  /// chains: their closed-form c_ijk and C take minutes and GBs).
+  bool closed_form_dynamics = true;
 };
 
 /// Everything the derivation computes, in canonical form (expanded, s^2 reduced) but C, Mdot,
