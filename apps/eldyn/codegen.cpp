@@ -84,7 +84,7 @@ void add_codegen(CLI::App& app, int& status) {
     // the closed forms of c_ijk, C and tau of long chains take minutes and GBs and are never
     // the cheaper ones there (docs/derive.md, "Figures")
     dopt.closed_form_dynamics =
-        source == symbolic::Source::closed_form ||
+        source == symbolic::Source::closed_form || model.has_mimic_joints() ||
         (source == symbolic::Source::cheaper && model.n() <= kClosedFormDynamicsJoints);
     const symbolic::Derivation d = symbolic::derive(model, dopt);
     const symbolic::GeneratedCode code = symbolic::generate_cpp(model, d, name, source);

@@ -896,10 +896,16 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
                            Source source) {
   if (!is_c_identifier(name))
     throw ArgumentError("codegen: name '" + name + "' is not a C identifier");
-  if (model.has_mimic_joints() || d.n != model.n())
+  if (d.n != model.n() || d.R_local.size() != static_cast<size_t>(model.num_bodies()))
+    throw ArgumentError("codegen: the derivation is not of this model");
+  // mimic joints: the closed forms (reduced with G by the derivation); the recursive
+  // algorithms on symbols run on the bodies and do not reduce with G
+  const bool mimic = model.has_mimic_joints();
+  if (mimic && (source == Source::recursive || d.christoffel.empty()))
     throw ArgumentError(
-        "codegen: the derivation is not of this model (or the model has mimic "
-        "joints, which the symbolic engine does not derive)");
+        "codegen: " + model.source() +
+        " has mimic joints: its code comes from the closed forms only (Source::closed_form or "
+        "cheaper, with the closed-form dynamics)");
   const size_t n = static_cast<size_t>(d.n);
   // the variables, outermost first: qdd, qd, the Coulomb indicators, then joint by joint
   std::vector<Variable> qdd, qd, coulomb, joints;
@@ -1120,7 +1126,7 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
     std::string what = s.what;
     // the recursive algorithm on symbols, when it is asked for or cheaper than the closed form
     GeneratedFunction gf{name + "_" + s.suffix, ops, has_closed ? "closed form" : "", ops, {}};
-    if (s.recursive) {
+    if (s.recursive && !mimic) {
       std::string from = "\n// from the closed form";
       if (!has_closed) {
         FunctionBuilder rb(*s.vars);

@@ -261,13 +261,57 @@ ex friction(const Derivation& d, size_t k) {
   return (d.viscous[k] * d.qd[k] + coulomb + d.friction_offset[k]).expand();
 }
 
+// From d.M, d.P and d.tau_f (n coordinates): K = 1/2 qd^T M qd, g = dP/dq and, with the
+// closed-form dynamics, dM/dq_k, c_ijk, C, Mdot and tau = M qdd + C qd + g + tau_f.
+void lagrange_equations(Derivation& d, const DerivationOptions& options) {
+  const int n = d.n;
+  const size_t N = static_cast<size_t>(n);
+  ex K = 0;
+  for (size_t a = 0; a < N; ++a)
+    for (size_t b = 0; b < N; ++b) K += d.M[a][b] * d.qd[a] * d.qd[b];
+  d.K = (K / 2).expand();
+  for (int k = 0; k < n; ++k) d.g.push_back(d.diff_q(d.P, k));
+  if (!options.closed_form_dynamics) return;
+  // dM/dq_k, c_ijk, C, Mdot
+  d.dM.assign(N, ExMatrix(N, std::vector<ex>(N, ex(0))));
+  for (int k = 0; k < n; ++k)
+    for (size_t a = 0; a < N; ++a)
+      for (size_t b = a; b < N; ++b) {
+        const size_t v = static_cast<size_t>(k);
+        d.dM[v][a][b] = d.dM[v][b][a] = d.diff_q(d.M[a][b], k);
+      }
+  d.christoffel.assign(N, ExMatrix(N, std::vector<ex>(N, ex(0))));
+  for (size_t i = 0; i < N; ++i)
+    for (size_t j = i; j < N; ++j)
+      for (size_t k = 0; k < N; ++k)  // c_jik = c_ijk: one expression, shared
+        d.christoffel[i][j][k] = d.christoffel[j][i][k] =
+            ((d.dM[i][k][j] + d.dM[j][k][i] - d.dM[k][i][j]) / 2).expand();
+  d.C.assign(N, std::vector<ex>(N, ex(0)));
+  d.Mdot = d.C;
+  for (size_t k = 0; k < N; ++k)
+    for (size_t j = 0; j < N; ++j) {
+      ex Ckj = 0, Mdot = 0;
+      for (size_t i = 0; i < N; ++i) {
+        Ckj += d.christoffel[i][j][k] * d.qd[i];
+        Mdot += d.dM[i][k][j] * d.qd[i];
+      }
+      d.C[k][j] = Ckj;  // not expanded: they share the symbols' memory (Derivation::size)
+      d.Mdot[k][j] = Mdot;
+    }
+  // tau = M qdd + C qd + g + tau_f
+  for (size_t k = 0; k < N; ++k) {
+    ex t = d.g[k] + d.tau_f[k];
+    for (size_t j = 0; j < N; ++j) t += d.M[k][j] * d.qdd[j] + d.C[k][j] * d.qd[j];
+    d.tau.push_back(t);
+  }
+}
+
+Derivation derive_mimic(const Model& model, const DerivationOptions& options);
+
 }  // namespace
 
 Derivation derive(const Model& model, const DerivationOptions& options) {
-  if (model.has_mimic_joints())
-    throw ArgumentError(model.source() + ": joint '" + model.mimic_joints()[0].joint +
-                        "' is a mimic joint: the symbolic engine derives models without mimic "
-                        "joints (lock the mimic joints to derive the rest)");
+  if (model.has_mimic_joints()) return derive_mimic(model, options);
   Derivation d;
   const int n = model.n();
   const size_t N = static_cast<size_t>(n);
@@ -522,53 +566,170 @@ Derivation derive(const Model& model, const DerivationOptions& options) {
       d.M[pa][v] = d.M[v][pa] = project(pa, f, nm);
     }
   }
-  // K = 1/2 qd^T M qd, P = -sum m_i g0^T p_c,i, g = dP/dq
-  ex K = 0, P = 0;
-  for (size_t a = 0; a < N; ++a)
-    for (size_t b = 0; b < N; ++b) K += d.M[a][b] * d.qd[a] * d.qd[b];
-  d.K = (K / 2).expand();
+  // P = -sum m_i g0^T p_c,i; the rest from M, P and the friction
+  ex P = 0;
   for (size_t i = 0; i < N; ++i) P -= d.mass[i] * dot(d.gravity, d.p_c[i]);
   d.P = d.reduce(P);
-  for (int k = 0; k < n; ++k) d.g.push_back(d.diff_q(d.P, k));
-  if (!options.closed_form_dynamics) {
-    for (size_t k = 0; k < N; ++k) d.tau_f.push_back(friction(d, k));
-    return d;
-  }
-  // dM/dq_k, c_ijk, C, Mdot
-  d.dM.assign(N, ExMatrix(N, std::vector<ex>(N, ex(0))));
-  for (int k = 0; k < n; ++k)
-    for (size_t a = 0; a < N; ++a)
-      for (size_t b = a; b < N; ++b) {
-        const size_t v = static_cast<size_t>(k);
-        d.dM[v][a][b] = d.dM[v][b][a] = d.diff_q(d.M[a][b], k);
-      }
-  d.christoffel.assign(N, ExMatrix(N, std::vector<ex>(N, ex(0))));
-  for (size_t i = 0; i < N; ++i)
-    for (size_t j = i; j < N; ++j)
-      for (size_t k = 0; k < N; ++k)  // c_jik = c_ijk: one expression, shared
-        d.christoffel[i][j][k] = d.christoffel[j][i][k] =
-            ((d.dM[i][k][j] + d.dM[j][k][i] - d.dM[k][i][j]) / 2).expand();
-  d.C.assign(N, std::vector<ex>(N, ex(0)));
-  d.Mdot = d.C;
-  for (size_t k = 0; k < N; ++k)
-    for (size_t j = 0; j < N; ++j) {
-      ex Ckj = 0, Mdot = 0;
-      for (size_t i = 0; i < N; ++i) {
-        Ckj += d.christoffel[i][j][k] * d.qd[i];
-        Mdot += d.dM[i][k][j] * d.qd[i];
-      }
-      d.C[k][j] = Ckj;  // not expanded: they share the symbols' memory (Derivation::size)
-      d.Mdot[k][j] = Mdot;
-    }
-  // tau = M qdd + C qd + g + tau_f
-  for (size_t k = 0; k < N; ++k) {
-    d.tau_f.push_back(friction(d, k));
-    ex t = d.g[k] + d.tau_f[k];
-    for (size_t j = 0; j < N; ++j) t += d.M[k][j] * d.qdd[j] + d.C[k][j] * d.qd[j];
-    d.tau.push_back(t);
-  }
+  for (size_t k = 0; k < N; ++k) d.tau_f.push_back(friction(d, k));
+  lagrange_equations(d, options);
   return d;
 }
+
+namespace {
+
+// A model with mimic joints: derived on its full model (every joint a coordinate: the bodies'
+// joint positions theta), then theta = G q + b substituted (for a revolute joint of integer
+// gain G, sin(G q_k + b) and cos(G q_k + b) as polynomials in s_k, c_k), M = G^T M_theta G, J_i =
+// J_theta,i G, tau_f = G^T tau_f,theta(G qd) and P; the Lagrange equations from the reduced M and
+// P.
+Derivation derive_mimic(const Model& model, const DerivationOptions& options) {
+  constexpr double kMaxMimicGain = 8;
+  const Coupling& cp = *model.coupling();
+  const Model& full = model.full_model();
+  for (const Mimic& m : cp.mimics)
+    if (full.body(m.body).joint_type == JointType::revolute &&
+        (m.gain != std::round(m.gain) || std::abs(m.gain) > kMaxMimicGain)) {
+      char g[32];
+      std::snprintf(g, sizeof g, "%g", m.gain);
+      throw ArgumentError(model.source() + ": joint '" + m.joint + "' follows '" +
+                          model.coordinate_joint(m.coordinate).joint_name + "' with gain " + g +
+                          ": the symbolic engine derives revolute mimic joints of integer gains "
+                          "up to 8 only (the sine of a fractional multiple of q is not a "
+                          "polynomial in s, c); lock it to derive the rest");
+    }
+  DerivationOptions body_options = options;
+  body_options.closed_form_dynamics = false;
+  const Derivation f = derive(full, body_options);  // theta: the bodies' joint positions
+  const int n = model.n(), nb = full.n();
+  const size_t N = static_cast<size_t>(n), NB = static_cast<size_t>(nb);
+  Derivation d;
+  d.n = n;
+  d.symbolic_parameters = f.symbolic_parameters;
+  d.parameters = f.parameters;
+  d.placement_R = f.placement_R;
+  d.placement_p = f.placement_p;
+  d.axis = f.axis;
+  d.mass = f.mass;
+  d.com = f.com;
+  d.inertia = f.inertia;
+  d.rotor_inertia = f.rotor_inertia;
+  d.viscous = f.viscous;
+  d.coulomb_pos = f.coulomb_pos;
+  d.coulomb_neg = f.coulomb_neg;
+  d.friction_offset = f.friction_offset;
+  d.gravity = f.gravity;
+  // the coordinates
+  for (int k = 0; k < n; ++k) {
+    const size_t j = static_cast<size_t>(cp.coordinate_body[static_cast<size_t>(k)]);
+    d.types.push_back(f.types[j]);
+    d.s.push_back(indexed("s", "s", k));
+    d.c.push_back(indexed("c", "c", k));
+    d.q.push_back(indexed("q", "q", k));
+    d.qd.push_back(indexed("qd", "\\dot{q}", k));
+    d.qdd.push_back(indexed("qdd", "\\ddot{q}", k));
+    const std::string i = num(k);
+    CoulombSymbols cs = f.coulomb[j];
+    cs.sign = symbol("sgn_qd" + i, "\\operatorname{sgn}(\\dot{q}_{" + i + "})");
+    cs.positive = symbol("pos_qd" + i, "[\\dot{q}_{" + i + "}>0]");
+    cs.negative = symbol("neg_qd" + i, "[\\dot{q}_{" + i + "}<0]");
+    d.coulomb.push_back(cs);
+  }
+  // theta_j = G_j q_k + b_j, k the coordinate body j follows
+  GiNaC::exmap theta;
+  for (size_t j = 0; j < NB; ++j) {
+    const size_t k = static_cast<size_t>(cp.coordinate[j]);
+    const double G = cp.gain[j], b = cp.offset[j];
+    const numeric Gx = exact(G);
+    theta[f.qd[j]] = Gx * d.qd[k];
+    theta[f.qdd[j]] = Gx * d.qdd[k];
+    const CoulombSymbols& cf = f.coulomb[j];
+    const CoulombSymbols& cq = d.coulomb[k];
+    theta[cf.sign] = (G > 0 ? 1 : -1) * cq.sign;
+    theta[cf.positive] = G > 0 ? cq.positive : cq.negative;
+    theta[cf.negative] = G > 0 ? cq.negative : cq.positive;
+    if (f.types[j] == JointType::revolute) {
+      // cos(G q) + i sin(G q) = (c + i s)^G, G an integer; then the offset b
+      ex Cg = 1, Sg = 0;
+      for (int e = 0; e < std::abs(static_cast<int>(G)); ++e) {
+        const ex C2 = Cg * d.c[k] - Sg * d.s[k];
+        Sg = (Sg * d.c[k] + Cg * d.s[k]).expand();
+        Cg = C2.expand();
+      }
+      if (G < 0) Sg = -Sg;
+      const numeric cb = geometric(std::cos(b)), sb = geometric(std::sin(b));
+      theta[f.s[j]] = Sg * cb + Cg * sb;  // sin(G q + b)
+      theta[f.c[j]] = Cg * cb - Sg * sb;  // cos(G q + b)
+    } else {
+      theta[f.q[j]] = Gx * d.q[k] + geometric(b);
+    }
+  }
+  const auto at = [&](const ex& e) { return d.reduce(e.subs(theta)); };
+  // the bodies' kinematics at theta(q)
+  const auto vec = [&](const Vec3& v) { return Vec3{at(v[0]), at(v[1]), at(v[2])}; };
+  const auto mat = [&](const Mat3& m) { return Mat3{vec(m[0]), vec(m[1]), vec(m[2])}; };
+  for (size_t j = 0; j < NB; ++j) {
+    d.R_local.push_back(mat(f.R_local[j]));
+    d.p_local.push_back(vec(f.p_local[j]));
+    d.R.push_back(mat(f.R[j]));
+    d.o.push_back(vec(f.o[j]));
+    d.z.push_back(vec(f.z[j]));
+    d.p_c.push_back(vec(f.p_c[j]));
+  }
+  // J_i = J_theta,i G; M = G^T M_theta G; tau_f = G^T tau_f,theta
+  d.Jv.assign(NB, ExMatrix(3, std::vector<ex>(N, ex(0))));
+  d.Jw = d.Jv;
+  d.M.assign(N, std::vector<ex>(N, ex(0)));
+  d.tau_f.assign(N, ex(0));
+  for (size_t j = 0; j < NB; ++j) {
+    const size_t k = static_cast<size_t>(cp.coordinate[j]);
+    const numeric G = exact(cp.gain[j]);
+    for (size_t i = 0; i < NB; ++i)
+      for (size_t r = 0; r < 3; ++r) {
+        d.Jv[i][r][k] += G * f.Jv[i][r][j].subs(theta);
+        d.Jw[i][r][k] += G * f.Jw[i][r][j].subs(theta);
+      }
+    for (size_t i = 0; i < NB; ++i)
+      d.M[static_cast<size_t>(cp.coordinate[i])][k] +=
+          exact(cp.gain[i]) * G * f.M[i][j].subs(theta);
+    d.tau_f[k] += G * f.tau_f[j].subs(theta);
+  }
+  for (size_t i = 0; i < NB; ++i)
+    for (size_t r = 0; r < 3; ++r)
+      for (size_t k = 0; k < N; ++k) {
+        d.Jv[i][r][k] = d.reduce(d.Jv[i][r][k]);
+        d.Jw[i][r][k] = d.reduce(d.Jw[i][r][k]);
+      }
+  for (size_t a = 0; a < N; ++a) {
+    for (size_t b = 0; b < N; ++b) d.M[a][b] = d.reduce(d.M[a][b]);
+    d.tau_f[a] = d.reduce(d.tau_f[a]);
+  }
+  d.P = at(f.P);
+  // the joint sums of independent joints, renumbered by coordinate
+  const bool wide = n >= 10;
+  for (const AngleSum& a : f.sums) {
+    bool independent = true;
+    for (int j = a.first; j <= a.last; ++j) {
+      const size_t u = static_cast<size_t>(j);
+      independent = independent && cp.gain[u] == 1 && cp.offset[u] == 0 &&
+                    cp.coordinate_body[static_cast<size_t>(cp.coordinate[u])] == j &&
+                    cp.coordinate[u] - cp.coordinate[static_cast<size_t>(a.first)] == j - a.first;
+    }
+    if (!independent) continue;
+    const int first = cp.coordinate[static_cast<size_t>(a.first)],
+              last = cp.coordinate[static_cast<size_t>(a.last)];
+    std::string name, tex;
+    for (int i = first; i <= last; ++i) {
+      name += num(i) + (i < last ? "_" : "");
+      tex += num(i) + (wide && i < last ? "," : "");
+    }
+    d.sums.push_back({first, last, symbol("s" + name, "s_{" + tex + "}"),
+                      symbol("c" + name, "c_{" + tex + "}")});
+  }
+  lagrange_equations(d, options);
+  return d;
+}
+
+}  // namespace
 
 // --- evaluation ---
 

@@ -362,6 +362,18 @@ class Report {
     return s + "\\end{pmatrix}";
   }
 
+  // the coordinate body j's joint follows (j itself without mimic joints)
+  int coordinate_of(int j) const {
+    const Coupling* c = model_.coupling();
+    return c ? c->coordinate[static_cast<size_t>(j)] : j;
+  }
+  // true when coordinate k moves body i (the joint of k, or of a body following k, supports i)
+  bool moves(int k, int i) const {
+    for (int j = i; j >= 0; j = model_.parent(j))
+      if (coordinate_of(j) == k) return true;
+    return false;
+  }
+
   std::string joint_kind(int i) const {
     return d_.types[static_cast<size_t>(i)] == JointType::revolute ? "revolute" : "prismatic";
   }
@@ -406,12 +418,34 @@ class Report {
     w_.heading(2, "1. Generalized coordinates");
     std::vector<std::string> list;
     for (int i = 0; i < d_.n; ++i) {
-      const Body& b = model_.body(i);
+      const Body& b = model_.coordinate_joint(i);
       list.push_back("$q_{" + idx(i) + "}$: joint " + w_.code(b.joint_name) + ", " + joint_kind(i) +
                      (joint_kind(i) == "revolute" ? " (rad)" : " (m)") + ", moves body " +
                      w_.code(b.name));
     }
     w_.items(list);
+    if (model_.has_mimic_joints()) {  // theta_j = G q_k + b of the bodies that follow
+      std::vector<std::string> mimics;
+      for (const Mimic& m : model_.mimic_joints()) {
+        char gain[32], offset[32];
+        std::snprintf(gain, sizeof gain, "%g", m.gain);
+        std::snprintf(offset, sizeof offset, "%+g", m.total_offset);
+        mimics.push_back("joint " + w_.code(m.joint) + " (body " + idx(m.body) + ", " +
+                         w_.code(model_.body(m.body).name) + ") follows $q_{" + idx(m.coordinate) +
+                         "}$: $\\theta_{" + idx(m.body) + "} = " +
+                         (m.gain == 1    ? ""
+                          : m.gain == -1 ? "-"
+                                         : std::string(gain) + "\\,") +
+                         "q_{" + idx(m.coordinate) + "}" +
+                         (m.total_offset == 0 ? "" : std::string(offset)) + "$");
+      }
+      w_.para(
+          "Mimic joints: they are not coordinates; each body's joint position $\\theta_j$ "
+          "follows one of them, $\\theta = G q + b$, and every quantity below is the "
+          "reduced one ($M = G^T M_\\theta G$, $J_i = J_{\\theta,i} G$, $\\tau = G^T "
+          "\\tau_\\theta$):");
+      w_.items(mimics);
+    }
     std::string abbrev =
         "Abbreviations: $s_i = \\sin q_i$, $c_i = \\cos q_i$ for the revolute joints";
     if (!d_.sums.empty()) {
@@ -449,7 +483,7 @@ class Report {
                           "$\\alpha$. "
                         : "") +
         "The homogeneous transform of body $i$ in its parent's frame:");
-    for (int i = 0; i < d_.n; ++i) {
+    for (int i = 0; i < model_.num_bodies(); ++i) {
       const size_t u = static_cast<size_t>(i);
       const int p = model_.parent(i);
       std::vector<std::vector<ex>> T(4, std::vector<ex>(4, ex(0)));
@@ -460,7 +494,8 @@ class Report {
       }
       T[3][3] = 1;
       const std::string parent = p < 0 ? "0" : idx(p);
-      w_.display("{}^{" + parent + "}T_{" + idx(i) + "}(q_{" + idx(i) + "}) = " + pmatrix(T));
+      w_.display("{}^{" + parent + "}T_{" + idx(i) + "}(q_{" + idx(coordinate_of(i)) +
+                 "}) = " + pmatrix(T));
     }
   }
 
@@ -472,7 +507,7 @@ class Report {
         "$z_k \\times (p_{c,i} - o_k)$ and $z_k$ for a revolute joint, $z_k$ and 0 for a "
         "prismatic one, and zero for the joints that do not move body $i$.");
     const size_t n = static_cast<size_t>(d_.n);
-    for (int i = 0; i < d_.n; ++i) {
+    for (int i = 0; i < model_.num_bodies(); ++i) {
       const size_t u = static_cast<size_t>(i);
       w_.para("Body " + idx(i) + " (" + w_.code(model_.body(i).name) + "):");
       std::vector<std::vector<ex>> pc(3, std::vector<ex>(1));
@@ -489,7 +524,7 @@ class Report {
       } else {
         std::string zero;
         for (size_t k = 0; k < n; ++k) {
-          if (model_.supports(static_cast<int>(k), i)) {
+          if (moves(static_cast<int>(k), i)) {
             std::vector<std::vector<ex>> v(3, std::vector<ex>(1)), om(3, std::vector<ex>(1));
             for (size_t r = 0; r < 3; ++r) v[r][0] = d_.Jv[u][r][k], om[r][0] = d_.Jw[u][r][k];
             w_.display("J_{v," + idx(i) + "}[:, " + idx(static_cast<int>(k)) + "] = " + pmatrix(v) +
@@ -553,7 +588,7 @@ class Report {
     for (int k = 0; k < samples; ++k) {
       Eigen::VectorXd q(n);
       for (int i = 0; i < n; ++i) {
-        const JointLimits& L = model_.body(i).limits;
+        const JointLimits& L = model_.coordinate_joint(i).limits;
         const double lo = L.has_position ? L.lower : -3.14159,
                      hi = L.has_position ? L.upper : 3.14159;
         q[i] = lo + (hi - lo) * U(rng);

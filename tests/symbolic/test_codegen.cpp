@@ -238,6 +238,20 @@ TEST(Codegen, ALongChainComesFromTheRecursionsAlone) {
                eldyn::ArgumentError);
 }
 
+TEST(Codegen, AModelWithMimicJointsComesFromTheReducedClosedForms) {
+  // the Panda with its hand: 9 bodies, 8 coordinates (the second finger follows the first); the
+  // recursions run on the bodies and are not offered
+  const eldyn::Model model =
+      eldyn::load_model(std::string(ELDYN_TEST_DATA_DIR) + "/urdf/panda_with_hand.urdf");
+  ASSERT_TRUE(model.has_mimic_joints());
+  Library lib;
+  ASSERT_TRUE(build(model, "panda_hand", lib));
+  expect_agrees(model, lib, 300, 5600, "panda_with_hand.urdf");
+  const eldyn::symbolic::Derivation d = eldyn::symbolic::derive(model);
+  EXPECT_THROW(eldyn::symbolic::generate_cpp(model, d, "x", eldyn::symbolic::Source::recursive),
+               eldyn::ArgumentError);
+}
+
 // The code generated with symbolic parameters: every function takes p after the state.
 struct ParametricLibrary {
   void* handle = nullptr;

@@ -4,6 +4,7 @@
 // parameters; the identities (M symmetric, Mdot - 2C skew-symmetric, g = dP/dq) exactly.
 #include <gtest/gtest.h>
 
+#include <eldyn/io/urdf.hpp>
 #include <eldyn/symbolic/derivation.hpp>
 #include <eldyn/symbolic/report.hpp>
 #include <map>
@@ -176,7 +177,7 @@ void expect_identities(const Derivation& d, const std::string& where) {
   const size_t n = static_cast<size_t>(d.n);
   for (size_t k = 0; k < n; ++k) {
     ex gk = 0;
-    for (size_t i = 0; i < n; ++i)
+    for (size_t i = 0; i < d.mass.size(); ++i)  // every body (more than n with mimic joints)
       for (int r = 0; r < 3; ++r)
         gk -= d.mass[i] * d.gravity[r] * d.Jv[i][static_cast<size_t>(r)][k];
     EXPECT_TRUE(d.reduce(gk - d.g[k]).is_zero()) << where << ": g" << k + 1;
@@ -238,18 +239,77 @@ TEST(Symbolic, IdentitiesHoldExactly) {
   }
 }
 
-TEST(Symbolic, MimicModelsAreRefusedNamingTheJoint) {
-  const std::string path = std::string(ELDYN_TEST_DATA_DIR) + "/urdf/panda_with_hand.urdf";
-  const eldyn::Model m = eldyn::load_model(path);
-  ASSERT_TRUE(m.has_mimic_joints());
+// A chain j1, j2 with a revolute j3 that mimics j2 (multiplier -1, offset 0.3) and a pair of
+// fingers: fa (prismatic, actuated) and fb, which mimics it (multiplier 0.5, offset 0.01),
+// friction on every joint; `j3_mimic` replaces j3's <mimic> element.
+std::string mimic_urdf(const std::string& j3_mimic) {
+  const std::string inertial =
+      R"(<inertial><mass value="0.5"/><origin xyz="0.01 0.02 0.03" rpy="0.1 0.2 0.3"/>)"
+      R"(<inertia ixx="0.01" ixy="0.001" ixz="0" iyy="0.02" iyz="0.002" izz="0.015"/></inertial>)";
+  const auto link = [&](const char* name) {
+    return std::string("<link name=\"") + name + "\">" + inertial + "</link>";
+  };
+  const std::string limit = R"(<limit lower="-2" upper="2" effort="10" velocity="1"/>)";
+  const std::string friction = R"(<dynamics damping="0.2" friction="0.1"/>)";
+  return R"(<robot name="mimic"><link name="base"/>)" + link("a") + link("b") + link("c") +
+         link("fa") + link("fb") +
+         R"(<joint name="j1" type="revolute"><parent link="base"/><child link="a"/>)"
+         R"(<axis xyz="0 0 1"/>)" +
+         limit + friction +
+         R"(</joint><joint name="j2" type="revolute"><parent link="a"/><child link="b"/>)"
+         R"(<origin xyz="0.3 0 0" rpy="1.5708 0 0"/><axis xyz="0 0 1"/>)" +
+         limit + friction +
+         R"(</joint><joint name="j3" type="revolute"><parent link="b"/><child link="c"/>)"
+         R"(<origin xyz="0.25 0 0"/><axis xyz="0 0 1"/>)" +
+         limit + friction + j3_mimic +
+         R"(</joint><joint name="fa" type="prismatic"><parent link="c"/><child link="fa"/>)"
+         R"(<origin xyz="0.1 0 0"/><axis xyz="0 1 0"/>)" +
+         limit + friction +
+         R"(</joint><joint name="fb" type="prismatic"><parent link="c"/><child link="fb"/>)"
+         R"(<origin xyz="0.1 0 0"/><axis xyz="0 -1 0"/>)" +
+         limit + friction + R"(<mimic joint="fa" multiplier="0.5" offset="0.01"/></joint></robot>)";
+}
+
+TEST(Symbolic, MimicModelsAreDerivedOnTheirCoordinates) {
+  // theta = G q + b substituted: a revolute mimic of gain -1 with an offset, or of gain 2, a
+  // prismatic one of gain 0.5, all with friction; and the Panda with its hand (fingers, gain 1)
+  std::vector<eldyn::testing::TestRobot> robots;
+  robots.push_back(
+      {eldyn::load_urdf_string(mimic_urdf(R"(<mimic joint="j2" multiplier="-1" offset="0.3"/>)")),
+       "mimic chain", 4201, std::mt19937_64(4201)});
+  robots.push_back(
+      {eldyn::load_urdf_string(mimic_urdf(R"(<mimic joint="j2" multiplier="2" offset="0"/>)")),
+       "mimic chain, gain 2", 4203, std::mt19937_64(4203)});
+  robots.push_back(
+      {eldyn::load_model(std::string(ELDYN_TEST_DATA_DIR) + "/urdf/panda_with_hand.urdf"),
+       "panda_with_hand.urdf", 4202, std::mt19937_64(4202)});
+  for (eldyn::testing::TestRobot& robot : robots) {
+    ASSERT_TRUE(robot.model.has_mimic_joints()) << robot.name;
+    const Derivation d = eldyn::symbolic::derive(robot.model);
+    ASSERT_EQ(d.n, robot.model.n()) << robot.name;
+    EXPECT_EQ(d.Jv.size(), static_cast<size_t>(robot.model.num_bodies()));
+    expect_agrees(robot, d, 3, "mimic joints");
+    expect_identities(d, robot.name);
+  }
+  EXPECT_EQ(robots[0].model.n(), 3);
+  // with symbolic parameters too
+  eldyn::symbolic::DerivationOptions o;
+  o.symbolic_parameters = true;
+  expect_agrees(robots[0], eldyn::symbolic::derive(robots[0].model, o), 2,
+                "mimic joints, symbolic parameters");
+}
+
+TEST(Symbolic, RevoluteMimicJointsOfFractionalGainsAreRefusedNamingTheJoint) {
+  const eldyn::Model m = eldyn::load_urdf_string(
+      mimic_urdf(R"(<mimic joint="j2" multiplier="0.5" offset="0"/>)"), {}, "m.urdf");
   try {
     eldyn::symbolic::derive(m);
     ADD_FAILURE() << "no error";
   } catch (const eldyn::ArgumentError& e) {
     EXPECT_EQ(std::string(e.what()),
-              path +
-                  ": joint 'panda_finger_joint2' is a mimic joint: the symbolic engine derives "
-                  "models without mimic joints (lock the mimic joints to derive the rest)");
+              "m.urdf: joint 'j3' follows 'j2' with gain 0.5: the symbolic engine derives "
+              "revolute mimic joints of integer gains up to 8 only (the sine of a fractional "
+              "multiple of q is not a polynomial in s, c); lock it to derive the rest");
   }
 }
 
