@@ -426,9 +426,6 @@ class FunctionBuilder {
   std::ostringstream body_;
 };
 
-// tau by the recursive Newton-Euler algorithm run on the graph's nodes (Craig's form: body
-// axes, moments about the body origin), constants folded and zeros dropped as they arise; the
-// transforms, parameters and friction are the derivation's. Returns the n roots of tau.
 // 3-vectors and 3 x 3 matrices of graph nodes
 struct Algebra {
   Graph& g;
@@ -458,6 +455,10 @@ struct Algebra {
   V scaled(const V& a, int x) const {
     return V{g.product(a[0], x), g.product(a[1], x), g.product(a[2], x)};
   }
+  V minus(const V& a, const V& b) const {
+    return V{g.difference(a[0], b[0]), g.difference(a[1], b[1]), g.difference(a[2], b[2])};
+  }
+  V half(const V& a) const { return V{g.scale(a[0], 0.5), g.scale(a[1], 0.5), g.scale(a[2], 0.5)}; }
 };
 
 double value(const ex& e) {
@@ -591,6 +592,40 @@ struct Force3 {
   Algebra::V n, f;
 };
 
+// Spatial algebra on them, in one body's axes.
+struct Spatial {
+  const Algebra& A;
+  // I v = (I w + h x u, w x h + m u)
+  Force3 apply(const BodyInertia& I, const Motion3& v) const {
+    return {A.vadd(A.mat(I.I, v.w), A.cross(I.h, v.u)),
+            A.vadd(A.cross(v.w, I.h), A.scaled(v.u, I.m))};
+  }
+  // a x b
+  Motion3 cross(const Motion3& a, const Motion3& b) const {
+    return {A.cross(a.w, b.w), A.vadd(A.cross(a.w, b.u), A.cross(a.u, b.w))};
+  }
+  // a x* f = (w x n + u x f, w x f)
+  Force3 cross(const Motion3& a, const Force3& f) const {
+    return {A.vadd(A.cross(a.w, f.n), A.cross(a.u, f.f)), A.cross(a.w, f.f)};
+  }
+  Force3 sum(const Force3& a, const Force3& b) const {
+    return {A.vadd(a.n, b.n), A.vadd(a.f, b.f)};
+  }
+  // m . f = w . n + u . f
+  int dot(const Motion3& m, const Force3& f) const {
+    return A.g.sum(A.dot(m.w, f.n), A.dot(m.u, f.f));
+  }
+  // a child's force in its parent's axes (R, p: the child's frame there): (R n + p x R f, R f)
+  Force3 up(const Force3& F, const Algebra::R3& R, const Algebra::V& p) const {
+    const Algebra::V f = A.mat(R, F.f);
+    return {A.vadd(A.mat(R, F.n), A.cross(p, f)), f};
+  }
+  // a parent's motion in its child's axes: (R^T w, R^T (u + w x p))
+  Motion3 down(const Motion3& m, const Algebra::R3& R, const Algebra::V& p) const {
+    return {A.mat_t(R, m.w), A.mat_t(R, A.vadd(m.u, A.cross(m.w, p)))};
+  }
+};
+
 // C by Echeandia & Wensing's Algorithm 1 (the numeric one is src/recursive/coriolis.cpp) in
 // body coordinates on the graph's nodes: v_i, Sdot_i = v_i x S_i root to leaves; leaves to
 // root the composites IC_j, dIC_j/dt and hC_j = sum I_k v_k, and F1 = IC_j Sdot_j + BC_j S_j,
@@ -610,17 +645,7 @@ std::vector<std::vector<int>> coriolis_matrix_recursive(FunctionBuilder& fb, con
   const auto S = [&](size_t i) {
     return revolute(i) ? Motion3{B.axis[i], O} : Motion3{O, B.axis[i]};
   };
-  const auto half = [&](const V& a) {
-    return V{g.scale(a[0], 0.5), g.scale(a[1], 0.5), g.scale(a[2], 0.5)};
-  };
-  const auto minus = [&](const V& a, const V& b) {
-    return V{g.difference(a[0], b[0]), g.difference(a[1], b[1]), g.difference(a[2], b[2])};
-  };
-  // I v = (I w + h x u, w x h + m u)
-  const auto apply = [&](const BodyInertia& I, const Motion3& v) {
-    return Force3{A.vadd(A.mat(I.I, v.w), A.cross(I.h, v.u)),
-                  A.vadd(A.cross(v.w, I.h), A.scaled(v.u, I.m))};
-  };
+  const Spatial X{A};
   // dI/dt of I moving with v: m' = 0, h' = w x h + m u, I' = [w] I - I [w] - [u][h] - [h][u]
   // = X + X^T - u h^T - h u^T + 2 (u . h) E with X = [w] I (column k: w x I e_k; I symmetric)
   const auto rate = [&](const BodyInertia& I, const Motion3& v) {
@@ -640,17 +665,6 @@ std::vector<std::vector<int>> coriolis_matrix_recursive(FunctionBuilder& fb, con
       }
     return out;
   };
-  const auto fsum = [&](const Force3& a, const Force3& b) {
-    return Force3{A.vadd(a.n, b.n), A.vadd(a.f, b.f)};
-  };
-  const auto dot = [&](const Motion3& m, const Force3& f) {
-    return g.sum(A.dot(m.w, f.n), A.dot(m.u, f.f));
-  };
-  // a child's force in its parent's axes: (R n + p x R f, R f)
-  const auto up = [&](const Force3& F, size_t c) {
-    const V f = A.mat(B.R[c], F.f);
-    return Force3{A.vadd(A.mat(B.R[c], F.n), A.cross(B.P[c], f)), f};
-  };
   // root to leaves: v_i = X_i v_p + S_i qd_i, Sdot_i = v_i x S_i, each body's I, dI/dt, I v
   std::vector<Motion3> v(n), Sdot(n);
   const std::vector<BodyInertia> IC = composite_inertias(A, model, B);
@@ -658,44 +672,38 @@ std::vector<std::vector<int>> coriolis_matrix_recursive(FunctionBuilder& fb, con
   std::vector<Force3> hC(n);
   for (size_t i = 0; i < n; ++i) {
     const int parent = model.parent(static_cast<int>(i));
-    Motion3 vi{O, O};
-    if (parent >= 0) {  // (R^T w_p, R^T (u_p + w_p x p))
-      const Motion3& vp = v[static_cast<size_t>(parent)];
-      vi = {A.mat_t(B.R[i], vp.w), A.mat_t(B.R[i], A.vadd(vp.u, A.cross(vp.w, B.P[i])))};
-    }
+    Motion3 vi =
+        parent < 0 ? Motion3{O, O} : X.down(v[static_cast<size_t>(parent)], B.R[i], B.P[i]);
     const V aqd = A.scaled(B.axis[i], fb.horner(d.qd[i]));
     (revolute(i) ? vi.w : vi.u) = A.vadd(revolute(i) ? vi.w : vi.u, aqd);
     v[i] = vi;
-    Sdot[i] = revolute(i) ? Motion3{A.cross(vi.w, B.axis[i]), A.cross(vi.u, B.axis[i])}
-                          : Motion3{O, A.cross(vi.w, B.axis[i])};
+    Sdot[i] = X.cross(vi, S(i));
     ICdot[i] = rate(B.I[i], vi);
-    hC[i] = apply(B.I[i], vi);
+    hC[i] = X.apply(B.I[i], vi);
   }
   std::vector<std::vector<int>> C(n, std::vector<int>(n, zero));
   for (size_t j = n; j-- > 0;) {
     const Motion3 Sj = S(j);
     // A = 1/2 dIC_j/dt S_j, B = 1/2 S_j x* hC_j = 1/2 (a_w x n + a_u x f, a_w x f)
-    const Force3 Ah = apply(ICdot[j], Sj);
-    const Force3 a{half(Ah.n), half(Ah.f)};
-    const Force3 b{half(A.vadd(A.cross(Sj.w, hC[j].n), A.cross(Sj.u, hC[j].f))),
-                   half(A.cross(Sj.w, hC[j].f))};
-    Force3 F1 = fsum(fsum(apply(IC[j], Sdot[j]), a), b), F2 = apply(IC[j], Sj),
-           F3{minus(a.n, b.n), minus(a.f, b.f)};
-    C[j][j] = dot(Sj, F1);
+    const Force3 Ah = X.apply(ICdot[j], Sj), Bh = X.cross(Sj, hC[j]);
+    const Force3 a{A.half(Ah.n), A.half(Ah.f)}, b{A.half(Bh.n), A.half(Bh.f)};
+    Force3 F1 = X.sum(X.sum(X.apply(IC[j], Sdot[j]), a), b), F2 = X.apply(IC[j], Sj),
+           F3{A.minus(a.n, b.n), A.minus(a.f, b.f)};
+    C[j][j] = X.dot(Sj, F1);
     for (int c = static_cast<int>(j); model.parent(c) >= 0; c = model.parent(c)) {
       const size_t cu = static_cast<size_t>(c), i = static_cast<size_t>(model.parent(c));
-      F1 = up(F1, cu);
-      F2 = up(F2, cu);
-      F3 = up(F3, cu);
-      C[i][j] = dot(S(i), F1);
-      C[j][i] = g.sum(dot(Sdot[i], F2), dot(S(i), F3));
+      F1 = X.up(F1, B.R[cu], B.P[cu]);
+      F2 = X.up(F2, B.R[cu], B.P[cu]);
+      F3 = X.up(F3, B.R[cu], B.P[cu]);
+      C[i][j] = X.dot(S(i), F1);
+      C[j][i] = g.sum(X.dot(Sdot[i], F2), X.dot(S(i), F3));
     }
     // dIC_p/dt += dIC_j/dt, hC_p += hC_j (IC: composite_inertias)
     const int parent = model.parent(static_cast<int>(j));
     if (parent < 0) continue;
     const size_t p = static_cast<size_t>(parent);
     add_to_parent(A, ICdot[p], ICdot[j], B.R[j], B.P[j]);
-    hC[p] = fsum(hC[p], up(hC[j], j));
+    hC[p] = X.sum(hC[p], X.up(hC[j], B.R[j], B.P[j]));
   }
   return C;
 }
@@ -718,19 +726,7 @@ std::vector<std::vector<std::vector<int>>> christoffel_recursive(FunctionBuilder
   const std::vector<BodyInertia> IC = composite_inertias(A, model, B);
   const int zero = g.constant(0);
   const V O{zero, zero, zero};
-  const auto mcross = [&](const Motion3& a, const Motion3& b) {  // a x b
-    return Motion3{A.cross(a.w, b.w), A.vadd(A.cross(a.w, b.u), A.cross(a.u, b.w))};
-  };
-  const auto fcross = [&](const Motion3& a, const Force3& f) {  // a x* f
-    return Force3{A.vadd(A.cross(a.w, f.n), A.cross(a.u, f.f)), A.cross(a.w, f.f)};
-  };
-  const auto apply = [&](const BodyInertia& I, const Motion3& v) {  // I v
-    return Force3{A.vadd(A.mat(I.I, v.w), A.cross(I.h, v.u)),
-                  A.vadd(A.cross(v.w, I.h), A.scaled(v.u, I.m))};
-  };
-  const auto dot = [&](const Motion3& m, const Force3& f) {
-    return g.sum(A.dot(m.w, f.n), A.dot(m.u, f.f));
-  };
+  const Spatial X{A};
   // S[d]: the axes of d's ancestors, root first, d last, in d's axes
   std::vector<std::vector<Motion3>> S(n);
   std::vector<std::vector<size_t>> chain(n);
@@ -739,8 +735,7 @@ std::vector<std::vector<std::vector<int>>> christoffel_recursive(FunctionBuilder
     if (parent >= 0) {
       const size_t p = static_cast<size_t>(parent);
       chain[i] = chain[p];
-      for (const Motion3& m : S[p])  // (R^T w, R^T (u + w x p))
-        S[i].push_back({A.mat_t(B.R[i], m.w), A.mat_t(B.R[i], A.vadd(m.u, A.cross(m.w, B.P[i])))});
+      for (const Motion3& m : S[p]) S[i].push_back(X.down(m, B.R[i], B.P[i]));
     }
     chain[i].push_back(i);
     S[i].push_back(d.types[i] == JointType::revolute ? Motion3{B.axis[i], O}
@@ -751,18 +746,18 @@ std::vector<std::vector<std::vector<int>>> christoffel_recursive(FunctionBuilder
   for (size_t k = 0; k < n; ++k) {
     const std::vector<Motion3>& Sk = S[k];
     const size_t L = Sk.size();
-    const Force3 F = apply(IC[k], Sk[L - 1]);
+    const Force3 F = X.apply(IC[k], Sk[L - 1]);
     std::vector<Force3> G(L), P(L);
     std::vector<Motion3> T(L);
     for (size_t a = 0; a < L; ++a) {
-      G[a] = apply(IC[k], Sk[a]);
-      T[a] = mcross(Sk[a], Sk[L - 1]);
-      P[a] = fcross(Sk[a], F);
+      G[a] = X.apply(IC[k], Sk[a]);
+      T[a] = X.cross(Sk[a], Sk[L - 1]);
+      P[a] = X.cross(Sk[a], F);
     }
     for (size_t b = 0; b < L; ++b)
       for (size_t a = 0; a <= b; ++a) {
         const size_t i = chain[k][a], j = chain[k][b];
-        const int Y = g.sum(dot(T[a], G[b]), dot(T[b], G[a])), Q = dot(Sk[b], P[a]);
+        const int Y = g.sum(X.dot(T[a], G[b]), X.dot(T[b], G[a])), Q = X.dot(Sk[b], P[a]);
         const int R = g.sum(Y, Q);
         c[i][j][k] = c[j][i][k] = g.scale(R, -0.5);
         if (b + 1 < L) c[i][k][j] = c[k][i][j] = g.scale(R, 0.5);
@@ -794,6 +789,9 @@ std::vector<int> gravity_recursive(FunctionBuilder& fb, const Model& model, cons
   return out;
 }
 
+// tau by the recursive Newton-Euler algorithm run on the graph's nodes (Craig's form: body
+// axes, moments about the body origin), constants folded and zeros dropped as they arise; the
+// transforms, parameters and friction are the derivation's. Returns the n roots of tau.
 std::vector<int> rnea_tau(FunctionBuilder& fb, const Model& model, const Derivation& d) {
   Graph& g = fb.graph();
   using V = std::array<int, 3>;
@@ -802,30 +800,7 @@ std::vector<int> rnea_tau(FunctionBuilder& fb, const Model& model, const Derivat
   const auto node = [&](const ex& e) { return fb.horner(d.reduce(e)); };
   // a parameter: a constant, or with symbolic parameters a polynomial in them
   const auto constant = [&](const ex& e) { return fb.horner(d.reduce(e)); };
-  const auto vadd = [&](const V& a, const V& b) {
-    return V{g.sum(a[0], b[0]), g.sum(a[1], b[1]), g.sum(a[2], b[2])};
-  };
-  const auto cross = [&](const V& a, const V& b) {
-    return V{g.difference(g.product(a[1], b[2]), g.product(a[2], b[1])),
-             g.difference(g.product(a[2], b[0]), g.product(a[0], b[2])),
-             g.difference(g.product(a[0], b[1]), g.product(a[1], b[0]))};
-  };
-  const auto dot = [&](const V& a, const V& b) {
-    return g.sum(g.sum(g.product(a[0], b[0]), g.product(a[1], b[1])), g.product(a[2], b[2]));
-  };
-  const auto mat = [&](const R3& R, const V& v) {  // R v
-    V out;
-    for (int r = 0; r < 3; ++r) out[r] = dot(R[r], v);
-    return out;
-  };
-  const auto mat_t = [&](const R3& R, const V& v) {  // R^T v
-    V out;
-    for (int c = 0; c < 3; ++c) out[c] = dot(V{R[0][c], R[1][c], R[2][c]}, v);
-    return out;
-  };
-  const auto scaled = [&](const V& a, int x) {
-    return V{g.product(a[0], x), g.product(a[1], x), g.product(a[2], x)};
-  };
+  const Algebra A{g};
   const int zero = g.constant(0);
   std::vector<R3> R(n);
   std::vector<V> P(n), axis(n), w(n), wd(n), vd(n), f(n), m(n);
@@ -844,17 +819,18 @@ std::vector<int> rnea_tau(FunctionBuilder& fb, const Model& model, const Derivat
       wdp = wd[u];
       vdp = vd[u];
     }
-    const V wpi = mat_t(R[i], wp), wdpi = mat_t(R[i], wdp);
-    vd[i] = mat_t(R[i], vadd(vadd(vdp, cross(wdp, P[i])), cross(wp, cross(wp, P[i]))));
-    const V aqd = scaled(axis[i], fb.horner(d.qd[i])), aqdd = scaled(axis[i], fb.horner(d.qdd[i]));
+    const V wpi = A.mat_t(R[i], wp), wdpi = A.mat_t(R[i], wdp);
+    vd[i] = A.mat_t(R[i], A.vadd(A.vadd(vdp, A.cross(wdp, P[i])), A.cross(wp, A.cross(wp, P[i]))));
+    const V aqd = A.scaled(axis[i], fb.horner(d.qd[i])),
+            aqdd = A.scaled(axis[i], fb.horner(d.qdd[i]));
     if (d.types[i] == JointType::revolute) {
-      w[i] = vadd(wpi, aqd);
-      wd[i] = vadd(vadd(wdpi, cross(wpi, aqd)), aqdd);
+      w[i] = A.vadd(wpi, aqd);
+      wd[i] = A.vadd(A.vadd(wdpi, A.cross(wpi, aqd)), aqdd);
     } else {
       w[i] = wpi;
       wd[i] = wdpi;
-      const V cor = cross(w[i], aqd);
-      vd[i] = vadd(vadd(vd[i], vadd(cor, cor)), aqdd);
+      const V cor = A.cross(w[i], aqd);
+      vd[i] = A.vadd(A.vadd(vd[i], A.vadd(cor, cor)), aqdd);
     }
     V c;
     for (int r = 0; r < 3; ++r) c[r] = constant(d.com[i][r]);
@@ -862,25 +838,25 @@ std::vector<int> rnea_tau(FunctionBuilder& fb, const Model& model, const Derivat
     for (int r = 0; r < 3; ++r)
       for (int k = 0; k < 3; ++k) Ic[r][k] = constant(d.inertia[i][r][k]);
     const int mass = constant(d.mass[i]);
-    const V acc = vadd(vadd(vd[i], cross(wd[i], c)), cross(w[i], cross(w[i], c)));
-    const V F = scaled(acc, mass);
-    const V N = vadd(mat(Ic, wd[i]), cross(w[i], mat(Ic, w[i])));
+    const V acc = A.vadd(A.vadd(vd[i], A.cross(wd[i], c)), A.cross(w[i], A.cross(w[i], c)));
+    const V F = A.scaled(acc, mass);
+    const V N = A.vadd(A.mat(Ic, wd[i]), A.cross(w[i], A.mat(Ic, w[i])));
     f[i] = F;
-    m[i] = vadd(N, cross(c, F));
+    m[i] = A.vadd(N, A.cross(c, F));
   }
   std::vector<int> tau(n);
   for (size_t i = n; i-- > 0;) {
     const int parent = model.parent(static_cast<int>(i));
     const bool revolute = d.types[i] == JointType::revolute;
-    int t = dot(axis[i], revolute ? m[i] : f[i]);
+    int t = A.dot(axis[i], revolute ? m[i] : f[i]);
     t = g.sum(t, g.product(constant(d.rotor_inertia[i]), fb.horner(d.qdd[i])));
     if (!d.tau_f[i].is_zero()) t = g.sum(t, fb.horner(d.tau_f[i]));
     tau[i] = t;
     if (parent >= 0) {
       const size_t u = static_cast<size_t>(parent);
-      const V Rf = mat(R[i], f[i]);
-      f[u] = vadd(f[u], Rf);
-      m[u] = vadd(m[u], vadd(mat(R[i], m[i]), cross(P[i], Rf)));
+      const V Rf = A.mat(R[i], f[i]);
+      f[u] = A.vadd(f[u], Rf);
+      m[u] = A.vadd(m[u], A.vadd(A.mat(R[i], m[i]), A.cross(P[i], Rf)));
     }
   }
   return tau;
