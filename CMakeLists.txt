@@ -127,6 +127,12 @@ if(ELDYN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# --- the Python module eldyn (python/, docs/python.md): pybind11 and NumPy, when found ---
+option(ELDYN_BUILD_PYTHON "Build the Python module eldyn (pybind11, NumPy; docs/python.md)" ON)
+if(ELDYN_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # --- fuzz targets (fuzz/): libFuzzer executables with clang and ELDYN_BUILD_FUZZ, corpus replays
 # in the test suite with any compiler ---
 option(ELDYN_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see fuzz/README.md)" OFF)

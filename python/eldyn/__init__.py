@@ -1,0 +1,136 @@
+"""eldyn: the Euler-Lagrange dynamics of robot manipulators, from NumPy.
+
+    import eldyn
+    model = eldyn.load("models/panda.urdf")        # URDF, MJCF or DH YAML; immutable
+    tau = eldyn.rnea(model, q, qd, qdd)            # (n,) N m
+    M = eldyn.crba(model, q)                       # (n, n)
+    c = eldyn.lagrange.christoffel(model, q)       # (n, n, n), c[i, j, k] = c_ijk
+    TAU = eldyn.batch.rnea(model, Q, QD, QDD)      # (N, n), every core
+
+Shapes: n = model.n; q, qd, qdd, tau are (n,) in rad, rad/s, rad/s^2, N m (m, m/s, N for
+prismatic joints). Every function takes any float64-convertible array-like and returns new
+NumPy arrays; `data=eldyn.Data(model)` passes a workspace of your own. Bad files raise
+eldyn.ModelError, bad arguments eldyn.ArgumentError (both ValueError). docs/python.md.
+"""
+import os as _os
+import sys as _sys
+
+from . import _eldyn
+from ._eldyn import (ArgumentError, Body, Data, ExternalWrench, Frame, Friction, JointLimits,
+                     Model, ModelError, NumericalError, ResourceError, RigidInertia,
+                     body_poses, com_jacobians, com_positions, control, frame_jacobian,
+                     frame_jacobian_dot, frame_pose, frame_poses, friction_torque,
+                     has_symbolic, kernel_variant, kernel_variants, lagrange, mjcf_supported,
+                     model_format, point_jacobian, point_jacobian_derivative, point_jacobian_dot,
+                     recursive, simulate)
+from ._eldyn import batch as _batch_core
+
+# the C++ submodules importable by name (import eldyn.lagrange)
+for _name in ("lagrange", "recursive", "control"):
+    _sys.modules[__name__ + "." + _name] = getattr(_eldyn, _name)
+if has_symbolic:
+    from ._eldyn import symbolic
+    _sys.modules[__name__ + ".symbolic"] = symbolic
+    from ._eldyn.symbolic import codegen, derive
+
+from . import batch  # noqa: E402  (after the C++ core)
+
+__version__ = "0.1.0"
+
+# the recursive path under the field's names (Pinocchio's where they exist)
+rnea = recursive.inverse_dynamics
+crba = recursive.mass_matrix
+aba = recursive.forward_dynamics
+minv = recursive.mass_matrix_inverse
+gravity = recursive.gravity
+coriolis_forces = recursive.coriolis_forces
+bias_forces = recursive.bias_forces
+coriolis_matrix = recursive.coriolis_matrix
+mass_matrix_dot = recursive.mass_matrix_dot
+christoffel = recursive.christoffel
+jacobians = recursive.jacobians
+compute_all = recursive.compute_all
+
+_LOAD_KEYS = ("root", "tips", "locked_joints", "gravity", "allow_nonphysical_inertia",
+              "ignore_friction", "include_rotor_inertia", "include_friction")
+
+
+def _options(root, tips, locked_joints, gravity, allow_nonphysical_inertia, ignore_friction,
+             include_rotor_inertia, include_friction):
+    """The loader options that were given, as plain Python values (what pickling sends)."""
+    given = dict(root=root, tips=None if tips is None else [str(t) for t in tips],
+                 locked_joints=None if locked_joints is None else
+                 {str(k): float(v) for k, v in dict(locked_joints).items()},
+                 gravity=None if gravity is None else [float(x) for x in gravity],
+                 allow_nonphysical_inertia=allow_nonphysical_inertia,
+                 ignore_friction=ignore_friction, include_rotor_inertia=include_rotor_inertia,
+                 include_friction=include_friction)
+    return {k: v for k, v in given.items() if v is not None}
+
+
+def load(path, *, root=None, tips=None, locked_joints=None, gravity=None,
+         allow_nonphysical_inertia=None, ignore_friction=None, include_rotor_inertia=None,
+         include_friction=None):
+    """Loads a robot model from a file: URDF (.urdf, .xml with <robot>), MJCF (.mjcf, .xml with
+    <mujoco>) or a standard / modified DH table (.yaml, .yml).
+
+    root, tips (URDF): the root link and the tip links of the chains kept.
+    locked_joints (URDF, MJCF): {joint name: position (rad or m)} held fixed.
+    gravity: (3,) g0 in the root frame, m/s^2 (default (0, 0, -9.81), or the MJCF's).
+    allow_nonphysical_inertia: accept inertias that violate the physical conditions (a warning).
+    ignore_friction: drop the joints' friction.
+    include_rotor_inertia, include_friction (DH): read or ignore the motor data.
+
+    Returns a Model. Raises ModelError (a ValueError) naming the file and the element.
+    """
+    opts = _options(root, tips, locked_joints, gravity, allow_nonphysical_inertia,
+                    ignore_friction, include_rotor_inertia, include_friction)
+    return _eldyn._load(_os.fspath(path), opts)
+
+
+def load_string(text, format, *, source=None, **options):
+    """Loads a model from its text in `format` ('urdf', 'mjcf' or 'dh_yaml'); `source` names
+    it in error messages. Options as load()."""
+    unknown = set(options) - set(_LOAD_KEYS)
+    if unknown:
+        raise TypeError("load_string() got unexpected keyword arguments: " +
+                        ", ".join(sorted(unknown)))
+    opts = _options(**{k: options.get(k) for k in _LOAD_KEYS})
+    if isinstance(text, str):
+        text = text.encode()
+    return _rebuild(format, text, source or "<%s string>" % format, opts)
+
+
+# models rebuilt from their pickled state in this process, by state: a worker rebuilds each
+# model once however many tasks send it
+_CACHE = {}
+_CACHE_SIZE = 64
+
+
+def _key(format, text, source, options):
+    return (format, text, source, repr(sorted(options.items())))
+
+
+def _rebuild(format, text, source, options):
+    """The model of a pickled state, cached by state."""
+    key = _key(format, text, source, options)
+    model = _CACHE.get(key)
+    if model is None:
+        if not format:
+            raise ArgumentError("this model cannot be rebuilt (made in code, not loaded)")
+        model = _eldyn._load_string(text, format, source, dict(options))
+        if len(_CACHE) >= _CACHE_SIZE:
+            _CACHE.pop(next(iter(_CACHE)))
+        _CACHE[key] = model
+    return model
+
+
+def _reduce_model(model):
+    """Pickles a Model as its source text and loader options."""
+    format, text, source, options = model._state()
+    if not format:
+        raise TypeError("eldyn.Model: this model cannot be pickled (not loaded from a file)")
+    return (_rebuild, (format, text, source, dict(options)))
+
+
+Model.__reduce__ = _reduce_model

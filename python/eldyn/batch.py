@@ -1,0 +1,41 @@
+"""The per-state algorithms on arrays of N states, on every core.
+
+    TAU = eldyn.batch.rnea(model, Q, QD, QDD)          # Q, QD, QDD (N, n) -> (N, n)
+    M = eldyn.batch.crba(model, Q, threads=2)          # (N, n, n)
+
+Each call converts its inputs to C-contiguous float64 (N, n) arrays, releases the GIL and
+spreads the states over a pool of threads (`threads`, default default_threads(): every core),
+each thread with its own Data; state i's result is the same bits as the single call on row i,
+for any number of threads. A bad state raises the single call's exception, prefixed with its
+index ("states[12]: q[3] is not a finite number (nan)").
+"""
+from ._eldyn import batch as _core
+
+default_threads = _core.default_threads
+set_default_threads = _core.set_default_threads
+rnea = _core.rnea
+aba = _core.aba
+crba = _core.crba
+gravity = _core.gravity
+minv = _core.minv
+jacobians = _core.jacobians
+christoffel = _core.christoffel
+coriolis_forces = _core.coriolis_forces
+bias_forces = _core.bias_forces
+coriolis_matrix = _core.coriolis_matrix
+mass_matrix_dot = _core.mass_matrix_dot
+
+#: every batch function: name -> (input names, result shape after N in terms of n)
+FUNCTIONS = {
+    "rnea": (("Q", "QD", "QDD"), ("n",)),
+    "aba": (("Q", "QD", "TAU"), ("n",)),
+    "crba": (("Q",), ("n", "n")),
+    "gravity": (("Q",), ("n",)),
+    "minv": (("Q",), ("n", "n")),
+    "jacobians": (("Q",), (6, "n")),
+    "christoffel": (("Q",), ("n", "n", "n")),
+    "coriolis_forces": (("Q", "QD"), ("n",)),
+    "bias_forces": (("Q", "QD"), ("n",)),
+    "coriolis_matrix": (("Q", "QD"), ("n", "n")),
+    "mass_matrix_dot": (("Q", "QD"), ("n", "n")),
+}

@@ -1,0 +1,108 @@
+// What the translation units of the Python module share: the Python-side Model (a Model, the
+// recipe that rebuilds it for pickling, and a workspace for calls without a Data), argument
+// conversion from any float64-convertible array-like, and results as NumPy arrays.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstring>
+#include <eldyn/eldyn.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace eldyn::python {
+
+namespace py = pybind11;
+
+/// A C-contiguous float64 array, converted from any array-like when needed.
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// The Python Model: an immutable eldyn::Model, how it was loaded (format, text, source,
+/// options: what pickling sends) and the workspace of calls made without a Data (used with the
+/// GIL held only).
+struct PyModel {
+  PyModel(Model m, std::string format, std::string text, py::dict options)
+      : model(std::move(m)), data(model), format(std::move(format)), text(std::move(text)),
+        options(std::move(options)) {}
+  Model model;
+  Data data;
+  std::string format;  ///< "urdf", "mjcf", "dh_yaml"; "" when the model cannot be rebuilt
+  std::string text;    ///< the source text
+  py::dict options;    ///< the loader options
+};
+
+/// The Python Data: a workspace for one model (and its copies).
+struct PyData {
+  explicit PyData(const PyModel& m) : data(m.model) {}
+  Data data;
+};
+
+/// The workspace of a call: the user's Data, or the model's own when `data` is None.
+inline Data& workspace(PyModel& m, const py::object& data) {
+  if (data.is_none()) return m.data;
+  return data.cast<PyData&>().data;
+}
+
+/// `obj` as a float64 array; TypeError naming the argument when it is not numbers.
+Array to_array(const char* name, const py::handle& obj);
+
+/// The shape of an array as Python prints it: "(7,)", "(2, 3)".
+std::string shape_string(const py::array& a);
+
+/// Throws ArgumentError unless `a` is 1-D: "q: expected a 1-D array of 7 values, got shape
+/// (7, 1)". Its length is checked by the C++ function it goes to (check_vector).
+void check_1d(const char* name, const Array& a, long n);
+
+/// The 1-D array `a` as an Eigen vector, without a copy.
+inline Eigen::Map<const Eigen::VectorXd> as_vector(const Array& a) {
+  return {a.data(), a.shape(0)};
+}
+
+/// A vector argument: converted, checked 1-D, kept alive with its Eigen view.
+struct VectorArg {
+  VectorArg(const char* name, const py::handle& obj, long n)
+      : array(to_array(name, obj)), map((check_1d(name, array, n), array.data()), array.shape(0)) {}
+  Array array;
+  Eigen::Map<const Eigen::VectorXd> map;
+};
+
+/// A 3-vector argument (a point, a force): ArgumentError unless it has 3 finite values.
+Eigen::Vector3d vector3(const char* name, const py::handle& obj);
+
+/// v as a new (n,) array.
+inline py::array_t<double> to_numpy(const Eigen::VectorXd& v) {
+  py::array_t<double> out(v.size());
+  std::memcpy(out.mutable_data(), v.data(), sizeof(double) * static_cast<size_t>(v.size()));
+  return out;
+}
+
+/// m as a new (rows, cols) row-major array.
+template <typename Derived>
+py::array_t<double> to_numpy_matrix(const Eigen::MatrixBase<Derived>& m) {
+  py::array_t<double> out({m.rows(), m.cols()});
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::Map<RowMajor>(out.mutable_data(), m.rows(), m.cols()) = m;
+  return out;
+}
+
+/// A pose as its (4, 4) homogeneous matrix.
+inline py::array_t<double> pose_to_numpy(const Pose& X) { return to_numpy_matrix(X.matrix()); }
+
+/// c[i, j, k] = c_ijk (n, n, n) from data.christoffel[k](i, j).
+py::array_t<double> christoffel_to_numpy(const Data& data);
+
+/// dM[k, i, j] = dM_ij / dq_k (n, n, n) from data.dM.
+py::array_t<double> tensor_to_numpy(const std::vector<Eigen::MatrixXd>& t);
+
+/// The external wrenches of a call: None or a sequence of ExternalWrench.
+std::vector<ExternalWrench> wrenches(const py::object& obj);
+
+// the parts of the module, one per translation unit
+void bind_dynamics(py::module_& m);  // dynamics.cpp: eldyn.recursive, eldyn.lagrange, aliases
+void bind_batch(py::module_& m);     // batch.cpp: eldyn.batch (thread pool)
+void bind_extras(py::module_& m);    // extras.cpp: simulation, control, symbolic
+
+}  // namespace eldyn::python
