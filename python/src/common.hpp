@@ -64,7 +64,11 @@ inline Eigen::Map<const Eigen::VectorXd> as_vector(const Array& a) {
 /// A vector argument: converted, checked 1-D, kept alive with its Eigen view.
 struct VectorArg {
   VectorArg(const char* name, const py::handle& obj, long n)
-      : array(to_array(name, obj)), map((check_1d(name, array, n), array.data()), array.shape(0)) {}
+      : array(to_array(name, obj)), map(checked(name, array, n)) {}
+  static Eigen::Map<const Eigen::VectorXd> checked(const char* name, const Array& a, long n) {
+    check_1d(name, a, n);
+    return {a.data(), a.shape(0)};
+  }
   Array array;
   Eigen::Map<const Eigen::VectorXd> map;
 };

@@ -8,6 +8,7 @@
 namespace eldyn::python {
 
 Array to_array(const char* name, const py::handle& obj) {
+  if (Array::check_(obj)) return py::reinterpret_borrow<Array>(obj);  // already float64, C order
   Array a = Array::ensure(obj);
   if (!a) {
     throw py::type_error(std::string(name) + ": expected an array of numbers, got " +

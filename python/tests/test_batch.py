@@ -1,0 +1,73 @@
+"""eldyn.batch: equal to a Python loop of single calls; the same bits on 1 and 2 threads;
+shapes and errors."""
+import numpy as np
+import pytest
+
+import eldyn
+from conftest import path
+
+SINGLE = {"rnea": eldyn.rnea, "aba": eldyn.aba, "crba": eldyn.crba, "gravity": eldyn.gravity,
+          "minv": eldyn.minv, "jacobians": eldyn.jacobians, "christoffel": eldyn.christoffel,
+          "coriolis_forces": eldyn.coriolis_forces, "bias_forces": eldyn.bias_forces,
+          "coriolis_matrix": eldyn.coriolis_matrix, "mass_matrix_dot": eldyn.mass_matrix_dot}
+
+
+@pytest.fixture(scope="module", params=["models/panda.urdf", "bench/models/tree20.urdf"])
+def model(request):
+    return eldyn.load(path(request.param))
+
+
+def inputs(model, N, seed=3):
+    rng = np.random.default_rng(seed)
+    return [rng.uniform(-1, 1, (N, model.n)) for _ in range(3)]
+
+
+@pytest.mark.parametrize("name", sorted(eldyn.batch.FUNCTIONS))
+def test_batch_equals_a_loop_of_single_calls(model, name):
+    args, _ = eldyn.batch.FUNCTIONS[name]
+    X = inputs(model, 150)[:len(args)]
+    got = getattr(eldyn.batch, name)(model, *X)
+    want = np.array([SINGLE[name](model, *row) for row in zip(*X)])
+    assert got.shape == want.shape and np.array_equal(got, want)
+
+
+@pytest.mark.parametrize("name", ["rnea", "aba", "crba", "coriolis_matrix"])
+def test_thread_pool_gives_the_bits_of_one_thread(model, name):
+    args, _ = eldyn.batch.FUNCTIONS[name]
+    X = inputs(model, 3000)[:len(args)]
+    f = getattr(eldyn.batch, name)
+    one = f(model, *X, threads=1)
+    assert np.array_equal(f(model, *X, threads=2), one)
+    assert np.array_equal(f(model, *X, threads=3), one)
+    assert np.array_equal(f(model, *X), one)
+
+
+def test_array_likes_and_empty_batches(model):
+    Q, QD, QDD = inputs(model, 4)
+    want = eldyn.batch.rnea(model, Q, QD, QDD)
+    assert np.array_equal(eldyn.batch.rnea(model, Q.tolist(), np.asfortranarray(QD), QDD), want)
+    assert eldyn.batch.rnea(model, Q[:0], QD[:0], QDD[:0]).shape == (0, model.n)
+    assert eldyn.batch.christoffel(model, Q).shape == (4, model.n, model.n, model.n)
+    assert eldyn.batch.jacobians(model, Q).shape == (4, 6, model.n)
+
+
+def test_batch_errors(model):
+    n = model.n
+    Q, QD, QDD = inputs(model, 10)
+    with pytest.raises(eldyn.ArgumentError, match=r"^Q: expected shape \(N, %d\), got \(10, %d\)$" % (n, n - 1)):
+        eldyn.batch.rnea(model, Q[:, 1:], QD, QDD)
+    with pytest.raises(eldyn.ArgumentError, match=r"^QD: expected shape \(10, %d\), got \(9, %d\)$" % (n, n)):
+        eldyn.batch.rnea(model, Q, QD[1:], QDD)
+    with pytest.raises(eldyn.ArgumentError, match=r"^Q: expected shape \(N, %d\), got \(%d,\)$" % (n, n)):
+        eldyn.batch.crba(model, Q[0])
+    Q[7, 2] = np.inf
+    Q[9, 0] = np.nan
+    with pytest.raises(eldyn.ArgumentError, match=r"^states\[7\]: q\[2\] is not a finite number"):
+        eldyn.batch.rnea(model, Q, QD, QDD, threads=2)
+    with pytest.raises(eldyn.ArgumentError, match="^threads: expected at least 1, got 0"):
+        eldyn.batch.gravity(model, Q, threads=0)
+
+
+def test_default_threads():
+    import os
+    assert eldyn.batch.default_threads() == os.cpu_count()

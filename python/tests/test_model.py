@@ -1,0 +1,65 @@
+"""The Model's names, limits, friction and gravity against the files they come from."""
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+import eldyn
+from conftest import path
+
+
+def test_panda_names_limits_gravity():
+    f = path("models/panda.urdf")
+    model = eldyn.load(f)
+    joints = [j for j in ET.parse(f).getroot().findall("joint") if j.get("type") != "fixed"]
+    assert model.n == 7 and model.num_bodies == 7
+    assert model.joint_names == [j.get("name") for j in joints]
+    assert model.link_names == [j.find("child").get("link") for j in joints]
+    for key, attr in (("lower", "lower_limits"), ("upper", "upper_limits"),
+                      ("velocity", "velocity_limits"), ("effort", "effort_limits")):
+        want = [float(j.find("limit").get(key)) for j in joints]
+        assert np.array_equal(getattr(model, attr), want), attr
+    assert np.array_equal(model.gravity, [0, 0, -9.81])
+    assert model.convention == "URDF" and model.format == "urdf" and model.source == f
+    assert model.tip_frames == ["panda_link8"]
+    assert model.frame_index("panda_link8") == model.frame_names.index("panda_link8")
+    assert model.joint_index("panda_joint4") == 3
+    assert model.bodies[0].joint_type == "revolute" and model.bodies[0].parent == -1
+    assert model.bodies[1].parent == 0 and model.parents == list(range(-1, 6))
+    assert model.masses[0] == float(ET.parse(f).getroot().find("link[@name='panda_link1']/inertial/mass").get("value"))
+
+
+def test_friction_and_rotor_inertia_of_a_dh_table():
+    model = eldyn.load(path("models/puma560.yaml"), allow_nonphysical_inertia=True)
+    assert model.convention == "standard DH"
+    assert (model.rotor_inertia > 0).all() and (model.viscous_friction > 0).all()
+    assert (model.coulomb_friction_pos > 0).all() and (model.coulomb_friction_neg < 0).all()
+    bare = eldyn.load(path("models/puma560.yaml"), allow_nonphysical_inertia=True,
+                      include_rotor_inertia=False, include_friction=False)
+    assert (bare.rotor_inertia == 0).all() and (bare.viscous_friction == 0).all()
+    qd = np.linspace(-1, 1, 6)
+    want = model.viscous_friction * qd + np.where(qd > 0, model.coulomb_friction_pos,
+                                                  np.where(qd < 0, model.coulomb_friction_neg, 0))
+    np.testing.assert_allclose(eldyn.friction_torque(model, qd), want + model.friction_offset,
+                               rtol=1e-15)
+
+
+def test_urdf_options_root_tips_locked_gravity():
+    f = path("tests/data/real/erd_panda.urdf")
+    full = eldyn.load(f)
+    assert full.has_mimic_joints and full.n == 8 and full.num_bodies == 9
+    arm = eldyn.load(f, tips=["panda_link8"], locked_joints={"panda_joint7": 0.3},
+                     gravity=(0, 0, -1))
+    assert arm.n == 6 and "panda_joint7" not in arm.joint_names
+    assert np.array_equal(arm.gravity, [0, 0, -1])
+    assert arm.options == {"tips": ["panda_link8"], "locked_joints": {"panda_joint7": 0.3},
+                           "gravity": [0.0, 0.0, -1.0]}
+    upper = eldyn.load(f, root="panda_link3")
+    assert upper.joint_names[0] == "panda_joint4"
+
+
+def test_repr_and_records():
+    model = eldyn.load(path("models/ur5.urdf"))
+    assert repr(model).startswith("<eldyn.Model 'ur5")
+    b = model.bodies[2]
+    assert b.placement.shape == (4, 4) and b.axis.shape == (3,) and b.inertia.inertia.shape == (3, 3)
+    assert model.frames[0].body == -1 and model.frames[0].pose.shape == (4, 4)
