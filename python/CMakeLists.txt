@@ -16,7 +16,9 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.6 CONFIG REQUIRED)
 
 set(ELDYN_PY_SOURCES src/module.cpp src/dynamics.cpp src/batch.cpp src/extras.cpp)
-pybind11_add_module(_eldyn MODULE ${ELDYN_PY_SOURCES})
+# NO_EXTRAS: no link-time optimization (a serial LTO link of the four units took longer than
+# compiling them and warned); the extension calls into libeldyn, where the time is spent
+pybind11_add_module(_eldyn MODULE NO_EXTRAS ${ELDYN_PY_SOURCES})
 target_link_libraries(_eldyn PRIVATE eldyn)
 if(TARGET eldyn_symbolic)
   target_link_libraries(_eldyn PRIVATE eldyn_symbolic)

@@ -1,0 +1,70 @@
+"""Control, simulation and (when built) the closed form from Python."""
+import numpy as np
+import pytest
+
+import eldyn
+from conftest import path
+
+
+@pytest.fixture(scope="module")
+def panda():
+    return eldyn.load(path("models/panda.urdf"))
+
+
+def test_computed_torque_is_rnea_of_the_commanded_acceleration(panda):
+    n = panda.n
+    q, qd = np.linspace(-0.5, 0.5, n), np.linspace(0.2, -0.2, n)
+    q_d, qd_d, qdd_d = q + 0.1, qd * 0, np.full(n, 0.3)
+    kp, kd = np.full(n, 100.0), np.full(n, 20.0)
+    ctrl = eldyn.control.ComputedTorque(panda, kp, kd)
+    a = qdd_d + kd * (qd_d - qd) + kp * (q_d - q)
+    np.testing.assert_allclose(ctrl.torque(q, qd, q_d, qd_d, qdd_d), eldyn.rnea(panda, q, qd, a),
+                               rtol=1e-14, atol=1e-12)
+    pd = eldyn.control.PdGravity(panda, kp, kd)
+    np.testing.assert_allclose(pd.torque(q, qd, q_d), kp * 0.1 - kd * qd + eldyn.gravity(panda, q),
+                               rtol=1e-14, atol=1e-12)
+    assert pd.name == "pd-gravity" and ctrl.n == n
+
+
+def test_trajectories(panda):
+    q0, q1 = np.zeros(7), np.ones(7)
+    tr = eldyn.control.Quintic(q0, q1, 2.0)
+    q, qd, qdd = tr.evaluate(1.0)
+    np.testing.assert_allclose(q, 0.5 * q1, rtol=1e-15)
+    assert np.array_equal(eldyn.control.Setpoint(q1).evaluate(3.0)[0], q1)
+    s = eldyn.control.Sinusoid(q0, q1, np.full(7, 0.25))
+    np.testing.assert_allclose(s.evaluate(1.0)[0], q1, rtol=1e-15)
+
+
+def test_simulate_tracks_and_balances_energy(panda):
+    q0 = np.array([0.1, -0.4, 0.2, -2.0, 0.3, 1.6, 0.5])
+    kp, kd = np.full(7, 400.0), np.full(7, 40.0)
+    ctrl = eldyn.control.ComputedTorque(panda, kp, kd)
+    traj = eldyn.control.Quintic(q0, q0 + 0.2, 0.5)
+    run = eldyn.simulate(panda, q0, controller=ctrl, trajectory=traj, duration=1.0, dt=1e-3)
+    assert run["t"].shape == (1001,) and run["q"].shape == (1001, 7)
+    assert np.abs(run["q"][-1] - (q0 + 0.2)).max() < 1e-6
+    # E(t) - E(0) = W(t) to the integrator's accuracy
+    assert np.abs(run["energy"] - run["energy"][0] - run["work"]).max() < 1e-6
+    assert run["report"]["steps"] == 1000 and not run["report"]["stopped"]
+    free = eldyn.simulate(panda, q0, integrator="rk45", duration=0.2, friction=False)
+    assert np.abs(free["energy"] - free["energy"][0]).max() < 1e-6
+    with pytest.raises(eldyn.ArgumentError, match="integrator"):
+        eldyn.simulate(panda, q0, integrator="leapfrog")
+
+
+@pytest.mark.skipif(not eldyn.has_symbolic, reason="built without GiNaC")
+def test_derive_and_codegen_two_link():
+    model = eldyn.load(path("models/two_link.urdf"))
+    d = eldyn.derive(model)
+    q, qd, qdd = np.array([0.3, -0.7]), np.array([0.5, 0.2]), np.array([1.0, -1.0])
+    v = d.evaluate(q, qd, qdd)
+    # the closed form has the model's numbers rounded to 12 digits
+    np.testing.assert_allclose(v["M"], eldyn.crba(model, q), rtol=1e-10)
+    np.testing.assert_allclose(v["tau"], eldyn.rnea(model, q, qd, qdd), rtol=1e-10)
+    np.testing.assert_allclose(v["christoffel"], eldyn.christoffel(model, q), rtol=1e-10, atol=1e-12)
+    assert len(d.M) == 2 and "c2" in d.M[0][0]
+    assert "\\begin{document}" in d.report("latex")
+    code = eldyn.codegen(model, "two_link")
+    assert "two_link_mass_matrix" in code["header"] and code["n"] == 2
+    assert {f["name"] for f in code["functions"]} >= {"two_link_mass_matrix", "two_link_gravity"}
