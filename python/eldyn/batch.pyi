@@ -1,0 +1,19 @@
+# eldyn.batch: (N, n) arrays of states on a thread pool (the GIL released).
+from typing import Dict, Optional, Tuple
+
+from . import ArrayLike, Model, NDArray
+
+FUNCTIONS: Dict[str, Tuple[Tuple[str, ...], Tuple[object, ...]]]
+def default_threads() -> int: ...
+def set_default_threads(threads: int) -> None: ...
+def rnea(model: Model, Q: ArrayLike, QD: ArrayLike, QDD: ArrayLike, threads: Optional[int] = ...) -> NDArray: ...  # (N, n)
+def aba(model: Model, Q: ArrayLike, QD: ArrayLike, TAU: ArrayLike, threads: Optional[int] = ...) -> NDArray: ...  # (N, n)
+def crba(model: Model, Q: ArrayLike, threads: Optional[int] = ...) -> NDArray: ...  # (N, n, n)
+def gravity(model: Model, Q: ArrayLike, threads: Optional[int] = ...) -> NDArray: ...  # (N, n)
+def minv(model: Model, Q: ArrayLike, threads: Optional[int] = ...) -> NDArray: ...  # (N, n, n)
+def jacobians(model: Model, Q: ArrayLike, threads: Optional[int] = ...) -> NDArray: ...  # (N, 6, n)
+def christoffel(model: Model, Q: ArrayLike, threads: Optional[int] = ...) -> NDArray: ...  # (N, n, n, n)
+def coriolis_forces(model: Model, Q: ArrayLike, QD: ArrayLike, threads: Optional[int] = ...) -> NDArray: ...  # (N, n)
+def bias_forces(model: Model, Q: ArrayLike, QD: ArrayLike, threads: Optional[int] = ...) -> NDArray: ...  # (N, n)
+def coriolis_matrix(model: Model, Q: ArrayLike, QD: ArrayLike, threads: Optional[int] = ...) -> NDArray: ...  # (N, n, n)
+def mass_matrix_dot(model: Model, Q: ArrayLike, QD: ArrayLike, threads: Optional[int] = ...) -> NDArray: ...  # (N, n, n)

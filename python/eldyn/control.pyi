@@ -1,0 +1,29 @@
+# eldyn.control: controllers and trajectories (include/eldyn/control).
+from typing import Optional, Tuple
+
+from . import ArrayLike, Model, NDArray
+
+class Controller:
+    name: str
+    n: int
+    def torque(self, q: ArrayLike, qd: ArrayLike, q_d: Optional[ArrayLike] = ..., qd_d: Optional[ArrayLike] = ...,
+               qdd_d: Optional[ArrayLike] = ...) -> NDArray: ...  # (n,) N m
+    def lyapunov(self, q: ArrayLike, qd: ArrayLike, q_d: Optional[ArrayLike] = ..., qd_d: Optional[ArrayLike] = ...,
+                 qdd_d: Optional[ArrayLike] = ...) -> float: ...
+class PdGravity(Controller):
+    def __init__(self, model: Model, kp: ArrayLike, kd: ArrayLike) -> None: ...
+class ComputedTorque(Controller):
+    def __init__(self, model: Model, kp: ArrayLike, kd: ArrayLike) -> None: ...
+class SlotineLi(Controller):
+    def __init__(self, model: Model, lambda_: ArrayLike, kd: ArrayLike, factorization: str = ...) -> None: ...
+class Trajectory:
+    n: int
+    def evaluate(self, t: float) -> Tuple[NDArray, NDArray, NDArray]: ...  # q_d, qd_d, qdd_d (n,)
+class Setpoint(Trajectory):
+    def __init__(self, q_goal: ArrayLike) -> None: ...
+class Quintic(Trajectory):
+    def __init__(self, q0: ArrayLike, q_goal: ArrayLike, tf: float) -> None: ...
+class Sinusoid(Trajectory):
+    def __init__(self, centre: ArrayLike, amplitude: ArrayLike, frequency: ArrayLike) -> None: ...
+def inertia_scaled_gains(model: Model, q: ArrayLike, omega: float) -> Tuple[NDArray, NDArray]: ...
+def with_parameter_error(model: Model, percent: float, seed: int) -> Model: ...

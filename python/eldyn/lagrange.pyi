@@ -1,0 +1,22 @@
+# eldyn.lagrange: the textbook Euler-Lagrange path. Shapes in comments; n = model.n.
+from typing import Dict, Optional, Sequence
+
+from . import ArrayLike, Data, ExternalWrench, Model, NDArray
+
+def mass_matrix(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
+def mass_matrix_derivatives(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n, n) dM[k, i, j] = dM_ij/dq_k
+def christoffel(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n, n) c[i, j, k] = c_ijk
+def coriolis_matrix(model: Model, q: ArrayLike, qd: ArrayLike, factorization: str = ...,
+                    data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
+def alternative_coriolis_matrix(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
+def mass_matrix_dot(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
+def gravity(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,)
+def kinetic_energy(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> float: ...  # J
+def potential_energy(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> float: ...  # J
+def inverse_dynamics(model: Model, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike,
+                     wrenches: Optional[Sequence[ExternalWrench]] = ..., data: Optional[Data] = ...) -> NDArray: ...  # (n,)
+def forward_dynamics(model: Model, q: ArrayLike, qd: ArrayLike, tau: ArrayLike,
+                     wrenches: Optional[Sequence[ExternalWrench]] = ..., data: Optional[Data] = ...) -> NDArray: ...  # (n,)
+def generalized_forces(model: Model, q: ArrayLike, wrenches: Sequence[ExternalWrench],
+                       data: Optional[Data] = ...) -> NDArray: ...  # (n,)
+def compute_all(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> Dict[str, NDArray]: ...

@@ -1,0 +1,21 @@
+# eldyn.recursive: the spatial-algebra path. Shapes in comments; n = model.n.
+from typing import Dict, Optional, Sequence
+
+from . import ArrayLike, Data, ExternalWrench, Model, NDArray
+
+def inverse_dynamics(model: Model, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike,
+                     wrenches: Optional[Sequence[ExternalWrench]] = ..., data: Optional[Data] = ...) -> NDArray: ...  # (n,)
+def forward_dynamics(model: Model, q: ArrayLike, qd: ArrayLike, tau: ArrayLike,
+                     wrenches: Optional[Sequence[ExternalWrench]] = ..., data: Optional[Data] = ...) -> NDArray: ...  # (n,)
+def mass_matrix(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
+def gravity(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,)
+def coriolis_forces(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,)
+def bias_forces(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,)
+def coriolis_transpose_forces(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,)
+def coriolis_matrix(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
+def mass_matrix_dot(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
+def christoffel(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n, n)
+def mass_matrix_inverse(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
+def jacobians(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (6, n)
+def point_jacobian(model: Model, q: ArrayLike, body: int, point: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (6, n)
+def compute_all(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> Dict[str, NDArray]: ...
