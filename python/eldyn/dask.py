@@ -10,10 +10,13 @@
 
 Each chunk of states is one task (map_blocks) that runs eldyn.batch on the worker with
 `threads` threads (default 1: the workers' own threads and processes are the parallelism).
-The Model travels by pickle as its source text and loader options and is rebuilt once per
-worker process (eldyn._rebuild caches it). Inputs may be NumPy arrays (chunked here by
+The Model is one task of the graph, sent to each worker once (by pickle: its source text and
+loader options) and rebuilt once per worker process (eldyn._rebuild caches it). Inputs may be NumPy arrays (chunked here by
 `chunk` states) or dask arrays chunked along the states only.
 """
+import hashlib as _hashlib
+
+import dask as _dask
 import dask.array as _da
 import numpy as _np
 
@@ -42,8 +45,10 @@ def _apply(name, model, args, threads, client, chunk):
     if len(xs) > 1:
         xs = _da.core.unify_chunks(*[v for x in xs for v in (x, "ij")])[1]
     shape = tuple(n if t == "n" else t for t in tail)
-    if client is not None:
-        model = client.scatter(model, broadcast=True)  # one copy per worker, not per task
+    # the model as one task of the graph, its result shared by every chunk: it travels to each
+    # worker once, not with every task
+    token = _hashlib.sha1(repr(model._state()).encode()).hexdigest()
+    model = _dask.delayed(model, name="eldyn-model-" + token, pure=True)
     new_axis = list(range(2, 1 + len(shape))) if len(shape) > 1 else None
     chunks = (xs[0].chunks[0],) + tuple((s,) for s in shape)
     out = _da.map_blocks(_BLOCKS[name], *xs, dtype=float, chunks=chunks, new_axis=new_axis,

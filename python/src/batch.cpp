@@ -135,7 +135,8 @@ py::array_t<double> run_batch(PyModel& p, const std::array<const char*, K>& name
   for (size_t k = 0; k < K; ++k) base[k] = in[k].data();
   double* out_base = out.mutable_data();
   const Model& model = p.model;
-  const int k_threads = static_cast<int>(std::min<long>(thread_count(threads), std::max(1L, (N + kChunk - 1) / kChunk)));
+  const int k_threads = static_cast<int>(
+      std::min<long>(thread_count(threads), std::max(1L, (N + kChunk - 1) / kChunk)));
   std::atomic<long> next{0};
   std::mutex error_mutex;
   long error_index = N;
@@ -169,7 +170,9 @@ using CVec = Eigen::Map<const Eigen::VectorXd>;
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // an (n,) result into out
-void put(const Eigen::VectorXd& v, double* out) { std::copy(v.data(), v.data() + v.size(), out); }
+void put(const Eigen::VectorXd& v, double* out) {
+  std::copy(v.data(), v.data() + v.size(), out);
+}
 // a (rows, cols) result into out, row-major
 template <typename Derived>
 void put_matrix(const Eigen::MatrixBase<Derived>& m, double* out) {
@@ -180,102 +183,155 @@ const auto kThreads = py::arg("threads") = py::none();
 
 // f(model, Q) -> (N, *tail)
 template <typename Compute>
-void def1(py::module_& m, const char* name, std::vector<int> tail_of_n, Compute compute, const char* doc) {
-  m.def(name, [compute, tail_of_n](PyModel& p, const py::object& Q, const py::object& threads) {
-          std::vector<py::ssize_t> tail;
-          for (int t : tail_of_n) tail.push_back(t > 0 ? t : p.model.n());
-          return run_batch<1>(p, {"Q"}, {Q}, tail, threads,
-              [compute, n = p.model.n()](const Model& mo, Data& d, const Rows1& r, double* out) {
-                compute(mo, d, CVec(r[0], n), out);
-              });
-        }, py::arg("model"), py::arg("Q"), kThreads, doc);
+void def1(py::module_& m, const char* name, std::vector<int> tail_of_n, Compute compute,
+          const char* doc) {
+  m.def(
+      name,
+      [compute, tail_of_n](PyModel& p, const py::object& Q, const py::object& threads) {
+        std::vector<py::ssize_t> tail;
+        for (int t : tail_of_n) tail.push_back(t > 0 ? t : p.model.n());
+        return run_batch<1>(
+            p, {"Q"}, {Q}, tail, threads,
+            [compute, n = p.model.n()](const Model& mo, Data& d, const Rows1& r, double* out) {
+              compute(mo, d, CVec(r[0], n), out);
+            });
+      },
+      py::arg("model"), py::arg("Q"), kThreads, doc);
 }
 
 // f(model, Q, QD) -> (N, *tail)
 template <typename Compute>
-void def2(py::module_& m, const char* name, std::vector<int> tail_of_n, Compute compute, const char* doc) {
-  m.def(name, [compute, tail_of_n](PyModel& p, const py::object& Q, const py::object& QD,
-                                   const py::object& threads) {
-          std::vector<py::ssize_t> tail;
-          for (int t : tail_of_n) tail.push_back(t > 0 ? t : p.model.n());
-          return run_batch<2>(p, {"Q", "QD"}, {Q, QD}, tail, threads,
-              [compute, n = p.model.n()](const Model& mo, Data& d, const Rows2& r, double* out) {
-                compute(mo, d, CVec(r[0], n), CVec(r[1], n), out);
-              });
-        }, py::arg("model"), py::arg("Q"), py::arg("QD"), kThreads, doc);
+void def2(py::module_& m, const char* name, std::vector<int> tail_of_n, Compute compute,
+          const char* doc) {
+  m.def(
+      name,
+      [compute, tail_of_n](PyModel& p, const py::object& Q, const py::object& QD,
+                           const py::object& threads) {
+        std::vector<py::ssize_t> tail;
+        for (int t : tail_of_n) tail.push_back(t > 0 ? t : p.model.n());
+        return run_batch<2>(
+            p, {"Q", "QD"}, {Q, QD}, tail, threads,
+            [compute, n = p.model.n()](const Model& mo, Data& d, const Rows2& r, double* out) {
+              compute(mo, d, CVec(r[0], n), CVec(r[1], n), out);
+            });
+      },
+      py::arg("model"), py::arg("Q"), py::arg("QD"), kThreads, doc);
 }
 
 // f(model, Q, QD, X) -> (N, n)
 template <typename Compute>
 void def3(py::module_& m, const char* name, const char* x, Compute compute, const char* doc) {
-  m.def(name, [compute, x](PyModel& p, const py::object& Q, const py::object& QD,
-                           const py::object& X, const py::object& threads) {
-          return run_batch<3>(p, {"Q", "QD", x}, {Q, QD, X}, {p.model.n()}, threads,
-              [compute, n = p.model.n()](const Model& mo, Data& d, const Rows3& r, double* out) {
-                compute(mo, d, CVec(r[0], n), CVec(r[1], n), CVec(r[2], n), out);
-              });
-        }, py::arg("model"), py::arg("Q"), py::arg("QD"), py::arg(x), kThreads, doc);
+  m.def(
+      name,
+      [compute, x](PyModel& p, const py::object& Q, const py::object& QD, const py::object& X,
+                   const py::object& threads) {
+        return run_batch<3>(
+            p, {"Q", "QD", x}, {Q, QD, X}, {p.model.n()}, threads,
+            [compute, n = p.model.n()](const Model& mo, Data& d, const Rows3& r, double* out) {
+              compute(mo, d, CVec(r[0], n), CVec(r[1], n), CVec(r[2], n), out);
+            });
+      },
+      py::arg("model"), py::arg("Q"), py::arg("QD"), py::arg(x), kThreads, doc);
 }
 
 }  // namespace
 
 void bind_batch(py::module_& parent) {
   namespace rec = recursive;
-  py::module_ m = parent.def_submodule("batch",
+  py::module_ m = parent.def_submodule(
+      "batch",
       "The per-state algorithms on (N, n) arrays, on a pool of threads (the GIL released).");
-  m.def("default_threads", [] { return Pool::instance().default_threads(); },
-        "The number of threads a batch call uses without `threads=` (default: every core).");
-  m.def("set_default_threads", [](int k) {
-          if (k < 1) throw ArgumentError("threads: expected at least 1, got " + std::to_string(k));
-          Pool::instance().set_default_threads(k);
-        }, py::arg("threads"), "Sets default_threads().");
-  def3(m, "rnea", "QDD", [](const Model& mo, Data& d, const CVec& q, const CVec& qd, const CVec& a, double* out) {
-         rec::inverse_dynamics(mo, d, q, qd, a);
-         put(d.tau, out);
-       }, "(N, n) inverse dynamics tau of each state: Q, QD, QDD (N, n). N m.");
-  def3(m, "aba", "TAU", [](const Model& mo, Data& d, const CVec& q, const CVec& qd, const CVec& t, double* out) {
-         rec::forward_dynamics(mo, d, q, qd, t);
-         put(d.qdd, out);
-       }, "(N, n) forward dynamics qdd of each state: Q, QD, TAU (N, n). rad/s^2.");
-  def1(m, "crba", {0, 0}, [](const Model& mo, Data& d, const CVec& q, double* out) {
-         rec::mass_matrix(mo, d, q);
-         put_matrix(d.M, out);
-       }, "(N, n, n) M(q) of each state: Q (N, n).");
-  def1(m, "gravity", {0}, [](const Model& mo, Data& d, const CVec& q, double* out) {
-         rec::gravity(mo, d, q);
-         put(d.g, out);
-       }, "(N, n) g(q) of each state. N m.");
-  def1(m, "minv", {0, 0}, [](const Model& mo, Data& d, const CVec& q, double* out) {
-         rec::mass_matrix_inverse(mo, d, q);
-         put_matrix(d.Minv, out);
-       }, "(N, n, n) M(q)^-1 of each state.");
-  def1(m, "jacobians", {6, 0}, [](const Model& mo, Data& d, const CVec& q, double* out) {
-         rec::jacobians(mo, d, q);
-         put_matrix(d.J, out);
-       }, "(N, 6, n) the joint motion axes in the root frame (recursive.jacobians) of each state.");
-  def1(m, "christoffel", {0, 0, 0}, [](const Model& mo, Data& d, const CVec& q, double* out) {
-         rec::christoffel(mo, d, q);
-         const long n = d.n;
-         for (long k = 0; k < n; ++k)
-           for (long i = 0; i < n; ++i)
-             for (long j = 0; j < n; ++j) out[(i * n + j) * n + k] = d.christoffel[static_cast<size_t>(k)](i, j);
-       }, "(N, n, n, n) c[s, i, j, k] = c_ijk of each state s.");
-  def2(m, "coriolis_forces", {0}, [](const Model& mo, Data& d, const CVec& q, const CVec& qd, double* out) {
-         rec::coriolis_forces(mo, d, q, qd);
-         put(d.Cqd, out);
-       }, "(N, n) C(q, qd) qd of each state.");
-  def2(m, "bias_forces", {0}, [](const Model& mo, Data& d, const CVec& q, const CVec& qd, double* out) {
-         rec::bias_forces(mo, d, q, qd);
-         put(d.b, out);
-       }, "(N, n) C(q, qd) qd + g(q) of each state.");
-  def2(m, "coriolis_matrix", {0, 0}, [](const Model& mo, Data& d, const CVec& q, const CVec& qd, double* out) {
-         rec::coriolis_matrix(mo, d, q, qd);
-         put_matrix(d.C, out);
-       }, "(N, n, n) C(q, qd) of each state.");
-  def2(m, "mass_matrix_dot", {0, 0}, [](const Model& mo, Data& d, const CVec& q, const CVec& qd, double* out) {
-         rec::mass_matrix_dot(mo, d, q, qd);
-         put_matrix(d.Mdot, out);
-       }, "(N, n, n) Mdot = C + C^T of each state.");
+  m.def(
+      "default_threads", [] { return Pool::instance().default_threads(); },
+      "The number of threads a batch call uses without `threads=` (default: every core).");
+  m.def(
+      "set_default_threads",
+      [](int k) {
+        if (k < 1) throw ArgumentError("threads: expected at least 1, got " + std::to_string(k));
+        Pool::instance().set_default_threads(k);
+      },
+      py::arg("threads"), "Sets default_threads().");
+  def3(
+      m, "rnea", "QDD",
+      [](const Model& mo, Data& d, const CVec& q, const CVec& qd, const CVec& a, double* out) {
+        rec::inverse_dynamics(mo, d, q, qd, a);
+        put(d.tau, out);
+      },
+      "(N, n) inverse dynamics tau of each state: Q, QD, QDD (N, n). N m.");
+  def3(
+      m, "aba", "TAU",
+      [](const Model& mo, Data& d, const CVec& q, const CVec& qd, const CVec& t, double* out) {
+        rec::forward_dynamics(mo, d, q, qd, t);
+        put(d.qdd, out);
+      },
+      "(N, n) forward dynamics qdd of each state: Q, QD, TAU (N, n). rad/s^2.");
+  def1(
+      m, "crba", {0, 0},
+      [](const Model& mo, Data& d, const CVec& q, double* out) {
+        rec::mass_matrix(mo, d, q);
+        put_matrix(d.M, out);
+      },
+      "(N, n, n) M(q) of each state: Q (N, n).");
+  def1(
+      m, "gravity", {0},
+      [](const Model& mo, Data& d, const CVec& q, double* out) {
+        rec::gravity(mo, d, q);
+        put(d.g, out);
+      },
+      "(N, n) g(q) of each state. N m.");
+  def1(
+      m, "minv", {0, 0},
+      [](const Model& mo, Data& d, const CVec& q, double* out) {
+        rec::mass_matrix_inverse(mo, d, q);
+        put_matrix(d.Minv, out);
+      },
+      "(N, n, n) M(q)^-1 of each state.");
+  def1(
+      m, "jacobians", {6, 0},
+      [](const Model& mo, Data& d, const CVec& q, double* out) {
+        rec::jacobians(mo, d, q);
+        put_matrix(d.J, out);
+      },
+      "(N, 6, n) the joint motion axes in the root frame (recursive.jacobians) of each state.");
+  def1(
+      m, "christoffel", {0, 0, 0},
+      [](const Model& mo, Data& d, const CVec& q, double* out) {
+        rec::christoffel(mo, d, q);
+        const long n = d.n;
+        for (long k = 0; k < n; ++k)
+          for (long i = 0; i < n; ++i)
+            for (long j = 0; j < n; ++j)
+              out[(i * n + j) * n + k] = d.christoffel[static_cast<size_t>(k)](i, j);
+      },
+      "(N, n, n, n) c[s, i, j, k] = c_ijk of each state s.");
+  def2(
+      m, "coriolis_forces", {0},
+      [](const Model& mo, Data& d, const CVec& q, const CVec& qd, double* out) {
+        rec::coriolis_forces(mo, d, q, qd);
+        put(d.Cqd, out);
+      },
+      "(N, n) C(q, qd) qd of each state.");
+  def2(
+      m, "bias_forces", {0},
+      [](const Model& mo, Data& d, const CVec& q, const CVec& qd, double* out) {
+        rec::bias_forces(mo, d, q, qd);
+        put(d.b, out);
+      },
+      "(N, n) C(q, qd) qd + g(q) of each state.");
+  def2(
+      m, "coriolis_matrix", {0, 0},
+      [](const Model& mo, Data& d, const CVec& q, const CVec& qd, double* out) {
+        rec::coriolis_matrix(mo, d, q, qd);
+        put_matrix(d.C, out);
+      },
+      "(N, n, n) C(q, qd) of each state.");
+  def2(
+      m, "mass_matrix_dot", {0, 0},
+      [](const Model& mo, Data& d, const CVec& q, const CVec& qd, double* out) {
+        rec::mass_matrix_dot(mo, d, q, qd);
+        put_matrix(d.Mdot, out);
+      },
+      "(N, n, n) Mdot = C + C^T of each state.");
 }
 
 }  // namespace eldyn::python

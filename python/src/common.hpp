@@ -25,7 +25,10 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 /// GIL held only).
 struct PyModel {
   PyModel(Model m, std::string format, std::string text, py::dict options)
-      : model(std::move(m)), data(model), format(std::move(format)), text(std::move(text)),
+      : model(std::move(m)),
+        data(model),
+        format(std::move(format)),
+        text(std::move(text)),
         options(std::move(options)) {}
   Model model;
   Data data;
@@ -93,7 +96,9 @@ py::array_t<double> to_numpy_matrix(const Eigen::MatrixBase<Derived>& m) {
 }
 
 /// A pose as its (4, 4) homogeneous matrix.
-inline py::array_t<double> pose_to_numpy(const Pose& X) { return to_numpy_matrix(X.matrix()); }
+inline py::array_t<double> pose_to_numpy(const Pose& X) {
+  return to_numpy_matrix(X.matrix());
+}
 
 /// c[i, j, k] = c_ijk (n, n, n) from data.christoffel[k](i, j).
 py::array_t<double> christoffel_to_numpy(const Data& data);

@@ -22,7 +22,8 @@ Eigen::VectorXd vec(const char* name, const py::object& obj, long n) {
 }
 
 // a reference (q_d, qd_d, qdd_d) from Python values (None: zeros)
-control::Reference reference(const py::object& q, const py::object& qd, const py::object& qdd, long n) {
+control::Reference reference(const py::object& q, const py::object& qd, const py::object& qdd,
+                             long n) {
   control::Reference r(static_cast<int>(n));
   if (!q.is_none()) r.q = vec("q_d", q, n);
   if (!qd.is_none()) r.qd = vec("qd_d", qd, n);
@@ -32,86 +33,116 @@ control::Reference reference(const py::object& q, const py::object& qd, const py
 
 // eldyn.control: the controllers and trajectories of include/eldyn/control
 void bind_control(py::module_& m) {
-  py::class_<control::Controller, std::shared_ptr<control::Controller>>(m, "Controller",
-      "A joint controller: tau = law(q, qd, reference).")
-      .def_property_readonly("name", [](const control::Controller& c) { return std::string(c.name()); })
+  py::class_<control::Controller, std::shared_ptr<control::Controller>>(
+      m, "Controller", "A joint controller: tau = law(q, qd, reference).")
+      .def_property_readonly("name",
+                             [](const control::Controller& c) { return std::string(c.name()); })
       .def_property_readonly("n", &control::Controller::n)
-      .def("torque", [](control::Controller& c, const py::object& q, const py::object& qd,
-                        const py::object& q_d, const py::object& qd_d, const py::object& qdd_d) {
-             const long n = c.n();
-             const control::Reference r = reference(q_d, qd_d, qdd_d, n);
-             Eigen::VectorXd tau(n);
-             c.torque(r, vec("q", q, n), vec("qd", qd, n), tau);
-             return to_numpy(tau);
-           }, py::arg("q"), py::arg("qd"), py::arg("q_d") = py::none(), py::arg("qd_d") = py::none(),
-           py::arg("qdd_d") = py::none(),
-           "(n,) torque, N m, at the state q, qd (n,) for the reference q_d, qd_d, qdd_d (n,; "
-           "None: zeros).")
-      .def("lyapunov", [](control::Controller& c, const py::object& q, const py::object& qd,
-                          const py::object& q_d, const py::object& qd_d, const py::object& qdd_d) {
-             const long n = c.n();
-             return c.lyapunov(reference(q_d, qd_d, qdd_d, n), vec("q", q, n), vec("qd", qd, n));
-           }, py::arg("q"), py::arg("qd"), py::arg("q_d") = py::none(), py::arg("qd_d") = py::none(),
-           py::arg("qdd_d") = py::none(), "The closed loop's Lyapunov function (J), NaN if none.");
-  py::class_<control::PdGravity, control::Controller, std::shared_ptr<control::PdGravity>>(m, "PdGravity",
-      "tau = Kp (q_d - q) + Kd (qd_d - qd) + g(q).")
+      .def(
+          "torque",
+          [](control::Controller& c, const py::object& q, const py::object& qd,
+             const py::object& q_d, const py::object& qd_d, const py::object& qdd_d) {
+            const long n = c.n();
+            const control::Reference r = reference(q_d, qd_d, qdd_d, n);
+            Eigen::VectorXd tau(n);
+            c.torque(r, vec("q", q, n), vec("qd", qd, n), tau);
+            return to_numpy(tau);
+          },
+          py::arg("q"), py::arg("qd"), py::arg("q_d") = py::none(), py::arg("qd_d") = py::none(),
+          py::arg("qdd_d") = py::none(),
+          "(n,) torque, N m, at the state q, qd (n,) for the reference q_d, qd_d, qdd_d (n,; "
+          "None: zeros).")
+      .def(
+          "lyapunov",
+          [](control::Controller& c, const py::object& q, const py::object& qd,
+             const py::object& q_d, const py::object& qd_d, const py::object& qdd_d) {
+            const long n = c.n();
+            return c.lyapunov(reference(q_d, qd_d, qdd_d, n), vec("q", q, n), vec("qd", qd, n));
+          },
+          py::arg("q"), py::arg("qd"), py::arg("q_d") = py::none(), py::arg("qd_d") = py::none(),
+          py::arg("qdd_d") = py::none(), "The closed loop's Lyapunov function (J), NaN if none.");
+  py::class_<control::PdGravity, control::Controller, std::shared_ptr<control::PdGravity>>(
+      m, "PdGravity", "tau = Kp (q_d - q) + Kd (qd_d - qd) + g(q).")
       .def(py::init([](const PyModel& p, const py::object& kp, const py::object& kd) {
              const long n = p.model.n();
-             return std::make_shared<control::PdGravity>(p.model, vec("kp", kp, n), vec("kd", kd, n));
-           }), py::arg("model"), py::arg("kp"), py::arg("kd"), "kp (n,) N m/rad, kd (n,) N m s/rad.");
-  py::class_<control::ComputedTorque, control::Controller, std::shared_ptr<control::ComputedTorque>>(
+             return std::make_shared<control::PdGravity>(p.model, vec("kp", kp, n),
+                                                         vec("kd", kd, n));
+           }),
+           py::arg("model"), py::arg("kp"), py::arg("kd"), "kp (n,) N m/rad, kd (n,) N m s/rad.");
+  py::class_<control::ComputedTorque, control::Controller,
+             std::shared_ptr<control::ComputedTorque>>(
       m, "ComputedTorque", "tau = M (qdd_d + Kd e' + Kp e) + C qd + g + tau_f.")
       .def(py::init([](const PyModel& p, const py::object& kp, const py::object& kd) {
              const long n = p.model.n();
-             return std::make_shared<control::ComputedTorque>(p.model, vec("kp", kp, n), vec("kd", kd, n));
-           }), py::arg("model"), py::arg("kp"), py::arg("kd"), "kp (n,) 1/s^2, kd (n,) 1/s.");
+             return std::make_shared<control::ComputedTorque>(p.model, vec("kp", kp, n),
+                                                              vec("kd", kd, n));
+           }),
+           py::arg("model"), py::arg("kp"), py::arg("kd"), "kp (n,) 1/s^2, kd (n,) 1/s.");
   py::class_<control::SlotineLi, control::Controller, std::shared_ptr<control::SlotineLi>>(
       m, "SlotineLi", "tau = M qdd_r + C qd_r + g + tau_f - Kd s (passivity-based tracking).")
       .def(py::init([](const PyModel& p, const py::object& lambda, const py::object& kd,
                        const std::string& factorization) {
              const long n = p.model.n();
-             return std::make_shared<control::SlotineLi>(p.model, vec("lambda_", lambda, n), vec("kd", kd, n),
-                                                         lagrange::parse_factorization(factorization));
-           }), py::arg("model"), py::arg("lambda_"), py::arg("kd"), py::arg("factorization") = "christoffel",
+             return std::make_shared<control::SlotineLi>(
+                 p.model, vec("lambda_", lambda, n), vec("kd", kd, n),
+                 lagrange::parse_factorization(factorization));
+           }),
+           py::arg("model"), py::arg("lambda_"), py::arg("kd"),
+           py::arg("factorization") = "christoffel",
            "lambda_ (n,) 1/s, kd (n,) N m s/rad; factorization 'christoffel' or 'alternative'.");
-  py::class_<control::Trajectory, std::shared_ptr<control::Trajectory>>(m, "Trajectory",
-      "A reference q_d(t) with qd_d(t), qdd_d(t).")
+  py::class_<control::Trajectory, std::shared_ptr<control::Trajectory>>(
+      m, "Trajectory", "A reference q_d(t) with qd_d(t), qdd_d(t).")
       .def_property_readonly("n", &control::Trajectory::n)
-      .def("evaluate", [](const control::Trajectory& tr, double t) {
-             control::Reference r(tr.n());
-             tr.evaluate(t, r);
-             return py::make_tuple(to_numpy(r.q), to_numpy(r.qd), to_numpy(r.qdd));
-           }, py::arg("t"), "(q_d, qd_d, qdd_d), each (n,), at time t >= 0 s.");
-  py::class_<control::Setpoint, control::Trajectory, std::shared_ptr<control::Setpoint>>(m, "Setpoint")
+      .def(
+          "evaluate",
+          [](const control::Trajectory& tr, double t) {
+            control::Reference r(tr.n());
+            tr.evaluate(t, r);
+            return py::make_tuple(to_numpy(r.q), to_numpy(r.qd), to_numpy(r.qdd));
+          },
+          py::arg("t"), "(q_d, qd_d, qdd_d), each (n,), at time t >= 0 s.");
+  py::class_<control::Setpoint, control::Trajectory, std::shared_ptr<control::Setpoint>>(
+      m, "Setpoint", "A set point: q_d = q_goal (n,), qd_d = qdd_d = 0.")
       .def(py::init([](const py::object& q) {
              const Array a = to_array("q_goal", q);
              return std::make_shared<control::Setpoint>(vec("q_goal", q, a.size()));
-           }), py::arg("q_goal"));
-  py::class_<control::Quintic, control::Trajectory, std::shared_ptr<control::Quintic>>(m, "Quintic",
+           }),
+           py::arg("q_goal"));
+  py::class_<control::Quintic, control::Trajectory, std::shared_ptr<control::Quintic>>(
+      m, "Quintic",
       "Point to point in tf seconds, zero velocity and acceleration at both ends, then holds.")
       .def(py::init([](const py::object& q0, const py::object& q_goal, double tf) {
              const long n = to_array("q0", q0).size();
-             return std::make_shared<control::Quintic>(vec("q0", q0, n), vec("q_goal", q_goal, n), tf);
-           }), py::arg("q0"), py::arg("q_goal"), py::arg("tf"));
-  py::class_<control::Sinusoid, control::Trajectory, std::shared_ptr<control::Sinusoid>>(m, "Sinusoid",
-      "q_d = centre + amplitude sin(2 pi frequency t), per joint.")
+             return std::make_shared<control::Quintic>(vec("q0", q0, n), vec("q_goal", q_goal, n),
+                                                       tf);
+           }),
+           py::arg("q0"), py::arg("q_goal"), py::arg("tf"));
+  py::class_<control::Sinusoid, control::Trajectory, std::shared_ptr<control::Sinusoid>>(
+      m, "Sinusoid", "q_d = centre + amplitude sin(2 pi frequency t), per joint.")
       .def(py::init([](const py::object& c, const py::object& a, const py::object& f) {
              const long n = to_array("centre", c).size();
              return std::make_shared<control::Sinusoid>(vec("centre", c, n), vec("amplitude", a, n),
                                                         vec("frequency", f, n));
-           }), py::arg("centre"), py::arg("amplitude"), py::arg("frequency"));
-  m.def("inertia_scaled_gains", [](const PyModel& p, const py::object& q, double omega) {
-          const long n = p.model.n();
-          Eigen::VectorXd kp(n), kd(n);
-          control::inertia_scaled_gains(p.model, vec("q", q, n), omega, kp, kd);
-          return py::make_tuple(to_numpy(kp), to_numpy(kd));
-        }, py::arg("model"), py::arg("q"), py::arg("omega"),
-        "(kp, kd), each (n,): omega^2 M_ii(q) and 2 omega M_ii(q), bandwidth omega rad/s.");
-  m.def("with_parameter_error", [](const PyModel& p, double percent, std::uint64_t seed) {
-          return std::make_shared<PyModel>(control::with_parameter_error(p.model, percent, seed), "",
-                                           "", py::dict());
-        }, py::arg("model"), py::arg("percent"), py::arg("seed"),
-        "A copy with masses, inertias and COMs off by up to percent % (seeded); not picklable.");
+           }),
+           py::arg("centre"), py::arg("amplitude"), py::arg("frequency"));
+  m.def(
+      "inertia_scaled_gains",
+      [](const PyModel& p, const py::object& q, double omega) {
+        const long n = p.model.n();
+        Eigen::VectorXd kp(n), kd(n);
+        control::inertia_scaled_gains(p.model, vec("q", q, n), omega, kp, kd);
+        return py::make_tuple(to_numpy(kp), to_numpy(kd));
+      },
+      py::arg("model"), py::arg("q"), py::arg("omega"),
+      "(kp, kd), each (n,): omega^2 M_ii(q) and 2 omega M_ii(q), bandwidth omega rad/s.");
+  m.def(
+      "with_parameter_error",
+      [](const PyModel& p, double percent, std::uint64_t seed) {
+        return std::make_shared<PyModel>(control::with_parameter_error(p.model, percent, seed), "",
+                                         "", py::dict());
+      },
+      py::arg("model"), py::arg("percent"), py::arg("seed"),
+      "A copy with masses, inertias and COMs off by up to percent % (seeded); not picklable.");
 }
 
 // the samples of a run as arrays: t (S,), q, qd, q_d, qd_d, qdd_d, tau, tau_f (S, n), energies (S,)
@@ -142,59 +173,63 @@ struct Recorder {
 
 // eldyn.simulate: the closed loop on ABA (include/eldyn/simulation/simulator.hpp)
 void bind_simulation(py::module_& m) {
-  m.def("simulate", [](PyModel& p, const py::object& q0, const py::object& qd0,
-                       std::shared_ptr<control::Controller> controller,
-                       std::shared_ptr<control::Trajectory> trajectory, const std::string& integrator,
-                       double duration, double dt, double rtol, double atol, double max_step,
-                       const std::string& position_limits, bool saturate_torque, bool friction,
-                       const std::string& coulomb, double velocity_scale, const py::object& w) {
-          const long n = p.model.n();
-          simulation::Options o;
-          o.integrator = simulation::parse_integrator(integrator);
-          o.duration = duration, o.dt = dt, o.rtol = rtol, o.atol = atol, o.max_step = max_step;
-          o.position_limits = simulation::parse_limit_mode(position_limits);
-          o.saturate_torque = saturate_torque, o.friction = friction;
-          o.coulomb.law = parse_coulomb_law(coulomb);
-          o.coulomb.velocity_scale = velocity_scale;
-          o.wrenches = wrenches(w);
-          const Eigen::VectorXd q = vec("q0", q0, n);
-          const Eigen::VectorXd qd = qd0.is_none() ? Eigen::VectorXd::Zero(n) : vec("qd0", qd0, n);
-          simulation::Simulator sim(p.model, o, controller.get(), trajectory.get());
-          Recorder rec;
-          simulation::Report r;
-          {
-            py::gil_scoped_release release;
-            r = sim.run(q, qd, [&rec](const simulation::Sample& s) { rec(s); });
-          }
-          py::dict out;
-          out["t"] = Recorder::array(rec.t, 0);
-          out["q"] = Recorder::array(rec.q, n), out["qd"] = Recorder::array(rec.qd, n);
-          out["q_d"] = Recorder::array(rec.q_d, n), out["qd_d"] = Recorder::array(rec.qd_d, n);
-          out["qdd_d"] = Recorder::array(rec.qdd_d, n);
-          out["tau"] = Recorder::array(rec.tau, n), out["tau_f"] = Recorder::array(rec.tau_f, n);
-          out["kinetic_energy"] = Recorder::array(rec.K, 0);
-          out["potential_energy"] = Recorder::array(rec.P, 0);
-          out["energy"] = Recorder::array(rec.E, 0), out["work"] = Recorder::array(rec.W, 0);
-          out["lyapunov"] = Recorder::array(rec.V, 0);
-          py::dict report;
-          report["t_end"] = r.t_end, report["steps"] = r.steps, report["rejected_steps"] = r.rejected_steps;
-          report["evaluations"] = r.evaluations, report["samples"] = r.samples;
-          report["saturated"] = r.saturated, report["limit_hits"] = r.limit_hits;
-          report["stopped"] = r.stopped, report["message"] = r.message;
-          out["report"] = report;
-          return out;
-        }, py::arg("model"), py::arg("q0"), py::arg("qd0") = py::none(), py::arg("controller") = nullptr,
-        py::arg("trajectory") = nullptr, py::arg("integrator") = "rk4", py::arg("duration") = 1.0,
-        py::arg("dt") = 1e-3, py::arg("rtol") = 1e-8, py::arg("atol") = 1e-10,
-        py::arg("max_step") = std::numeric_limits<double>::infinity(),
-        py::arg("position_limits") = "ignore", py::arg("saturate_torque") = true,
-        py::arg("friction") = true, py::arg("coulomb") = "tanh", py::arg("velocity_scale") = 0.01,
-        py::arg("wrenches") = py::none(),
-        "Simulates M qdd + C qd + g + tau_f = sat(tau) + J^T F from q0, qd0 (n,) for `duration` s "
-        "(integrator 'rk4', 'euler' or 'rk45'; samples every dt s). Returns a dict: t (S,), q, qd, "
-        "q_d, qd_d, qdd_d, tau, tau_f (S, n), kinetic_energy, potential_energy, energy, work, "
-        "lyapunov (S,) in J, and report (steps, evaluations, saturated, limit_hits, stopped, "
-        "message).");
+  m.def(
+      "simulate",
+      [](PyModel& p, const py::object& q0, const py::object& qd0,
+         std::shared_ptr<control::Controller> controller,
+         std::shared_ptr<control::Trajectory> trajectory, const std::string& integrator,
+         double duration, double dt, double rtol, double atol, double max_step,
+         const std::string& position_limits, bool saturate_torque, bool friction,
+         const std::string& coulomb, double velocity_scale, const py::object& w) {
+        const long n = p.model.n();
+        simulation::Options o;
+        o.integrator = simulation::parse_integrator(integrator);
+        o.duration = duration, o.dt = dt, o.rtol = rtol, o.atol = atol, o.max_step = max_step;
+        o.position_limits = simulation::parse_limit_mode(position_limits);
+        o.saturate_torque = saturate_torque, o.friction = friction;
+        o.coulomb.law = parse_coulomb_law(coulomb);
+        o.coulomb.velocity_scale = velocity_scale;
+        o.wrenches = wrenches(w);
+        const Eigen::VectorXd q = vec("q0", q0, n);
+        const Eigen::VectorXd qd = qd0.is_none() ? Eigen::VectorXd::Zero(n) : vec("qd0", qd0, n);
+        simulation::Simulator sim(p.model, o, controller.get(), trajectory.get());
+        Recorder rec;
+        simulation::Report r;
+        {
+          py::gil_scoped_release release;
+          r = sim.run(q, qd, [&rec](const simulation::Sample& s) { rec(s); });
+        }
+        py::dict out;
+        out["t"] = Recorder::array(rec.t, 0);
+        out["q"] = Recorder::array(rec.q, n), out["qd"] = Recorder::array(rec.qd, n);
+        out["q_d"] = Recorder::array(rec.q_d, n), out["qd_d"] = Recorder::array(rec.qd_d, n);
+        out["qdd_d"] = Recorder::array(rec.qdd_d, n);
+        out["tau"] = Recorder::array(rec.tau, n), out["tau_f"] = Recorder::array(rec.tau_f, n);
+        out["kinetic_energy"] = Recorder::array(rec.K, 0);
+        out["potential_energy"] = Recorder::array(rec.P, 0);
+        out["energy"] = Recorder::array(rec.E, 0), out["work"] = Recorder::array(rec.W, 0);
+        out["lyapunov"] = Recorder::array(rec.V, 0);
+        py::dict report;
+        report["t_end"] = r.t_end, report["steps"] = r.steps,
+        report["rejected_steps"] = r.rejected_steps;
+        report["evaluations"] = r.evaluations, report["samples"] = r.samples;
+        report["saturated"] = r.saturated, report["limit_hits"] = r.limit_hits;
+        report["stopped"] = r.stopped, report["message"] = r.message;
+        out["report"] = report;
+        return out;
+      },
+      py::arg("model"), py::arg("q0"), py::arg("qd0") = py::none(), py::arg("controller") = nullptr,
+      py::arg("trajectory") = nullptr, py::arg("integrator") = "rk4", py::arg("duration") = 1.0,
+      py::arg("dt") = 1e-3, py::arg("rtol") = 1e-8, py::arg("atol") = 1e-10,
+      py::arg("max_step") = std::numeric_limits<double>::infinity(),
+      py::arg("position_limits") = "ignore", py::arg("saturate_torque") = true,
+      py::arg("friction") = true, py::arg("coulomb") = "tanh", py::arg("velocity_scale") = 0.01,
+      py::arg("wrenches") = py::none(),
+      "Simulates M qdd + C qd + g + tau_f = sat(tau) + J^T F from q0, qd0 (n,) for `duration` s "
+      "(integrator 'rk4', 'euler' or 'rk45'; samples every dt s). Returns a dict: t (S,), q, qd, "
+      "q_d, qd_d, qdd_d, tau, tau_f (S, n), kinetic_energy, potential_energy, energy, work, "
+      "lyapunov (S,) in J, and report (steps, evaluations, saturated, limit_hits, stopped, "
+      "message).");
 }
 
 #ifdef ELDYN_HAVE_SYMBOLIC
@@ -221,106 +256,134 @@ void bind_symbolic(py::module_& m) {
     std::shared_ptr<PyModel> model;
     symbolic::Derivation d;
   };
-  py::class_<PyDerivation, std::shared_ptr<PyDerivation>>(m, "Derivation",
+  py::class_<PyDerivation, std::shared_ptr<PyDerivation>>(
+      m, "Derivation",
       "The closed-form equations of motion of a model (expressions as text; evaluate() for "
       "numbers).")
       .def_property_readonly("n", [](const PyDerivation& p) { return p.d.n; })
-      .def_property_readonly("M", [](const PyDerivation& p) { return texts(p.d.M); }, "n x n text")
-      .def_property_readonly("g", [](const PyDerivation& p) {
-             std::vector<std::string> r;
-             for (const auto& e : p.d.g) r.push_back(text(e));
-             return r;
-           }, "n text")
-      .def_property_readonly("christoffel", [](const PyDerivation& p) {
-             std::vector<std::vector<std::vector<std::string>>> r;
-             for (const auto& ci : p.d.christoffel) r.push_back(texts(ci));
-             return r;
-           }, "christoffel[i][j][k] = c_ijk as text")
+      .def_property_readonly(
+          "M", [](const PyDerivation& p) { return texts(p.d.M); }, "n x n text")
+      .def_property_readonly(
+          "g",
+          [](const PyDerivation& p) {
+            std::vector<std::string> r;
+            for (const auto& e : p.d.g) r.push_back(text(e));
+            return r;
+          },
+          "n text")
+      .def_property_readonly(
+          "christoffel",
+          [](const PyDerivation& p) {
+            std::vector<std::vector<std::vector<std::string>>> r;
+            for (const auto& ci : p.d.christoffel) r.push_back(texts(ci));
+            return r;
+          },
+          "christoffel[i][j][k] = c_ijk as text")
       .def_property_readonly("C", [](const PyDerivation& p) { return texts(p.d.C); })
-      .def_property_readonly("tau", [](const PyDerivation& p) {
-             std::vector<std::string> r;
-             for (const auto& e : p.d.tau) r.push_back(text(e));
-             return r;
-           })
+      .def_property_readonly("tau",
+                             [](const PyDerivation& p) {
+                               std::vector<std::string> r;
+                               for (const auto& e : p.d.tau) r.push_back(text(e));
+                               return r;
+                             })
       .def_property_readonly("K", [](const PyDerivation& p) { return text(p.d.K); })
       .def_property_readonly("P", [](const PyDerivation& p) { return text(p.d.P); })
-      .def("evaluate", [](const PyDerivation& p, const py::object& q, const py::object& qd,
-                          const py::object& qdd) {
-             const long n = p.d.n;
-             const auto std_vec = [n](const char* name, const py::object& o) {
-               if (o.is_none()) return std::vector<double>();
-               const Eigen::VectorXd v = vec(name, o, n);
-               return std::vector<double>(v.data(), v.data() + n);
-             };
-             const symbolic::Evaluator ev(p.d, std_vec("q", q), std_vec("qd", qd), std_vec("qdd", qdd));
-             Eigen::MatrixXd M(n, n), C(n, n);
-             Eigen::VectorXd g(n), tau(n);
-             py::array_t<double> c({n, n, n});
-             for (long i = 0; i < n; ++i) {
-               g[i] = ev(p.d.g[static_cast<size_t>(i)]);
-               tau[i] = ev(p.d.tau[static_cast<size_t>(i)]);
-               for (long j = 0; j < n; ++j) {
-                 M(i, j) = ev(p.d.M[static_cast<size_t>(i)][static_cast<size_t>(j)]);
-                 C(i, j) = ev(p.d.C[static_cast<size_t>(i)][static_cast<size_t>(j)]);
-                 for (long k = 0; k < n; ++k)
-                   c.mutable_data()[(i * n + j) * n + k] =
-                       ev(p.d.christoffel[static_cast<size_t>(i)][static_cast<size_t>(j)][static_cast<size_t>(k)]);
-               }
-             }
-             py::dict r;
-             r["M"] = to_numpy_matrix(M), r["C"] = to_numpy_matrix(C), r["g"] = to_numpy(g);
-             r["tau"] = to_numpy(tau), r["christoffel"] = c;
-             return r;
-           }, py::arg("q"), py::arg("qd") = py::none(), py::arg("qdd") = py::none(),
-           "dict of M, C (n, n), g, tau (n,), christoffel (n, n, n) evaluated at q, qd, qdd (n,).")
-      .def("report", [](const PyDerivation& p, const std::string& format, std::size_t max_terms) {
-             symbolic::ReportOptions o;
-             if (format == "latex") o.format = symbolic::ReportFormat::latex;
-             else if (format != "markdown")
-               throw ArgumentError("format: expected 'markdown' or 'latex', got '" + format + "'");
-             o.max_terms = max_terms;
-             o.full_command = "Derivation.report(max_terms=0)";
-             return symbolic::report(p.model->model, p.d, o);
-           }, py::arg("format") = "markdown", py::arg("max_terms") = 40,
-           "The derivation written out (Markdown with LaTeX math, or a LaTeX document).");
-  m.def("derive", [](std::shared_ptr<PyModel> p, bool symbolic_parameters) {
-          symbolic::DerivationOptions o;
-          o.symbolic_parameters = symbolic_parameters;
-          auto r = std::make_shared<PyDerivation>();
-          r->model = p;
-          {
-            py::gil_scoped_release release;
-            r->d = symbolic::derive(p->model, o);
-          }
-          return r;
-        }, py::arg("model"), py::arg("symbolic_parameters") = false,
-        "The closed-form derivation of a model (GiNaC): M, g, c_ijk, C, tau, K, P.");
-  m.def("codegen", [](std::shared_ptr<PyModel> p, const std::string& name, const std::string& source) {
-          symbolic::Source s = symbolic::Source::cheaper;
-          if (source == "closed_form") s = symbolic::Source::closed_form;
-          else if (source == "recursive") s = symbolic::Source::recursive;
-          else if (source != "cheaper")
-            throw ArgumentError("source: expected 'cheaper', 'closed_form' or 'recursive', got '" + source + "'");
-          symbolic::GeneratedCode code;
-          {
-            py::gil_scoped_release release;
-            const symbolic::Derivation d = symbolic::derive(p->model);
-            code = symbolic::generate_cpp(p->model, d, name, s);
-          }
-          py::dict r;
-          r["name"] = code.name, r["n"] = code.n, r["header"] = code.header, r["source"] = code.source;
-          py::list fs;
-          for (const auto& f : code.functions) {
-            py::dict fd;
-            fd["name"] = f.name, fd["adds"] = f.ops.adds, fd["muls"] = f.ops.muls;
-            fd["trig"] = f.ops.trig, fd["temporaries"] = f.ops.temporaries;
-            fs.append(fd);
-          }
-          r["functions"] = fs;
-          return r;
-        }, py::arg("model"), py::arg("name"), py::arg("source") = "cheaper",
-        "Plain C++ of M, C, g, tau and c_ijk: dict of name, n, header (NAME.h), source (NAME.cpp), "
-        "functions (operation counts).");
+      .def(
+          "evaluate",
+          [](const PyDerivation& p, const py::object& q, const py::object& qd,
+             const py::object& qdd) {
+            const long n = p.d.n;
+            const auto std_vec = [n](const char* name, const py::object& o) {
+              if (o.is_none()) return std::vector<double>();
+              const Eigen::VectorXd v = vec(name, o, n);
+              return std::vector<double>(v.data(), v.data() + n);
+            };
+            const symbolic::Evaluator ev(p.d, std_vec("q", q), std_vec("qd", qd),
+                                         std_vec("qdd", qdd));
+            Eigen::MatrixXd M(n, n), C(n, n);
+            Eigen::VectorXd g(n), tau(n);
+            py::array_t<double> c({n, n, n});
+            for (long i = 0; i < n; ++i) {
+              g[i] = ev(p.d.g[static_cast<size_t>(i)]);
+              tau[i] = ev(p.d.tau[static_cast<size_t>(i)]);
+              for (long j = 0; j < n; ++j) {
+                M(i, j) = ev(p.d.M[static_cast<size_t>(i)][static_cast<size_t>(j)]);
+                C(i, j) = ev(p.d.C[static_cast<size_t>(i)][static_cast<size_t>(j)]);
+                for (long k = 0; k < n; ++k)
+                  c.mutable_data()[(i * n + j) * n + k] =
+                      ev(p.d.christoffel[static_cast<size_t>(i)][static_cast<size_t>(j)]
+                                        [static_cast<size_t>(k)]);
+              }
+            }
+            py::dict r;
+            r["M"] = to_numpy_matrix(M), r["C"] = to_numpy_matrix(C), r["g"] = to_numpy(g);
+            r["tau"] = to_numpy(tau), r["christoffel"] = c;
+            return r;
+          },
+          py::arg("q"), py::arg("qd") = py::none(), py::arg("qdd") = py::none(),
+          "dict of M, C (n, n), g, tau (n,), christoffel (n, n, n) evaluated at q, qd, qdd (n,).")
+      .def(
+          "report",
+          [](const PyDerivation& p, const std::string& format, std::size_t max_terms) {
+            symbolic::ReportOptions o;
+            if (format == "latex")
+              o.format = symbolic::ReportFormat::latex;
+            else if (format != "markdown")
+              throw ArgumentError("format: expected 'markdown' or 'latex', got '" + format + "'");
+            o.max_terms = max_terms;
+            o.full_command = "Derivation.report(max_terms=0)";
+            return symbolic::report(p.model->model, p.d, o);
+          },
+          py::arg("format") = "markdown", py::arg("max_terms") = 40,
+          "The derivation written out (Markdown with LaTeX math, or a LaTeX document).");
+  m.def(
+      "derive",
+      [](std::shared_ptr<PyModel> p, bool symbolic_parameters) {
+        symbolic::DerivationOptions o;
+        o.symbolic_parameters = symbolic_parameters;
+        auto r = std::make_shared<PyDerivation>();
+        r->model = p;
+        {
+          py::gil_scoped_release release;
+          r->d = symbolic::derive(p->model, o);
+        }
+        return r;
+      },
+      py::arg("model"), py::arg("symbolic_parameters") = false,
+      "The closed-form derivation of a model (GiNaC): M, g, c_ijk, C, tau, K, P.");
+  m.def(
+      "codegen",
+      [](std::shared_ptr<PyModel> p, const std::string& name, const std::string& source) {
+        symbolic::Source s = symbolic::Source::cheaper;
+        if (source == "closed_form")
+          s = symbolic::Source::closed_form;
+        else if (source == "recursive")
+          s = symbolic::Source::recursive;
+        else if (source != "cheaper")
+          throw ArgumentError("source: expected 'cheaper', 'closed_form' or 'recursive', got '" +
+                              source + "'");
+        symbolic::GeneratedCode code;
+        {
+          py::gil_scoped_release release;
+          const symbolic::Derivation d = symbolic::derive(p->model);
+          code = symbolic::generate_cpp(p->model, d, name, s);
+        }
+        py::dict r;
+        r["name"] = code.name, r["n"] = code.n, r["header"] = code.header,
+        r["source"] = code.source;
+        py::list fs;
+        for (const auto& f : code.functions) {
+          py::dict fd;
+          fd["name"] = f.name, fd["adds"] = f.ops.adds, fd["muls"] = f.ops.muls;
+          fd["trig"] = f.ops.trig, fd["temporaries"] = f.ops.temporaries;
+          fs.append(fd);
+        }
+        r["functions"] = fs;
+        return r;
+      },
+      py::arg("model"), py::arg("name"), py::arg("source") = "cheaper",
+      "Plain C++ of M, C, g, tau and c_ijk: dict of name, n, header (NAME.h), source (NAME.cpp), "
+      "functions (operation counts).");
 }
 #endif
 

@@ -15,7 +15,9 @@ namespace {
 using json = nlohmann::json;
 
 // a vector as a list
-json list(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+json list(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 
 // a matrix as a list of rows
 json rows(const Eigen::MatrixXd& m) {
@@ -166,14 +168,15 @@ void kinematic_values(const eldyn::Model& m, eldyn::Data& d, const Eigen::Vector
 
 int main() {
   const json request = json::parse(std::cin);
-  const eldyn::Model model =
-      eldyn::load_model(request["model"].get<std::string>(), options(request.value("options", json::object())));
+  const eldyn::Model model = eldyn::load_model(request["model"].get<std::string>(),
+                                               options(request.value("options", json::object())));
   eldyn::Data data(model);
   json out = json::array();
   for (const auto& s : request["states"]) {
     const auto vec = [&](const char* key) {
       const auto v = s[key].get<std::vector<double>>();
-      return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<long>(v.size())));
+      return Eigen::VectorXd(
+          Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<long>(v.size())));
     };
     const Eigen::VectorXd q = vec("q"), qd = vec("qd"), qdd = vec("qdd"), tau = vec("tau");
     json r;
