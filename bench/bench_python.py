@@ -31,14 +31,35 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 MODEL = os.path.join(HERE, "models", "panda.urdf")
 
 
-def median_time(f, repeats):
-    """Median wall time of f() over `repeats` runs, s."""
+def run_times(f, repeats):
+    """Wall times of f() over `repeats` runs, s."""
     times = []
     for _ in range(repeats):
         t = time.perf_counter()
         f()
         times.append(time.perf_counter() - t)
-    return statistics.median(times)
+    return times
+
+
+def median_time(f, repeats):
+    """Median wall time of f() over `repeats` runs, s."""
+    return statistics.median(run_times(f, repeats))
+
+
+def _same(block):
+    """The block itself: a task that gives a persisted array new keys without copying it."""
+    return block
+
+
+_fresh_count = [0]
+
+
+def fresh(arrays):
+    """The persisted dask arrays under new names, so that a computation on them is not the
+    cached result of the same computation before (dask keys are deterministic)."""
+    _fresh_count[0] += 1
+    return [a.map_blocks(_same, dtype=float, name="fresh-%d-%d" % (_fresh_count[0], i))
+            for i, a in enumerate(arrays)]
 
 
 def per_call_loop(call, rows, repeats):
@@ -142,12 +163,20 @@ def overhead(model, repeats, calls):
 
 
 def throughput(model, N, repeats):
-    """Part 2: batch RNEA states per second on 1 thread and on every core."""
+    """Part 2: batch RNEA states per second on 1 thread and on every core, the runs of each
+    thread count interleaved (the machine is shared: a burst of other work hits both); the
+    median and the best run."""
     Q, QD, X = states(model, N, seed=2)
+    counts = sorted({1, 2, eldyn.batch.default_threads()})
+    times = {k: [] for k in counts}
+    for _ in range(repeats):
+        for k in counts:
+            times[k] += run_times(lambda: eldyn.batch.rnea(model, Q, QD, X, threads=k), 1)
     r = {}
-    for threads in sorted({1, 2, eldyn.batch.default_threads()}):
-        t = median_time(lambda: eldyn.batch.rnea(model, Q, QD, X, threads=threads), repeats)
-        r["threads_%d" % threads] = {"seconds": t, "states_per_s": N / t}
+    for k in counts:
+        t, best = statistics.median(times[k]), min(times[k])
+        r["threads_%d" % k] = {"seconds": t, "states_per_s": N / t, "best_seconds": best,
+                               "best_states_per_s": N / best}
     return r
 
 
@@ -165,14 +194,15 @@ def dask_figures(model, N, repeats):
             wait(arrays)
             TAU = eldyn.dask.rnea(model, *arrays)
             wait(client.persist(TAU))  # warm: the model rebuilt on each worker
-            t = median_time(lambda: wait(client.persist(eldyn.dask.rnea(model, *arrays))), repeats)
+            t = median_time(lambda: wait(client.persist(eldyn.dask.rnea(model, *fresh(arrays)))),
+                            repeats)
             out["chunk_%d" % chunk] = {"chunks": N // chunk, "seconds": t, "states_per_s": N / t}
             assert np.array_equal(client.compute(TAU).result(), eldyn.batch.rnea(model, Q, QD, X))
         # per-chunk overhead: 400 chunks of 10 states, 2 workers
         small = [client.persist(da.from_array(a[:4000], chunks=(10, model.n))) for a in (Q, QD, X)]
         wait(small)
         wait(client.persist(eldyn.dask.rnea(model, *small)))
-        t = median_time(lambda: wait(client.persist(eldyn.dask.rnea(model, *small))), repeats)
+        t = median_time(lambda: wait(client.persist(eldyn.dask.rnea(model, *fresh(small)))), repeats)
         out["per_chunk_overhead_us"] = t / 400 * 2 * 1e6  # worker time per chunk, 2 workers
         out["small_chunks_seconds"] = t
     return out
@@ -235,9 +265,10 @@ def report(r):
         if key in p:
             print("| %s | %.0f | %.3f |" % (key[:-3], p[key], o[ours]["python_ns"] / p[key]))
     one = b["threads_1"]["states_per_s"]
-    print("\n| batch RNEA, %s states | s | M states/s | × one core |\n|---|---|---|---|" % "10^6")
+    best = b["threads_1"]["best_states_per_s"]
+    print("\n| batch RNEA, 10^6 states | median s | M states/s | × one core | best s | × one core (best) |\n|---|---|---|---|---|---|")
     for k, v in b.items():
-        print("| %s | %.3f | %.2f | %.2f |" % (k, v["seconds"], v["states_per_s"] / 1e6, v["states_per_s"] / one))
+        print("| %s | %.3f | %.2f | %.2f | %.3f | %.2f |" % (k, v["seconds"], v["states_per_s"] / 1e6, v["states_per_s"] / one, v["best_seconds"], v["best_states_per_s"] / best))
     if "dask" in r:
         d = r["dask"]
         print("\n| Dask LocalCluster, 2 processes | chunks | s | M states/s | × one core |\n|---|---|---|---|---|")
