@@ -2,6 +2,8 @@
 // states spread over a pool of threads (default: every core), each thread with its own Data.
 // Every state is computed exactly as a single call computes it, whichever thread takes it: the
 // results are the same bits for any number of threads.
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
@@ -51,10 +53,19 @@ class Pool {
   void set_default_threads(int k) { default_threads_ = k; }
 
  private:
-  Pool() : default_threads_(std::max(1u, std::thread::hardware_concurrency())) {}
+  Pool() : default_threads_(std::max(1u, std::thread::hardware_concurrency())), pid_(getpid()) {}
 
-  // at least `count` workers
+  // at least `count` workers; in a child made by fork (multiprocessing), which has none of its
+  // parent's threads, the pool starts again
   void ensure_workers(int count) {
+    if (getpid() != pid_) {
+      new (&mutex_) std::mutex();
+      new (&cv_) std::condition_variable();
+      tasks_.clear();
+      for (std::thread& w : workers_) w = std::thread();  // detached: nothing to join
+      workers_.clear();
+      pid_ = getpid();
+    }
     std::lock_guard lock(mutex_);
     while (static_cast<int>(workers_.size()) < count) {
       workers_.emplace_back([this] { work(); });
@@ -81,6 +92,7 @@ class Pool {
   std::deque<std::function<void()>> tasks_;
   std::vector<std::thread> workers_;
   std::atomic<int> default_threads_;
+  pid_t pid_;  // the process the workers belong to
 };
 
 // the number of threads of a call: `threads`, or the default; ArgumentError unless >= 1

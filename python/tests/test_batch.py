@@ -71,3 +71,26 @@ def test_batch_errors(model):
 def test_default_threads():
     import os
     assert eldyn.batch.default_threads() == os.cpu_count()
+
+
+def _child_batch(path_, conn):
+    model = eldyn.load(path_)
+    Q, QD, QDD = inputs(model, 500)
+    conn.send(eldyn.batch.rnea(model, Q, QD, QDD, threads=2))
+
+
+def test_batch_in_a_forked_child():
+    """A process forked after batch calls (multiprocessing's default on Linux) has none of the
+    pool's threads: its batch calls start a pool of their own instead of waiting forever."""
+    import multiprocessing
+    f = path("models/panda.urdf")
+    model = eldyn.load(f)
+    Q, QD, QDD = inputs(model, 500)
+    want = eldyn.batch.rnea(model, Q, QD, QDD, threads=2)
+    ctx = multiprocessing.get_context("fork")
+    parent, child = ctx.Pipe()
+    p = ctx.Process(target=_child_batch, args=(f, child))
+    p.start()
+    assert parent.poll(60), "the forked child's batch call did not return"
+    assert np.array_equal(parent.recv(), want)
+    p.join(10)
