@@ -320,7 +320,7 @@ void bind_model(py::module_& m) {
       .def_property_readonly(
           "format", [](const PyModel& p) { return p.format; }, "'urdf', 'mjcf' or 'dh_yaml'")
       .def_property_readonly(
-          "options", [](const PyModel& p) { return py::dict(p.options); },
+          "options", [](const PyModel& p) { return py::dict(p.options.attr("copy")()); },
           "the loader options it was loaded with")
       .def_property_readonly(
           "text", [](const PyModel& p) { return py::bytes(p.text); },
@@ -454,10 +454,9 @@ void bind_model(py::module_& m) {
       .def(
           "with_gravity",
           [](const PyModel& p, const py::object& g) {
-            py::dict o(p.options);
-            o["gravity"] = py::make_tuple(0, 0, 0);
+            py::dict o = p.options.attr("copy")();  // the model's own options stay as they are
             const Eigen::Vector3d g0 = vector3("gravity", g);
-            o["gravity"] = to_numpy(g0);
+            o["gravity"] = std::vector<double>{g0[0], g0[1], g0[2]};
             return std::make_shared<PyModel>(p.model.with_gravity(g0), p.format, p.text, o);
           },
           py::arg("gravity"), "A copy with gravity g0 (3,) m/s^2 in the root frame.")

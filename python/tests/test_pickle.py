@@ -39,3 +39,11 @@ def test_models_made_in_code_do_not_pickle():
     model = eldyn.control.with_parameter_error(eldyn.load(path("models/ur5.urdf")), 10, 1)
     with pytest.raises(TypeError, match="cannot be pickled"):
         pickle.dumps(model)
+
+
+def test_options_are_copies():
+    model = eldyn.load(path("models/ur5.urdf"), gravity=[0, 0, -9.0])
+    model.options["gravity"] = [1, 2, 3]
+    moon = model.with_gravity([0, 0, -1.62])
+    assert model.options == {"gravity": [0.0, 0.0, -9.0]}
+    assert moon.options == {"gravity": [0.0, 0.0, -1.62]}
