@@ -22,7 +22,7 @@ from ._eldyn import (ArgumentError, Body, Data, ExternalWrench, Frame, Friction,
                      frame_jacobian_dot, frame_pose, frame_poses, friction_torque,
                      has_symbolic, kernel_variant, kernel_variants, lagrange, mjcf_supported,
                      model_format, point_jacobian, point_jacobian_derivative, point_jacobian_dot,
-                     recursive, simulate)
+                     recursive, simulate, ModelBuilder)
 from ._eldyn import batch as _batch_core
 
 # the C++ submodules importable by name (import eldyn.lagrange)

@@ -2,6 +2,7 @@
 import xml.etree.ElementTree as ET
 
 import numpy as np
+import pytest
 
 import eldyn
 from conftest import path
@@ -63,3 +64,27 @@ def test_repr_and_records():
     b = model.bodies[2]
     assert b.placement.shape == (4, 4) and b.axis.shape == (3,) and b.inertia.inertia.shape == (3, 3)
     assert model.frames[0].body == -1 and model.frames[0].pose.shape == (4, 4)
+
+
+def test_model_builder_makes_the_two_link_arm_of_the_urdf():
+    rx = np.eye(4)
+    rx[1:3, 1:3] = [[0, -1], [1, 0]]  # Rx(pi/2): world -> base
+    shift = np.eye(4)
+    shift[0, 3] = 1.0
+    b = eldyn.ModelBuilder("two_link_code")
+    b.add_link("base", "world", joint_type="fixed", placement=rx)
+    b.add_link("link1", "base", joint_name="joint1", mass=2.0, com=[0.5, 0, 0],
+               inertia=np.diag([0.01, 0.2, 0.2]), lower=-np.pi, upper=np.pi)
+    b.add_link("link2", "link1", joint_name="joint2", placement=shift, mass=1.5,
+               com=[0.4, 0, 0], inertia=np.diag([0.005, 0.1, 0.1]))
+    model = b.build()
+    urdf = eldyn.load(path("models/two_link.urdf"))
+    assert model.joint_names == urdf.joint_names and model.convention == "code"
+    q, qd, qdd = [0.3, -0.7], [0.5, 0.2], [1.0, -1.0]
+    np.testing.assert_allclose(eldyn.rnea(model, q, qd, qdd), eldyn.rnea(urdf, q, qd, qdd),
+                               rtol=1e-15, atol=1e-15)
+    np.testing.assert_allclose(eldyn.crba(model, q), eldyn.crba(urdf, q), rtol=1e-15, atol=1e-16)
+    with pytest.raises(eldyn.ModelError, match="link2"):
+        eldyn.ModelBuilder("bad").add_link("link2", "nowhere").build()
+    with pytest.raises(eldyn.ArgumentError, match=r"^placement: expected shape \(4, 4\), got \(3, 3\)"):
+        eldyn.ModelBuilder("bad").add_link("l", "world", placement=np.eye(3))
