@@ -24,9 +24,10 @@ from ._eldyn import (ArgumentError, Body, Data, ExternalWrench, Frame, Friction,
                      model_format, point_jacobian, point_jacobian_derivative, point_jacobian_dot,
                      recursive, simulate, ModelBuilder)
 from ._eldyn import batch as _batch_core
+from ._eldyn import identities
 
 # the C++ submodules importable by name (import eldyn.lagrange)
-for _name in ("lagrange", "recursive", "control"):
+for _name in ("lagrange", "recursive", "control", "identities"):
     _sys.modules[__name__ + "." + _name] = getattr(_eldyn, _name)
 if has_symbolic:
     from ._eldyn import symbolic

@@ -253,6 +253,44 @@ void bind_builder(py::module_& m) {
           "Validates and builds the Model (ModelError naming the link on a problem).");
 }
 
+// eldyn.identities: the physical identities as error measures (what `eldyn check` reports)
+void bind_identities(py::module_& m) {
+  m.def(
+      "check",
+      [](PyModel& p, const py::object& q, const py::object& qd, const py::object& qdd,
+         const std::string& path, const std::string& factorization) {
+        const long n = p.model.n();
+        identities::State st{vec("q", q, n), vec("qd", qd, n),
+                             qdd.is_none() ? Eigen::VectorXd::Zero(n) : vec("qdd", qdd, n)};
+        identities::Path pa = identities::Path::recursive;
+        if (path == "lagrange")
+          pa = identities::Path::lagrange;
+        else if (path != "recursive")
+          throw ArgumentError("path: expected 'recursive' or 'lagrange', got '" + path + "'");
+        const auto& props = identities::properties(lagrange::parse_factorization(factorization));
+        Data data(p.model);
+        const std::vector<identities::Measurement> ms =
+            identities::measure(props, p.model, data, st, pa);
+        py::list out;
+        for (size_t i = 0; i < props.size(); ++i) {
+          py::dict r;
+          r["name"] = props[i].name, r["measure"] = props[i].measure;
+          r["error"] = ms[i].error, r["tolerance"] = ms[i].tolerance;
+          r["lower_bound"] = props[i].lower_bound,
+          r["expected_to_fail"] = props[i].expected_to_fail;
+          r["passes"] = identities::passes(props[i], ms[i]);
+          out.append(r);
+        }
+        return out;
+      },
+      py::arg("model"), py::arg("q"), py::arg("qd"), py::arg("qdd") = py::none(),
+      py::arg("path") = "recursive", py::arg("factorization") = "christoffel",
+      "Every identity of `eldyn check` at the state q, qd, qdd (n,) on `path` ('recursive' or "
+      "'lagrange'): a list of dicts name, measure, error, tolerance, lower_bound, "
+      "expected_to_fail, passes. M symmetric and positive definite, Mdot - 2C skew, Mdot = C + "
+      "C^T = dM/dt, C(q, 0) = 0, c_ijk = c_jik, the power balance, recursive = textbook path.");
+}
+
 // the samples of a run as arrays: t (S,), q, qd, q_d, qd_d, qdd_d, tau, tau_f (S, n), energies (S,)
 struct Recorder {
   std::vector<double> t, K, P, E, W, V;
@@ -502,6 +540,8 @@ void bind_extras(py::module_& m) {
   bind_control(c);
   bind_simulation(m);
   bind_builder(m);
+  py::module_ id = m.def_submodule("identities", "The physical identities as error measures.");
+  bind_identities(id);
 #ifdef ELDYN_HAVE_SYMBOLIC
   py::module_ s = m.def_submodule("symbolic", "The closed form on GiNaC: derive, codegen.");
   bind_symbolic(s);

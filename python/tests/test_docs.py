@@ -9,7 +9,8 @@ import eldyn.dask
 
 STUBS = os.path.dirname(eldyn.__file__)
 MODULES = {"__init__": eldyn, "recursive": eldyn.recursive, "lagrange": eldyn.lagrange,
-           "batch": eldyn.batch, "control": eldyn.control, "dask": eldyn.dask}
+           "batch": eldyn.batch, "control": eldyn.control, "dask": eldyn.dask,
+           "identities": eldyn.identities}
 if eldyn.has_symbolic:
     MODULES["symbolic"] = eldyn.symbolic
 

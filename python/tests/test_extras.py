@@ -68,3 +68,13 @@ def test_derive_and_codegen_two_link():
     code = eldyn.codegen(model, "two_link")
     assert "two_link_mass_matrix" in code["header"] and code["n"] == 2
     assert {f["name"] for f in code["functions"]} >= {"two_link_mass_matrix", "two_link_gravity"}
+
+
+def test_identities_hold_on_both_paths_and_the_alternative_c_fails_skew(panda):
+    q = np.array([0.1, -0.4, 0.2, -2.0, 0.3, 1.6, 0.5])
+    qd, qdd = np.linspace(-1, 1, 7), np.full(7, 0.3)
+    for path_ in ("recursive", "lagrange"):
+        results = eldyn.identities.check(panda, q, qd, qdd, path=path_)
+        assert len(results) >= 7 and all(r["passes"] for r in results), results
+    alt = eldyn.identities.check(panda, q, qd, qdd, path="lagrange", factorization="alternative")
+    assert any(r["expected_to_fail"] and not r["passes"] for r in alt)
