@@ -11,9 +11,15 @@
 if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
 endif()
-find_package(Python 3.8 COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(Python 3.8 COMPONENTS Interpreter Development.Module)
 set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 2.6 CONFIG REQUIRED)
+if(Python_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(NOT Python_FOUND OR NOT pybind11_FOUND)
+  message(WARNING "eldyn: no Python module (needs python3-dev and pybind11-dev: scripts/install-deps)")
+  return()
+endif()
 
 set(ELDYN_PY_SOURCES src/module.cpp src/dynamics.cpp src/batch.cpp src/extras.cpp)
 # NO_EXTRAS: no link-time optimization (a serial LTO link of the four units took longer than
