@@ -133,3 +133,32 @@ def test_wrenches_are_generalized_forces(panda):
     f = eldyn.lagrange.generalized_forces(panda, q, [w])
     tau = eldyn.rnea(panda, q, z, z, wrenches=[w])
     np.testing.assert_allclose(tau, eldyn.rnea(panda, q, z, z) - f, rtol=0, atol=1e-13)
+
+
+def test_numerical_error_when_m_is_singular_at_q():
+    """A point mass that lies on the first joint's axis at q2 = 0: M(q) is singular there only
+    (the builder checks M at one generic q), and the textbook forward dynamics says so."""
+    b = eldyn.ModelBuilder("singular")
+    b.add_link("l1", "world", joint_name="j1", axis=[0, 0, 1])
+    b.add_link("l2", "l1", joint_name="j2", axis=[1, 0, 0], mass=1.0, com=[0, 0, 1])
+    model = b.build()
+    assert np.isfinite(eldyn.lagrange.forward_dynamics(model, [0, 0.5], [0, 0], [0, 0])).all()
+    with pytest.raises(eldyn.NumericalError,
+                       match=r"^forward dynamics: M\(q\) is not positive definite at this q$"):
+        eldyn.lagrange.forward_dynamics(model, [0, 0], [0, 0], [1, 0])
+
+
+def test_resource_error_names_the_size_before_allocating():
+    """The Christoffel tensor of a 2000-joint chain (64 GB) is refused with its size."""
+    b = eldyn.ModelBuilder("long")
+    step = np.eye(4)
+    step[2, 3] = 0.01
+    parent = "world"
+    for i in range(2000):
+        b.add_link("l%d" % i, parent, axis=[1, 0, 0] if i % 2 else [0, 1, 0], placement=step,
+                   mass=0.1, com=[0, 0, 0.005], inertia=np.eye(3) * 1e-4)
+        parent = "l%d" % i
+    model = b.build()
+    with pytest.raises(eldyn.ResourceError, match=r"^the Christoffel symbols .*needs 64\.0 GB for "
+                                                  r"this 2000-joint model, more than the"):
+        eldyn.christoffel(model, np.zeros(2000))
