@@ -1,6 +1,7 @@
-// eldyn codegen MODEL --lang cpp --out DIR [--name NAME]: the model's M, C, g, tau and
-// Christoffel tensor as plain C++17 (DIR/NAME.h, DIR/NAME.cpp), from the symbolic engine
-// (libeldyn_symbolic, docs/derive.md); prints the operation counts of each function.
+// eldyn codegen MODEL --lang cpp --out DIR [--name NAME] [--symbolic-params]: the model's M,
+// C, g, tau and Christoffel tensor as plain C++17 (DIR/NAME.h, DIR/NAME.cpp), from the
+// symbolic engine (libeldyn_symbolic, docs/derive.md); prints the operation counts of each
+// function.
 #include <chrono>
 #include <eldyn/symbolic/codegen.hpp>
 #include <eldyn/symbolic/derivation.hpp>
@@ -15,6 +16,11 @@
 
 namespace eldyn::cli {
 
+namespace {
+// beyond this many joints `--source cheaper` forms no closed-form c_ijk, C and tau
+constexpr int kClosedFormDynamicsJoints = 8;
+}  // namespace
+
 void add_codegen(CLI::App& app, int& status) {
   struct Options {
     ModelOptions model;
@@ -22,6 +28,8 @@ void add_codegen(CLI::App& app, int& status) {
     std::string out;
     std::string name;
     bool json = false;
+    bool symbolic_params = false;
+    std::string source = "cheaper";
   };
   auto opts = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
@@ -44,6 +52,16 @@ void add_codegen(CLI::App& app, int& status) {
                   "prefix of the functions and stem of the files (default: the robot's name)")
       ->type_name("NAME");
   sub->add_flag("--json", opts->json, "print the operation counts as JSON");
+  sub->add_option("--source", opts->source,
+                  "where each function comes from: cheaper (the closed form or the recursive "
+                  "algorithm on symbols, whichever takes fewer operations; beyond 8 joints the "
+                  "recursive one for C, tau and c_ijk), closed-form or recursive")
+      ->type_name("S")
+      ->check(CLI::IsMember({"cheaper", "closed-form", "recursive"}))
+      ->capture_default_str();
+  sub->add_flag("--symbolic-params", opts->symbolic_params,
+                "keep the parameters (masses, lengths, inertias, friction, g0) as an argument p "
+                "of every function instead of folding the model's numbers in");
   sub->callback([opts, &status] {
     namespace fs = std::filesystem;
     if (!opts->name.empty() && !symbolic::is_c_identifier(opts->name))
@@ -58,8 +76,18 @@ void add_codegen(CLI::App& app, int& status) {
     std::ofstream h(h_path), cpp(cpp_path);
     if (!h || !cpp) throw std::invalid_argument("--out: cannot write into '" + opts->out + "'");
     const auto t0 = std::chrono::steady_clock::now();
-    const symbolic::Derivation d = symbolic::derive(model);
-    const symbolic::GeneratedCode code = symbolic::generate_cpp(model, d, name);
+    symbolic::DerivationOptions dopt;
+    dopt.symbolic_parameters = opts->symbolic_params;
+    const symbolic::Source source = opts->source == "recursive"     ? symbolic::Source::recursive
+                                    : opts->source == "closed-form" ? symbolic::Source::closed_form
+                                                                    : symbolic::Source::cheaper;
+    // the closed forms of c_ijk, C and tau of long chains take minutes and GBs and are never
+    // the cheaper ones there (docs/derive.md, "Figures")
+    dopt.closed_form_dynamics =
+        source == symbolic::Source::closed_form || model.has_mimic_joints() ||
+        (source == symbolic::Source::cheaper && model.n() <= kClosedFormDynamicsJoints);
+    const symbolic::Derivation d = symbolic::derive(model, dopt);
+    const symbolic::GeneratedCode code = symbolic::generate_cpp(model, d, name, source);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     h << code.header;
@@ -73,22 +101,38 @@ void add_codegen(CLI::App& app, int& status) {
       j["header"] = h_path.string();
       j["source"] = cpp_path.string();
       j["seconds"] = seconds;
+      j["parameters"] = code.parameters;
       j["functions"] = nlohmann::json::array();
-      for (const auto& f : code.functions)
-        j["functions"].push_back({{"name", f.name},
-                                  {"adds", f.ops.adds},
-                                  {"muls", f.ops.muls},
-                                  {"trig", f.ops.trig},
-                                  {"temporaries", f.ops.temporaries}});
+      for (const auto& f : code.functions) {
+        nlohmann::json fj = {{"name", f.name},
+                             {"adds", f.ops.adds},
+                             {"muls", f.ops.muls},
+                             {"trig", f.ops.trig},
+                             {"temporaries", f.ops.temporaries},
+                             {"source", f.source},
+                             {"closed_form_operations", nullptr}};
+        if (f.closed_form.adds + f.closed_form.muls > 0)
+          fj["closed_form_operations"] = f.closed_form.adds + f.closed_form.muls;
+        if (f.recursive.adds + f.recursive.muls > 0)
+          fj["recursive_operations"] = f.recursive.adds + f.recursive.muls;
+        j["functions"].push_back(fj);
+      }
       std::cout << j.dump(2) << "\n";
     } else {
       std::cout << "wrote " << h_path.string() << " and " << cpp_path.string() << " (n = " << code.n
                 << ", " << fmt(seconds, 3) << " s)\n";
-      Table t({"function", "adds", "muls", "sin/cos", "temporaries"},
-              {false, true, true, true, true});
-      for (const auto& f : code.functions)
+      // the counts of both forms where there is a recursive one: the cheaper is emitted
+      Table t({"function", "adds", "muls", "sin/cos", "temporaries", "closed form", "recursive"},
+              {false, true, true, true, true, true, true});
+      for (const auto& f : code.functions) {
+        const size_t cf = f.closed_form.adds + f.closed_form.muls,
+                     rec = f.recursive.adds + f.recursive.muls;
+        const bool closed = f.source == "closed form";
         t.add_row({f.name, std::to_string(f.ops.adds), std::to_string(f.ops.muls),
-                   std::to_string(f.ops.trig), std::to_string(f.ops.temporaries)});
+                   std::to_string(f.ops.trig), std::to_string(f.ops.temporaries),
+                   cf ? std::to_string(cf) + (closed ? " *" : "") : "-",
+                   rec ? std::to_string(rec) + (closed ? "" : " *") : "-"});
+      }
       std::cout << t.str();
     }
     status = 0;

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <eldyn/error.hpp>
 #include <eldyn/symbolic/codegen.hpp>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -463,6 +464,86 @@ double value(const ex& e) {
   return GiNaC::ex_to<GiNaC::numeric>(e.evalf()).to_double();
 }
 
+// A body's inertia about its frame's origin, in its axes (graph nodes): mass m, first moment
+// h = m c and rotational inertia I; also the shape of its time derivative (m = 0).
+struct BodyInertia {
+  int m;
+  Algebra::V h;
+  Algebra::R3 I;
+};
+
+// B += the child's inertia-shaped quantity C seen from its parent (R, p: the child's frame in
+// the parent's): h' = R h + m p, I' = R I R^T + m(|p|^2 E - p p^T) + 2 (p . Rh) E - Rh p^T -
+// p Rh^T
+void add_to_parent(const Algebra& A, BodyInertia& B, const BodyInertia& C, const Algebra::R3& R,
+                   const Algebra::V& P) {
+  Graph& g = A.g;
+  const Algebra::V Rh = A.mat(R, C.h);
+  Algebra::R3 IRt;  // I R^T: column k = I (row k of R)
+  for (int k = 0; k < 3; ++k) {
+    const Algebra::V col = A.mat(C.I, R[k]);
+    for (int r = 0; r < 3; ++r) IRt[r][k] = col[r];
+  }
+  const int pp = A.dot(P, P), pRh = A.dot(P, Rh);
+  for (int r = 0; r < 3; ++r) {
+    B.h[r] = g.sum(B.h[r], g.sum(Rh[r], g.product(C.m, P[r])));
+    for (int k = r; k < 3; ++k) {  // symmetric: the upper triangle, mirrored
+      const int RIRt = A.dot(R[r], Algebra::V{IRt[0][k], IRt[1][k], IRt[2][k]});
+      int t = g.difference(r == k ? pp : g.constant(0), g.product(P[r], P[k]));
+      t = g.sum(RIRt, g.product(C.m, t));
+      if (r == k) t = g.sum(t, g.scale(pRh, 2));
+      t = g.difference(t, g.sum(g.product(Rh[r], P[k]), g.product(P[r], Rh[k])));
+      B.I[r][k] = B.I[k][r] = g.sum(B.I[r][k], t);
+    }
+  }
+  B.m = g.sum(B.m, C.m);
+}
+
+// The derivation's local transforms (R_i, p_i: frame i in its parent's; entries nested), joint
+// axes and each body's own inertia about its origin, as graph nodes.
+struct Bodies {
+  std::vector<Algebra::R3> R;
+  std::vector<Algebra::V> P, axis;
+  std::vector<BodyInertia> I;
+};
+
+Bodies bodies(FunctionBuilder& fb, const Derivation& d) {
+  Graph& g = fb.graph();
+  const size_t n = static_cast<size_t>(d.n);
+  // numbers fold into constants; symbolic parameters are variables of the graph
+  const auto node = [&](const ex& e) { return fb.horner(d.reduce(e)); };
+  Bodies b{std::vector<Algebra::R3>(n), std::vector<Algebra::V>(n), std::vector<Algebra::V>(n),
+           std::vector<BodyInertia>(n)};
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3& c = d.com[i];
+    const ex& m = d.mass[i];
+    const ex cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    b.I[i].m = node(m);
+    for (int r = 0; r < 3; ++r) {
+      for (int k = 0; k < 3; ++k) {
+        b.R[i][r][k] = node(d.R_local[i][r][k]);
+        // about the body's origin: I_c + m (|c|^2 E - c c^T)
+        b.I[i].I[r][k] = node(d.inertia[i][r][k] + m * ((r == k ? cc : ex(0)) - c[r] * c[k]));
+      }
+      b.P[i][r] = node(d.p_local[i][r]);
+      b.axis[i][r] = g.constant(value(d.axis[i][r]));
+      b.I[i].h[r] = node(m * c[r]);
+    }
+  }
+  return b;
+}
+
+// The composite inertias IC_i (body i and everything below it, about its origin, in its
+// axes): children into parents.
+std::vector<BodyInertia> composite_inertias(const Algebra& A, const Model& model, const Bodies& B) {
+  std::vector<BodyInertia> IC = B.I;
+  for (size_t i = IC.size(); i-- > 0;) {
+    const int parent = model.parent(static_cast<int>(i));
+    if (parent >= 0) add_to_parent(A, IC[static_cast<size_t>(parent)], IC[i], B.R[i], B.P[i]);
+  }
+  return IC;
+}
+
 // M by the composite-rigid-body algorithm run on the graph's nodes, the sum of
 // derivation.cpp's M (composite inertias about each body's origin, in its axes; M_ab =
 // S_a^T X_ab^* I^c_b S_b), constants folded and zeros dropped. Returns the nodes M[a][b].
@@ -471,55 +552,11 @@ std::vector<std::vector<int>> crba_mass_matrix(FunctionBuilder& fb, const Model&
   Graph& g = fb.graph();
   const Algebra A{g};
   using V = Algebra::V;
-  using R3 = Algebra::R3;
   const size_t n = static_cast<size_t>(d.n);
-  const auto node = [&](const ex& e) { return fb.horner(d.reduce(e)); };
-  std::vector<R3> R(n);
-  std::vector<V> P(n), axis(n), h(n);
-  std::vector<R3> I(n);
-  std::vector<double> mass(n);
-  for (size_t i = 0; i < n; ++i) {
-    double c[3];
-    for (int r = 0; r < 3; ++r) c[r] = value(d.com[i][r]);
-    const double m = value(d.mass[i]), cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-    mass[i] = m;
-    for (int r = 0; r < 3; ++r) {
-      for (int k = 0; k < 3; ++k) {
-        R[i][r][k] = node(d.R_local[i][r][k]);
-        I[i][r][k] = g.constant(value(d.inertia[i][r][k]) + m * ((r == k ? cc : 0) - c[r] * c[k]));
-      }
-      P[i][r] = node(d.p_local[i][r]);
-      axis[i][r] = g.constant(value(d.axis[i][r]));
-      h[i][r] = g.constant(m * c[r]);
-    }
-  }
-  // children into parents: h' = R h + m p, I' = R I R^T + m(|p|^2 E - p p^T) + 2 (p . Rh) E -
-  // Rh p^T - p Rh^T
-  for (size_t i = n; i-- > 0;) {
-    const int parent = model.parent(static_cast<int>(i));
-    if (parent < 0) continue;
-    const size_t u = static_cast<size_t>(parent);
-    const V Rh = A.mat(R[i], h[i]);
-    R3 IRt;  // I R^T: row r = I row r times R^T, i.e. (R I^T)^T ... column k = I R[k]
-    for (int k = 0; k < 3; ++k) {
-      const V col = A.mat(I[i], R[i][k]);  // (I R^T) column k = I (row k of R)
-      for (int r = 0; r < 3; ++r) IRt[r][k] = col[r];
-    }
-    const int m = g.constant(mass[i]);
-    const int pp = A.dot(P[i], P[i]), pRh = A.dot(P[i], Rh);
-    for (int r = 0; r < 3; ++r) {
-      h[u][r] = g.sum(h[u][r], g.sum(Rh[r], g.product(m, P[i][r])));
-      for (int k = 0; k < 3; ++k) {
-        const int RIRt = A.dot(R[i][r], V{IRt[0][k], IRt[1][k], IRt[2][k]});
-        int t = g.difference(r == k ? pp : g.constant(0), g.product(P[i][r], P[i][k]));
-        t = g.sum(RIRt, g.product(m, t));
-        if (r == k) t = g.sum(t, g.scale(pRh, 2));
-        t = g.difference(t, g.sum(g.product(Rh[r], P[i][k]), g.product(P[i][r], Rh[k])));
-        I[u][r][k] = g.sum(I[u][r][k], t);
-      }
-    }
-    mass[u] += mass[i];
-  }
+  const Bodies B = bodies(fb, d);
+  const std::vector<Algebra::R3>& R = B.R;
+  const std::vector<V>&P = B.P, &axis = B.axis;
+  const std::vector<BodyInertia> Ic = composite_inertias(A, model, B);
   std::vector<std::vector<int>> M(n, std::vector<int>(n, g.constant(0)));
   const auto project = [&](size_t j, const V& f, const V& nm) {
     return A.dot(axis[j], d.types[j] == JointType::revolute ? nm : f);
@@ -527,13 +564,13 @@ std::vector<std::vector<int>> crba_mass_matrix(FunctionBuilder& fb, const Model&
   for (size_t b = 0; b < n; ++b) {
     V f, nm;
     if (d.types[b] == JointType::revolute) {
-      f = A.cross(axis[b], h[b]);
-      nm = A.mat(I[b], axis[b]);
+      f = A.cross(axis[b], Ic[b].h);
+      nm = A.mat(Ic[b].I, axis[b]);
     } else {
-      f = A.scaled(axis[b], g.constant(mass[b]));
-      nm = A.cross(h[b], axis[b]);
+      f = A.scaled(axis[b], Ic[b].m);
+      nm = A.cross(Ic[b].h, axis[b]);
     }
-    M[b][b] = g.sum(project(b, f, nm), g.constant(value(d.rotor_inertia[b])));
+    M[b][b] = g.sum(project(b, f, nm), fb.horner(d.rotor_inertia[b]));
     for (int j = static_cast<int>(b); model.parent(j) >= 0; j = model.parent(j)) {
       const size_t u = static_cast<size_t>(j);
       f = A.mat(R[u], f);
@@ -545,15 +582,226 @@ std::vector<std::vector<int>> crba_mass_matrix(FunctionBuilder& fb, const Model&
   return M;
 }
 
+// Spatial motion (w, u: angular velocity, velocity of the frame's origin) and force (n: moment
+// about the origin, f) vectors of graph nodes, in one body's axes.
+struct Motion3 {
+  Algebra::V w, u;
+};
+struct Force3 {
+  Algebra::V n, f;
+};
+
+// C by Echeandia & Wensing's Algorithm 1 (the numeric one is src/recursive/coriolis.cpp) in
+// body coordinates on the graph's nodes: v_i, Sdot_i = v_i x S_i root to leaves; leaves to
+// root the composites IC_j, dIC_j/dt and hC_j = sum I_k v_k, and F1 = IC_j Sdot_j + BC_j S_j,
+// F2 = IC_j S_j, F3 = BC_j^T S_j (BC_j S_j, BC_j^T S_j = 1/2 dIC_j/dt S_j +- 1/2 S_j x* hC_j),
+// carried to every ancestor i: C_ij = S_i . F1, C_ji = Sdot_i . F2 + S_i . F3. Returns the
+// nodes C[k][j].
+std::vector<std::vector<int>> coriolis_matrix_recursive(FunctionBuilder& fb, const Model& model,
+                                                        const Derivation& d) {
+  Graph& g = fb.graph();
+  const Algebra A{g};
+  using V = Algebra::V;
+  const size_t n = static_cast<size_t>(d.n);
+  const Bodies B = bodies(fb, d);
+  const int zero = g.constant(0);
+  const V O{zero, zero, zero};
+  const auto revolute = [&](size_t i) { return d.types[i] == JointType::revolute; };
+  const auto S = [&](size_t i) {
+    return revolute(i) ? Motion3{B.axis[i], O} : Motion3{O, B.axis[i]};
+  };
+  const auto half = [&](const V& a) {
+    return V{g.scale(a[0], 0.5), g.scale(a[1], 0.5), g.scale(a[2], 0.5)};
+  };
+  const auto minus = [&](const V& a, const V& b) {
+    return V{g.difference(a[0], b[0]), g.difference(a[1], b[1]), g.difference(a[2], b[2])};
+  };
+  // I v = (I w + h x u, w x h + m u)
+  const auto apply = [&](const BodyInertia& I, const Motion3& v) {
+    return Force3{A.vadd(A.mat(I.I, v.w), A.cross(I.h, v.u)),
+                  A.vadd(A.cross(v.w, I.h), A.scaled(v.u, I.m))};
+  };
+  // dI/dt of I moving with v: m' = 0, h' = w x h + m u, I' = [w] I - I [w] - [u][h] - [h][u]
+  // = X + X^T - u h^T - h u^T + 2 (u . h) E with X = [w] I (column k: w x I e_k; I symmetric)
+  const auto rate = [&](const BodyInertia& I, const Motion3& v) {
+    BodyInertia out{zero, A.vadd(A.cross(v.w, I.h), A.scaled(v.u, I.m)), {}};
+    const int uh2 = g.scale(A.dot(v.u, I.h), 2);
+    Algebra::R3 X;
+    for (int k = 0; k < 3; ++k) {
+      const V c = A.cross(v.w, V{I.I[0][k], I.I[1][k], I.I[2][k]});
+      for (int r = 0; r < 3; ++r) X[r][k] = c[static_cast<size_t>(r)];
+    }
+    for (int r = 0; r < 3; ++r)
+      for (int k = r; k < 3; ++k) {
+        int t = g.difference(g.sum(X[r][k], X[k][r]),
+                             g.sum(g.product(v.u[r], I.h[k]), g.product(I.h[r], v.u[k])));
+        if (r == k) t = g.sum(t, uh2);
+        out.I[r][k] = out.I[k][r] = t;
+      }
+    return out;
+  };
+  const auto fsum = [&](const Force3& a, const Force3& b) {
+    return Force3{A.vadd(a.n, b.n), A.vadd(a.f, b.f)};
+  };
+  const auto dot = [&](const Motion3& m, const Force3& f) {
+    return g.sum(A.dot(m.w, f.n), A.dot(m.u, f.f));
+  };
+  // a child's force in its parent's axes: (R n + p x R f, R f)
+  const auto up = [&](const Force3& F, size_t c) {
+    const V f = A.mat(B.R[c], F.f);
+    return Force3{A.vadd(A.mat(B.R[c], F.n), A.cross(B.P[c], f)), f};
+  };
+  // root to leaves: v_i = X_i v_p + S_i qd_i, Sdot_i = v_i x S_i, each body's I, dI/dt, I v
+  std::vector<Motion3> v(n), Sdot(n);
+  const std::vector<BodyInertia> IC = composite_inertias(A, model, B);
+  std::vector<BodyInertia> ICdot(n);
+  std::vector<Force3> hC(n);
+  for (size_t i = 0; i < n; ++i) {
+    const int parent = model.parent(static_cast<int>(i));
+    Motion3 vi{O, O};
+    if (parent >= 0) {  // (R^T w_p, R^T (u_p + w_p x p))
+      const Motion3& vp = v[static_cast<size_t>(parent)];
+      vi = {A.mat_t(B.R[i], vp.w), A.mat_t(B.R[i], A.vadd(vp.u, A.cross(vp.w, B.P[i])))};
+    }
+    const V aqd = A.scaled(B.axis[i], fb.horner(d.qd[i]));
+    (revolute(i) ? vi.w : vi.u) = A.vadd(revolute(i) ? vi.w : vi.u, aqd);
+    v[i] = vi;
+    Sdot[i] = revolute(i) ? Motion3{A.cross(vi.w, B.axis[i]), A.cross(vi.u, B.axis[i])}
+                          : Motion3{O, A.cross(vi.w, B.axis[i])};
+    ICdot[i] = rate(B.I[i], vi);
+    hC[i] = apply(B.I[i], vi);
+  }
+  std::vector<std::vector<int>> C(n, std::vector<int>(n, zero));
+  for (size_t j = n; j-- > 0;) {
+    const Motion3 Sj = S(j);
+    // A = 1/2 dIC_j/dt S_j, B = 1/2 S_j x* hC_j = 1/2 (a_w x n + a_u x f, a_w x f)
+    const Force3 Ah = apply(ICdot[j], Sj);
+    const Force3 a{half(Ah.n), half(Ah.f)};
+    const Force3 b{half(A.vadd(A.cross(Sj.w, hC[j].n), A.cross(Sj.u, hC[j].f))),
+                   half(A.cross(Sj.w, hC[j].f))};
+    Force3 F1 = fsum(fsum(apply(IC[j], Sdot[j]), a), b), F2 = apply(IC[j], Sj),
+           F3{minus(a.n, b.n), minus(a.f, b.f)};
+    C[j][j] = dot(Sj, F1);
+    for (int c = static_cast<int>(j); model.parent(c) >= 0; c = model.parent(c)) {
+      const size_t cu = static_cast<size_t>(c), i = static_cast<size_t>(model.parent(c));
+      F1 = up(F1, cu);
+      F2 = up(F2, cu);
+      F3 = up(F3, cu);
+      C[i][j] = dot(S(i), F1);
+      C[j][i] = g.sum(dot(Sdot[i], F2), dot(S(i), F3));
+    }
+    // dIC_p/dt += dIC_j/dt, hC_p += hC_j (IC: composite_inertias)
+    const int parent = model.parent(static_cast<int>(j));
+    if (parent < 0) continue;
+    const size_t p = static_cast<size_t>(parent);
+    add_to_parent(A, ICdot[p], ICdot[j], B.R[j], B.P[j]);
+    hC[p] = fsum(hC[p], up(hC[j], j));
+  }
+  return C;
+}
+
+// The Christoffel symbols by Echeandia & Wensing's Algorithm 2 (the numeric one is
+// src/recursive/christoffel.cpp) in body coordinates on the graph's nodes: for every body d,
+// in d's axes, its ancestors' axes S_m (carried down the tree, S_m in d = X_d S_m in d's
+// parent), F = IC_d S_d and per ancestor G_m = IC_d S_m, T_m = S_m x S_d, P_m = S_m x* F; for
+// ancestors i = chain[a], j = chain[b], a <= b: Y = T_a . G_b + T_b . G_a, Q = S_j . P_a and
+// c_ijd = c_jid = -(Y + Q)/2, c_idj = c_dij = (Y + Q)/2 (j != d), c_jdi = c_dji = (Y - Q)/2
+// (a < b). Returns the nodes c[i][j][k] = c_ijk.
+std::vector<std::vector<std::vector<int>>> christoffel_recursive(FunctionBuilder& fb,
+                                                                 const Model& model,
+                                                                 const Derivation& d) {
+  Graph& g = fb.graph();
+  const Algebra A{g};
+  using V = Algebra::V;
+  const size_t n = static_cast<size_t>(d.n);
+  const Bodies B = bodies(fb, d);
+  const std::vector<BodyInertia> IC = composite_inertias(A, model, B);
+  const int zero = g.constant(0);
+  const V O{zero, zero, zero};
+  const auto mcross = [&](const Motion3& a, const Motion3& b) {  // a x b
+    return Motion3{A.cross(a.w, b.w), A.vadd(A.cross(a.w, b.u), A.cross(a.u, b.w))};
+  };
+  const auto fcross = [&](const Motion3& a, const Force3& f) {  // a x* f
+    return Force3{A.vadd(A.cross(a.w, f.n), A.cross(a.u, f.f)), A.cross(a.w, f.f)};
+  };
+  const auto apply = [&](const BodyInertia& I, const Motion3& v) {  // I v
+    return Force3{A.vadd(A.mat(I.I, v.w), A.cross(I.h, v.u)),
+                  A.vadd(A.cross(v.w, I.h), A.scaled(v.u, I.m))};
+  };
+  const auto dot = [&](const Motion3& m, const Force3& f) {
+    return g.sum(A.dot(m.w, f.n), A.dot(m.u, f.f));
+  };
+  // S[d]: the axes of d's ancestors, root first, d last, in d's axes
+  std::vector<std::vector<Motion3>> S(n);
+  std::vector<std::vector<size_t>> chain(n);
+  for (size_t i = 0; i < n; ++i) {
+    const int parent = model.parent(static_cast<int>(i));
+    if (parent >= 0) {
+      const size_t p = static_cast<size_t>(parent);
+      chain[i] = chain[p];
+      for (const Motion3& m : S[p])  // (R^T w, R^T (u + w x p))
+        S[i].push_back({A.mat_t(B.R[i], m.w), A.mat_t(B.R[i], A.vadd(m.u, A.cross(m.w, B.P[i])))});
+    }
+    chain[i].push_back(i);
+    S[i].push_back(d.types[i] == JointType::revolute ? Motion3{B.axis[i], O}
+                                                     : Motion3{O, B.axis[i]});
+  }
+  std::vector<std::vector<std::vector<int>>> c(
+      n, std::vector<std::vector<int>>(n, std::vector<int>(n, zero)));
+  for (size_t k = 0; k < n; ++k) {
+    const std::vector<Motion3>& Sk = S[k];
+    const size_t L = Sk.size();
+    const Force3 F = apply(IC[k], Sk[L - 1]);
+    std::vector<Force3> G(L), P(L);
+    std::vector<Motion3> T(L);
+    for (size_t a = 0; a < L; ++a) {
+      G[a] = apply(IC[k], Sk[a]);
+      T[a] = mcross(Sk[a], Sk[L - 1]);
+      P[a] = fcross(Sk[a], F);
+    }
+    for (size_t b = 0; b < L; ++b)
+      for (size_t a = 0; a <= b; ++a) {
+        const size_t i = chain[k][a], j = chain[k][b];
+        const int Y = g.sum(dot(T[a], G[b]), dot(T[b], G[a])), Q = dot(Sk[b], P[a]);
+        const int R = g.sum(Y, Q);
+        c[i][j][k] = c[j][i][k] = g.scale(R, -0.5);
+        if (b + 1 < L) c[i][k][j] = c[k][i][j] = g.scale(R, 0.5);
+        if (a < b) c[j][k][i] = c[k][j][i] = g.scale(g.difference(Y, Q), 0.5);
+      }
+  }
+  return c;
+}
+
+// g by the composite inertias (RNEA at rest): the base's acceleration a_0 = -g0 carried into
+// each body's axes, a_i = R_i^T a_p, and g_j = S_j . IC_j (0, a_j), IC_j (0, a) = (h x a, m a)
+// with h and m of the composite. Returns the n nodes g_j.
+std::vector<int> gravity_recursive(FunctionBuilder& fb, const Model& model, const Derivation& d) {
+  Graph& g = fb.graph();
+  const Algebra A{g};
+  const size_t n = static_cast<size_t>(d.n);
+  const Bodies B = bodies(fb, d);
+  const std::vector<BodyInertia> IC = composite_inertias(A, model, B);
+  std::vector<Algebra::V> a(n);
+  std::vector<int> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    const int parent = model.parent(static_cast<int>(i));
+    Algebra::V ap;
+    for (int r = 0; r < 3; ++r) ap[static_cast<size_t>(r)] = fb.horner(-d.gravity[r]);
+    a[i] = A.mat_t(B.R[i], parent < 0 ? ap : a[static_cast<size_t>(parent)]);
+    out[i] = d.types[i] == JointType::revolute ? A.dot(B.axis[i], A.cross(IC[i].h, a[i]))
+                                               : A.dot(B.axis[i], A.scaled(a[i], IC[i].m));
+  }
+  return out;
+}
+
 std::vector<int> rnea_tau(FunctionBuilder& fb, const Model& model, const Derivation& d) {
   Graph& g = fb.graph();
   using V = std::array<int, 3>;
   using R3 = std::array<V, 3>;
   const size_t n = static_cast<size_t>(d.n);
   const auto node = [&](const ex& e) { return fb.horner(d.reduce(e)); };
-  const auto constant = [&](const ex& e) {
-    return g.constant(GiNaC::ex_to<GiNaC::numeric>(e.evalf()).to_double());
-  };
+  // a parameter: a constant, or with symbolic parameters a polynomial in them
+  const auto constant = [&](const ex& e) { return fb.horner(d.reduce(e)); };
   const auto vadd = [&](const V& a, const V& b) {
     return V{g.sum(a[0], b[0]), g.sum(a[1], b[1]), g.sum(a[2], b[2])};
   };
@@ -648,12 +896,16 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
                            Source source) {
   if (!is_c_identifier(name))
     throw ArgumentError("codegen: name '" + name + "' is not a C identifier");
-  if (d.symbolic_parameters)
-    throw ArgumentError("codegen: the derivation has symbolic parameters (numbers needed)");
-  if (model.has_mimic_joints() || d.n != model.n())
+  if (d.n != model.n() || d.R_local.size() != static_cast<size_t>(model.num_bodies()))
+    throw ArgumentError("codegen: the derivation is not of this model");
+  // mimic joints: the closed forms (reduced with G by the derivation); the recursive
+  // algorithms on symbols run on the bodies and do not reduce with G
+  const bool mimic = model.has_mimic_joints();
+  if (mimic && (source == Source::recursive || d.christoffel.empty()))
     throw ArgumentError(
-        "codegen: the derivation is not of this model (or the model has mimic "
-        "joints, which the symbolic engine does not derive)");
+        "codegen: " + model.source() +
+        " has mimic joints: its code comes from the closed forms only (Source::closed_form or "
+        "cheaper, with the closed-form dynamics)");
   const size_t n = static_cast<size_t>(d.n);
   // the variables, outermost first: qdd, qd, the Coulomb indicators, then joint by joint
   std::vector<Variable> qdd, qd, coulomb, joints;
@@ -679,49 +931,89 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
     for (const auto* p : parts) out.insert(out.end(), p->begin(), p->end());
     return out;
   };
-  const std::vector<Variable> v_q = joints, v_qd = concat({&qd, &joints}),
-                              v_all = concat({&qdd, &qd, &coulomb, &joints});
+  // symbolic parameters: p[k], innermost (the coefficients of each monomial of the state are
+  // polynomials in them)
+  std::vector<Variable> params;
+  for (size_t k = 0; k < d.parameters.size(); ++k)
+    params.push_back({d.parameters[k].symbol, "p[" + idx(k) + "]", "", false});
+  const std::vector<Variable> v_q = concat({&joints, &params}),
+                              v_qd = concat({&qd, &joints, &params}),
+                              v_all = concat({&qdd, &qd, &coulomb, &joints, &params});
+  // with symbolic parameters every function takes p after the state: (q, [qd, qdd,] p, out...)
+  const bool symbolic = !params.empty();
+  const auto signature = [symbolic](const std::string& args) {
+    const size_t out = args.find(", double*");
+    return symbolic && out != std::string::npos
+               ? args.substr(0, out) + ", const double* p" + args.substr(out)
+               : args;
+  };
   const auto at = [&](const char* a, size_t i, size_t j) {
     return std::string(a) + "[" + idx(i * n + j) + "]";
   };
 
+  // a function: its outputs' closed forms and, where there is one, the recursive algorithm
+  // on symbols that gives the same outputs (the cheaper of the two is emitted)
   struct Spec {
     const char* suffix;
     const char* args;
     const char* what;
     const std::vector<Variable>* vars;
     std::vector<Output> outputs;
+    std::function<std::vector<int>(FunctionBuilder&)> recursive = {};
+    const char* algorithm = "";
   };
-  std::vector<Spec> specs;
-  {
-    Spec s{"mass_matrix",
-           "const double* q, double* M",
-           "M(q), row-major, rotor inertia included",
-           &v_q,
-           {}};
+  // the roots of M's upper triangle, C (row by row) and g, as the outputs list them
+  const auto upper = [n](const std::vector<std::vector<int>>& X) {
+    std::vector<int> r;
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i; j < n; ++j) r.push_back(X[i][j]);
+    return r;
+  };
+  const auto full = [n](const std::vector<std::vector<int>>& X) {
+    std::vector<int> r;
+    for (size_t k = 0; k < n; ++k)
+      for (size_t j = 0; j < n; ++j) r.push_back(X[k][j]);
+    return r;
+  };
+  const auto M_recursive = [&](FunctionBuilder& b) { return upper(crba_mass_matrix(b, model, d)); };
+  const auto C_recursive = [&](FunctionBuilder& b) {
+    return full(coriolis_matrix_recursive(b, model, d));
+  };
+  const auto g_recursive = [&](FunctionBuilder& b) { return gravity_recursive(b, model, d); };
+  const auto M_outputs = [&] {
+    std::vector<Output> out;
     for (size_t i = 0; i < n; ++i)
       for (size_t j = i; j < n; ++j) {
         Output o{{at("M", i, j)}, d.M[i][j]};
         if (j != i) o.targets.push_back(at("M", j, i));
-        s.outputs.push_back(o);
+        out.push_back(o);
       }
-    specs.push_back(s);
-  }
-  {
-    Spec s{"coriolis_matrix",
-           "const double* q, const double* qd, double* C",
-           "C(q, qd), row-major, C_kj = sum_i c_ijk qd_i",
-           &v_qd,
-           {}};
+    return out;
+  };
+  // without the closed-form dynamics (DerivationOptions::closed_form_dynamics) C, tau and
+  // c_ijk come from the recursions alone: their outputs have no closed form
+  const bool closed = !d.christoffel.empty();
+  const auto C_outputs = [&] {
+    std::vector<Output> out;
     for (size_t k = 0; k < n; ++k)
-      for (size_t j = 0; j < n; ++j) s.outputs.push_back({{at("C", k, j)}, d.reduce(d.C[k][j])});
-    specs.push_back(s);
-  }
-  {
-    Spec s{"gravity", "const double* q, double* g", "g(q) = dP/dq", &v_q, {}};
-    for (size_t k = 0; k < n; ++k) s.outputs.push_back({{"g[" + idx(k) + "]"}, d.g[k]});
-    specs.push_back(s);
-  }
+      for (size_t j = 0; j < n; ++j)
+        out.push_back({{at("C", k, j)}, closed ? d.reduce(d.C[k][j]) : ex(0)});
+    return out;
+  };
+  const auto g_outputs = [&] {
+    std::vector<Output> out;
+    for (size_t k = 0; k < n; ++k) out.push_back({{"g[" + idx(k) + "]"}, d.g[k]});
+    return out;
+  };
+  std::vector<Spec> specs;
+  specs.push_back({"mass_matrix", "const double* q, double* M",
+                   "M(q), row-major, rotor inertia included", &v_q, M_outputs(), M_recursive,
+                   "the composite-rigid-body algorithm"});
+  specs.push_back({"coriolis_matrix", "const double* q, const double* qd, double* C",
+                   "C(q, qd), row-major, C_kj = sum_i c_ijk qd_i", &v_qd, C_outputs(), C_recursive,
+                   "the Coriolis-matrix recursion (Echeandia & Wensing)"});
+  specs.push_back({"gravity", "const double* q, double* g", "g(q) = dP/dq", &v_q, g_outputs(),
+                   g_recursive, "the composite inertias"});
   {
     Spec s{"inverse_dynamics",
            "const double* q, const double* qd, const double* qdd, double* tau",
@@ -729,7 +1021,9 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
            &v_all,
            {}};
     for (size_t k = 0; k < n; ++k)
-      s.outputs.push_back({{"tau[" + idx(k) + "]"}, d.reduce(d.tau[k])});
+      s.outputs.push_back({{"tau[" + idx(k) + "]"}, closed ? d.reduce(d.tau[k]) : ex(0)});
+    s.recursive = [&](FunctionBuilder& b) { return rnea_tau(b, model, d); };
+    s.algorithm = "the recursive Newton-Euler algorithm";
     specs.push_back(s);
   }
   {
@@ -741,10 +1035,38 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
     for (size_t i = 0; i < n; ++i)
       for (size_t j = i; j < n; ++j)
         for (size_t k = 0; k < n; ++k) {
-          Output o{{"c[" + idx((i * n + j) * n + k) + "]"}, d.christoffel[i][j][k]};
+          Output o{{"c[" + idx((i * n + j) * n + k) + "]"},
+                   closed ? d.christoffel[i][j][k] : ex(0)};
           if (j != i) o.targets.push_back("c[" + idx((j * n + i) * n + k) + "]");
           s.outputs.push_back(o);
         }
+    s.recursive = [&](FunctionBuilder& b) {
+      const auto c = christoffel_recursive(b, model, d);
+      std::vector<int> roots;
+      for (size_t i = 0; i < n; ++i)
+        for (size_t j = i; j < n; ++j)
+          for (size_t k = 0; k < n; ++k) roots.push_back(c[i][j][k]);
+      return roots;
+    };
+    s.algorithm = "the Christoffel recursion (Echeandia & Wensing)";
+    specs.push_back(s);
+  }
+  {
+    // M, C and g in one call: one set of sines and cosines, the composite inertias shared
+    Spec s{"mass_coriolis_gravity",
+           "const double* q, const double* qd, double* M, double* C, double* g",
+           "M(q), C(q, qd) and g(q) in one call (as the three functions above), sharing the sines, "
+           "cosines and composite inertias",
+           &v_qd, M_outputs()};
+    for (const auto& part : {C_outputs(), g_outputs()})
+      s.outputs.insert(s.outputs.end(), part.begin(), part.end());
+    s.recursive = [&](FunctionBuilder& b) {
+      std::vector<int> roots = M_recursive(b);
+      for (const auto& part : {C_recursive(b), g_recursive(b)})
+        roots.insert(roots.end(), part.begin(), part.end());
+      return roots;
+    };
+    s.algorithm = "CRBA, the Coriolis-matrix recursion and the composite inertias";
     specs.push_back(s);
   }
 
@@ -758,51 +1080,86 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
     << " values (rad, m).\n"
     << "//   M(q) qdd + C(q, qd) qd + g(q) + tau_f(qd) = tau\n"
     << "#ifndef " << name << "_H\n#define " << name << "_H\n\n"
-    << "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n"
-    << "enum { " << name << "_dof = " << n << " };\n\n";
+    << "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
   src << "// " << name << ".cpp: generated by `eldyn codegen` (docs/derive.md); plain C++17.\n"
       << "#include \"" << name << ".h\"\n\n#include <cmath>\n";
+  if (!symbolic) {
+    h << "enum { " << name << "_dof = " << n << " };\n\n";
+  } else {
+    // the parameters: their order, names, meanings and the model's values
+    const size_t P = params.size();
+    h << "enum { " << name << "_dof = " << n << ", " << name << "_num_parameters = " << P
+      << " };\n\n"
+      << "// The model's parameters p[0 .. " << P - 1
+      << "], the last argument before the outputs of every function\n"
+      << "// (the model's zero parameters are not among them: they are 0 in the code):\n";
+    src << "\nconst char* const " << name << "_parameter_names[" << name
+        << "_num_parameters] = {\n";
+    std::ostringstream values;
+    for (size_t k = 0; k < P; ++k) {
+      const Parameter& par = d.parameters[k];
+      char shown[32];
+      std::snprintf(shown, sizeof shown, "%.12g", par.value);
+      h << "//   p[" << k << "] = " << par.symbol.get_name() << ": " << par.meaning << " (" << shown
+        << ")\n";
+      src << "    \"" << par.symbol.get_name() << "\",\n";
+      values << "    " << literal(par.value) << ",\n";
+      code.parameters.push_back(par.symbol.get_name());
+    }
+    src << "};\nconst double " << name << "_parameter_values[" << name << "_num_parameters] = {\n"
+        << values.str() << "};\n";
+    h << "/// The names of p[k] (\"m1\", \"a2\", ...) and their values in the model.\n"
+      << "extern const char* const " << name << "_parameter_names[" << name << "_num_parameters];\n"
+      << "extern const double " << name << "_parameter_values[" << name << "_num_parameters];\n\n";
+  }
+  if (!closed && source == Source::closed_form)
+    throw ArgumentError(
+        "codegen: the derivation has no closed-form dynamics (closed_form_dynamics = false)");
   for (const Spec& s : specs) {
+    const std::string suffix = s.suffix;
+    // M and g always have their closed form; C, tau, c_ijk (and M, C, g together) only with
+    // the closed-form dynamics
+    const bool has_closed = closed || suffix == "mass_matrix" || suffix == "gravity";
     FunctionBuilder fb(*s.vars);
     OperationCount ops;
-    std::string body = fb.emit(s.outputs, ops);
+    std::string body = has_closed ? fb.emit(s.outputs, ops) : "";
     std::string what = s.what;
-    // M and tau: the composite-rigid-body and the recursive Newton-Euler algorithm on symbols,
-    // when they are asked for or cheaper than the closed form
-    const std::string suffix = s.suffix;
-    if (suffix == "mass_matrix" || suffix == "inverse_dynamics") {
-      const bool crba = suffix == "mass_matrix";
-      std::string from = "; from the closed form";
-      if (source != Source::closed_form) {
+    // the recursive algorithm on symbols, when it is asked for or cheaper than the closed form
+    GeneratedFunction gf{name + "_" + s.suffix, ops, has_closed ? "closed form" : "", ops, {}};
+    if (s.recursive && !mimic) {
+      std::string from = "\n// from the closed form";
+      if (!has_closed) {
         FunctionBuilder rb(*s.vars);
-        OperationCount rops;
-        std::vector<int> roots;
-        if (crba) {
-          const std::vector<std::vector<int>> Mn = crba_mass_matrix(rb, model, d);
-          for (size_t i = 0; i < n; ++i)
-            for (size_t j = i; j < n; ++j) roots.push_back(Mn[i][j]);
-        } else {
-          roots = rnea_tau(rb, model, d);
-        }
-        std::string rbody = rb.emit(s.outputs, roots, rops);
-        if (source == Source::recursive || rops.adds + rops.muls < ops.adds + ops.muls) {
+        body = rb.emit(s.outputs, s.recursive(rb), gf.recursive);
+        ops = gf.recursive;
+        gf.source = s.algorithm;
+        from = std::string("\n// from ") + s.algorithm + " on symbols (the closed form not formed)";
+      } else if (source != Source::closed_form) {
+        FunctionBuilder rb(*s.vars);
+        std::string rbody = rb.emit(s.outputs, s.recursive(rb), gf.recursive);
+        const OperationCount& r = gf.recursive;
+        from += " (" + std::to_string(ops.adds + ops.muls) + " operations; " + s.algorithm +
+                " on symbols: " + std::to_string(r.adds + r.muls) + ")";
+        if (source == Source::recursive || r.adds + r.muls < ops.adds + ops.muls) {
           body = std::move(rbody);
-          ops = rops;
-          from = crba ? "; from the composite-rigid-body algorithm on symbols"
-                      : "; from the recursive Newton-Euler algorithm on symbols";
+          ops = r;
+          gf.source = s.algorithm;
+          from = std::string("\n// from ") + s.algorithm + " on symbols (the closed form: " +
+                 std::to_string(gf.closed_form.adds + gf.closed_form.muls) + " operations)";
         }
       }
       what += from;
     }
-    const std::string fn = name + "_" + s.suffix;
-    code.functions.push_back({fn, ops});
+    gf.ops = ops;
+    const std::string fn = gf.name;
+    code.functions.push_back(gf);
+    const std::string args = signature(s.args);
     h << "/// " << s.what << "\n"
-      << "void " << fn << "(" << s.args << ");\n";
+      << "void " << fn << "(" << args << ");\n";
     src << "\n// " << what << "\n// operations: " << ops.adds << " adds, " << ops.muls << " muls, "
         << ops.trig << " sin/cos, " << ops.temporaries << " temporaries\n"
-        << "void " << fn << "(" << s.args << ") {\n";
-    const std::string args(s.args);
-    for (const char* a : {"qdd", "qd", "q"}) {
+        << "void " << fn << "(" << args << ") {\n";
+    for (const char* a : {"qdd", "qd", "q", "p"}) {
       const std::string decl = std::string("const double* ") + a + ",";
       if (args.find(decl) != std::string::npos &&
           body.find(std::string(a) + "[") == std::string::npos)

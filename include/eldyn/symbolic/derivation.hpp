@@ -57,6 +57,10 @@ struct DerivationOptions {
   /// Parameters as symbols (m_i, r_{ci,x}, I_{i,xx}, a_i, d_i or p_{i,x}, I_{r,i}, b_i, f_{c,i},
   /// g_0) instead of the model's numbers.
   bool symbolic_parameters = false;
+  /// false: stop after the kinematics, M, K, P, g and tau_f; dM, christoffel, C, Mdot and tau
+  /// stay empty. For code generation from the recursive algorithms alone (codegen of long
+  /// chains: their closed-form c_ijk and C take minutes and GBs).
+  bool closed_form_dynamics = true;
 };
 
 /// Everything the derivation computes, in canonical form (expanded, s^2 reduced) but C, Mdot,
@@ -128,9 +132,10 @@ ELDYN_API Derivation derive(const Model& model, const DerivationOptions& options
 /// Values of the symbols of a derivation at one state, to evaluate its expressions with.
 class ELDYN_API Evaluator {
  public:
-  /// q, qd, qdd of n values (qd and qdd may be empty: zeros); parameters at their values.
+  /// q, qd, qdd of n values (qd and qdd may be empty: zeros); the symbolic parameters at
+  /// `parameters` (one per d.parameters, in order), or at the model's values when it is empty.
   Evaluator(const Derivation& d, const std::vector<double>& q, const std::vector<double>& qd = {},
-            const std::vector<double>& qdd = {});
+            const std::vector<double>& qdd = {}, const std::vector<double>& parameters = {});
   /// The value of e (a polynomial in the derivation's symbols, or a pretty() form).
   double operator()(const GiNaC::ex& e) const;
 
