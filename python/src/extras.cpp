@@ -446,28 +446,35 @@ void bind_symbolic(py::module_& m) {
             };
             const symbolic::Evaluator ev(p.d, std_vec("q", q), std_vec("qd", qd),
                                          std_vec("qdd", qdd));
-            Eigen::MatrixXd M(n, n), C(n, n);
-            Eigen::VectorXd g(n), tau(n);
-            py::array_t<double> c({n, n, n});
+            const auto at = [](const auto& v, long i) -> const auto& {
+              return v[static_cast<size_t>(i)];
+            };
+            Eigen::MatrixXd M(n, n);
+            Eigen::VectorXd g(n);
             for (long i = 0; i < n; ++i) {
-              g[i] = ev(p.d.g[static_cast<size_t>(i)]);
-              tau[i] = ev(p.d.tau[static_cast<size_t>(i)]);
-              for (long j = 0; j < n; ++j) {
-                M(i, j) = ev(p.d.M[static_cast<size_t>(i)][static_cast<size_t>(j)]);
-                C(i, j) = ev(p.d.C[static_cast<size_t>(i)][static_cast<size_t>(j)]);
-                for (long k = 0; k < n; ++k)
-                  c.mutable_data()[(i * n + j) * n + k] =
-                      ev(p.d.christoffel[static_cast<size_t>(i)][static_cast<size_t>(j)]
-                                        [static_cast<size_t>(k)]);
-              }
+              g[i] = ev(at(p.d.g, i));
+              for (long j = 0; j < n; ++j) M(i, j) = ev(at(at(p.d.M, i), j));
             }
             py::dict r;
-            r["M"] = to_numpy_matrix(M), r["C"] = to_numpy_matrix(C), r["g"] = to_numpy(g);
-            r["tau"] = to_numpy(tau), r["christoffel"] = c;
+            r["M"] = to_numpy_matrix(M), r["g"] = to_numpy(g);
+            if (p.d.tau.empty()) return r;  // derived without closed_form_dynamics
+            Eigen::MatrixXd C(n, n);
+            Eigen::VectorXd tau(n);
+            py::array_t<double> c({n, n, n});
+            for (long i = 0; i < n; ++i) {
+              tau[i] = ev(at(p.d.tau, i));
+              for (long j = 0; j < n; ++j) {
+                C(i, j) = ev(at(at(p.d.C, i), j));
+                for (long k = 0; k < n; ++k)
+                  c.mutable_data()[(i * n + j) * n + k] = ev(at(at(at(p.d.christoffel, i), j), k));
+              }
+            }
+            r["C"] = to_numpy_matrix(C), r["tau"] = to_numpy(tau), r["christoffel"] = c;
             return r;
           },
           py::arg("q"), py::arg("qd") = py::none(), py::arg("qdd") = py::none(),
-          "dict of M, C (n, n), g, tau (n,), christoffel (n, n, n) evaluated at q, qd, qdd (n,).")
+          "dict of M, C (n, n), g, tau (n,), christoffel (n, n, n) evaluated at q, qd, qdd (n,) "
+          "(M and g only for a derivation without closed_form_dynamics).")
       .def(
           "report",
           [](const PyDerivation& p, const std::string& format, std::size_t max_terms) {
@@ -484,9 +491,10 @@ void bind_symbolic(py::module_& m) {
           "The derivation written out (Markdown with LaTeX math, or a LaTeX document).");
   m.def(
       "derive",
-      [](std::shared_ptr<PyModel> p, bool symbolic_parameters) {
+      [](std::shared_ptr<PyModel> p, bool symbolic_parameters, bool closed_form_dynamics) {
         symbolic::DerivationOptions o;
         o.symbolic_parameters = symbolic_parameters;
+        o.closed_form_dynamics = closed_form_dynamics;
         auto r = std::make_shared<PyDerivation>();
         r->model = p;
         {
@@ -496,10 +504,13 @@ void bind_symbolic(py::module_& m) {
         return r;
       },
       py::arg("model"), py::arg("symbolic_parameters") = false,
-      "The closed-form derivation of a model (GiNaC): M, g, c_ijk, C, tau, K, P.");
+      py::arg("closed_form_dynamics") = true,
+      "The closed-form derivation of a model (GiNaC): M, g, c_ijk, C, tau, K, P "
+      "(closed_form_dynamics=False: M, g, K, P only; christoffel, C and tau empty).");
   m.def(
       "codegen",
-      [](std::shared_ptr<PyModel> p, const std::string& name, const std::string& source) {
+      [](std::shared_ptr<PyModel> p, const std::string& name, const std::string& source,
+         bool symbolic_parameters) {
         symbolic::Source s = symbolic::Source::cheaper;
         if (source == "closed_form")
           s = symbolic::Source::closed_form;
@@ -508,28 +519,45 @@ void bind_symbolic(py::module_& m) {
         else if (source != "cheaper")
           throw ArgumentError("source: expected 'cheaper', 'closed_form' or 'recursive', got '" +
                               source + "'");
+        symbolic::DerivationOptions o;
+        o.symbolic_parameters = symbolic_parameters;
+        // as `eldyn codegen`: the closed forms of c_ijk, C and tau of chains longer than 8
+        // joints take minutes and GBs and are never the cheaper ones (docs/derive.md)
+        o.closed_form_dynamics = s == symbolic::Source::closed_form ||
+                                 p->model.has_mimic_joints() ||
+                                 (s == symbolic::Source::cheaper && p->model.n() <= 8);
         symbolic::GeneratedCode code;
         {
           py::gil_scoped_release release;
-          const symbolic::Derivation d = symbolic::derive(p->model);
+          const symbolic::Derivation d = symbolic::derive(p->model, o);
           code = symbolic::generate_cpp(p->model, d, name, s);
         }
+        const auto counts = [](const symbolic::OperationCount& c) {
+          py::dict d;
+          d["adds"] = c.adds, d["muls"] = c.muls, d["trig"] = c.trig;
+          d["temporaries"] = c.temporaries;
+          return d;
+        };
         py::dict r;
         r["name"] = code.name, r["n"] = code.n, r["header"] = code.header,
-        r["source"] = code.source;
+        r["source"] = code.source, r["parameters"] = code.parameters;
         py::list fs;
         for (const auto& f : code.functions) {
-          py::dict fd;
-          fd["name"] = f.name, fd["adds"] = f.ops.adds, fd["muls"] = f.ops.muls;
-          fd["trig"] = f.ops.trig, fd["temporaries"] = f.ops.temporaries;
+          py::dict fd = counts(f.ops);
+          fd["name"] = f.name, fd["from"] = f.source;
+          fd["closed_form"] = counts(f.closed_form), fd["recursive"] = counts(f.recursive);
           fs.append(fd);
         }
         r["functions"] = fs;
         return r;
       },
       py::arg("model"), py::arg("name"), py::arg("source") = "cheaper",
-      "Plain C++ of M, C, g, tau and c_ijk: dict of name, n, header (NAME.h), source (NAME.cpp), "
-      "functions (operation counts).");
+      py::arg("symbolic_parameters") = false,
+      "Plain C++ of M, C, g, tau and c_ijk (as `eldyn codegen`): source 'cheaper', "
+      "'closed_form' or 'recursive'; symbolic_parameters: the parameters as `const double* p` "
+      "instead of folded in. A dict of name, n, header (NAME.h), source (NAME.cpp), parameters "
+      "(the names of p[i]), functions (name, from, adds, muls, trig, temporaries of the emitted "
+      "code, and the closed_form and recursive counts).");
 }
 #endif
 

@@ -68,6 +68,12 @@ def test_derive_and_codegen_two_link():
     code = eldyn.codegen(model, "two_link")
     assert "two_link_mass_matrix" in code["header"] and code["n"] == 2
     assert {f["name"] for f in code["functions"]} >= {"two_link_mass_matrix", "two_link_gravity"}
+    assert code["parameters"] == [] and all(f["from"] for f in code["functions"])
+    sym = eldyn.codegen(model, "two_link_p", source="recursive", symbolic_parameters=True)
+    assert len(sym["parameters"]) > 0 and "const double* p" in sym["header"]
+    short = eldyn.derive(model, closed_form_dynamics=False)
+    assert short.tau == [] and set(short.evaluate(q)) == {"M", "g"}
+    np.testing.assert_allclose(short.evaluate(q)["M"], v["M"], rtol=1e-15)
 
 
 def test_identities_hold_on_both_paths_and_the_alternative_c_fails_skew(panda):
