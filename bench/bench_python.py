@@ -5,7 +5,8 @@
    the C++ time of the same algorithm on the same states (eldyn.batch with one thread: a C++
    loop over the states, the per-call cost of one Python call spread over all of them).
 2. Batch throughput of RNEA on 10^6 Panda states: eldyn.batch.rnea on 1 thread and on every
-   core (default), against one core's C++ throughput (the 1-thread batch).
+   core (default), against one core's C++ throughput (the 1-thread batch); each with a new
+   result array per call and with out= a reused one (no fresh pages to fault in).
 3. Dask: eldyn.dask.rnea on a LocalCluster of 2 worker processes (1 thread each) on the same
    10^6 states held on the cluster, and the per-chunk overhead (many chunks of 10 states).
 4. Debian's Python peers on the same states: PyKDL (python3-pykdl, ChainIdSolver_RNE on a chain
@@ -168,15 +169,17 @@ def throughput(model, N, repeats):
     median and the best run."""
     Q, QD, X = states(model, N, seed=2)
     counts = sorted({1, 2, eldyn.batch.default_threads()})
-    times = {k: [] for k in counts}
+    out = np.empty((N, model.n))
+    runs = [(k, o) for k in counts for o in (None, out)]
+    times = {run: [] for run in runs}
     for _ in range(repeats):
-        for k in counts:
-            times[k] += run_times(lambda: eldyn.batch.rnea(model, Q, QD, X, threads=k), 1)
+        for k, o in runs:
+            times[(k, o)] += run_times(lambda: eldyn.batch.rnea(model, Q, QD, X, threads=k, out=o), 1)
     r = {}
-    for k in counts:
-        t, best = statistics.median(times[k]), min(times[k])
-        r["threads_%d" % k] = {"seconds": t, "states_per_s": N / t, "best_seconds": best,
-                               "best_states_per_s": N / best}
+    for k, o in runs:
+        t, best = statistics.median(times[(k, o)]), min(times[(k, o)])
+        r["threads_%d%s" % (k, "" if o is None else "_out")] = {
+            "seconds": t, "states_per_s": N / t, "best_seconds": best, "best_states_per_s": N / best}
     return r
 
 

@@ -7,7 +7,9 @@ Each call converts its inputs to C-contiguous float64 (N, n) arrays, releases th
 spreads the states over a pool of threads (`threads`, default default_threads(): every core),
 each thread with its own Data; state i's result is the same bits as the single call on row i,
 for any number of threads. A bad state raises the single call's exception, prefixed with its
-index ("states[12]: q[3] is not a finite number (nan)").
+index ("states[12]: q[3] is not a finite number (nan)"). `out=` takes a writable C-contiguous
+float64 array of the result's shape and fills it in place (returned): a sweep that reuses its
+buffers allocates nothing per call.
 """
 from ._eldyn import batch as _core
 

@@ -119,13 +119,30 @@ int thread_count(const py::object& threads) {
 
 constexpr long kChunk = 64;  // states a thread takes at a time
 
+// the result array: a new one, or the caller's `out` (a writable C-contiguous float64 array of
+// exactly that shape: reused, no allocation and no fresh pages to fault in)
+py::array_t<double> result_array(const py::object& out, const std::vector<py::ssize_t>& shape) {
+  if (out.is_none()) return py::array_t<double>(shape);
+  std::string want = "out: expected a writable C-contiguous float64 array of shape (";
+  for (size_t i = 0; i < shape.size(); ++i) want += (i ? ", " : "") + std::to_string(shape[i]);
+  want += shape.size() == 1 ? ",)" : ")";
+  using Out = py::array_t<double, py::array::c_style>;
+  if (!Out::check_(out)) throw ArgumentError(want);
+  Out a = py::reinterpret_borrow<Out>(out);
+  if (!a.writeable()) throw ArgumentError(want + ", got a read-only array");
+  if (a.ndim() != static_cast<py::ssize_t>(shape.size()) ||
+      !std::equal(shape.begin(), shape.end(), a.shape()))
+    throw ArgumentError(want + ", got shape " + shape_string(a));
+  return a;
+}
+
 // compute(model, data, rows, out) on every state i: rows[k] = input k's row i (n values), out =
 // the result's row i (`size` values); inputs (N, n), result (N, *tail)
 template <size_t K, typename Compute>
 py::array_t<double> run_batch(PyModel& p, const std::array<const char*, K>& names,
                               const std::array<py::object, K>& objs,
                               const std::vector<py::ssize_t>& tail, const py::object& threads,
-                              Compute compute) {
+                              const py::object& out_arg, Compute compute) {
   const long n = p.model.n();
   std::array<Array, K> in;
   long N = -1;
@@ -140,7 +157,7 @@ py::array_t<double> run_batch(PyModel& p, const std::array<const char*, K>& name
   }
   std::vector<py::ssize_t> shape{N};
   shape.insert(shape.end(), tail.begin(), tail.end());
-  py::array_t<double> out(shape);
+  py::array_t<double> out = result_array(out_arg, shape);
   long size = 1;
   for (py::ssize_t t : tail) size *= t;
   std::array<const double*, K> base;
@@ -192,6 +209,7 @@ void put_matrix(const Eigen::MatrixBase<Derived>& m, double* out) {
 }
 
 const auto kThreads = py::arg("threads") = py::none();
+const auto kOut = py::arg("out") = py::none();
 
 // f(model, Q) -> (N, *tail)
 template <typename Compute>
@@ -199,16 +217,17 @@ void def1(py::module_& m, const char* name, std::vector<int> tail_of_n, Compute 
           const char* doc) {
   m.def(
       name,
-      [compute, tail_of_n](PyModel& p, const py::object& Q, const py::object& threads) {
+      [compute, tail_of_n](PyModel& p, const py::object& Q, const py::object& threads,
+                           const py::object& out) {
         std::vector<py::ssize_t> tail;
         for (int t : tail_of_n) tail.push_back(t > 0 ? t : p.model.n());
         return run_batch<1>(
-            p, {"Q"}, {Q}, tail, threads,
+            p, {"Q"}, {Q}, tail, threads, out,
             [compute, n = p.model.n()](const Model& mo, Data& d, const Rows1& r, double* out) {
               compute(mo, d, CVec(r[0], n), out);
             });
       },
-      py::arg("model"), py::arg("Q"), kThreads, doc);
+      py::arg("model"), py::arg("Q"), kThreads, kOut, doc);
 }
 
 // f(model, Q, QD) -> (N, *tail)
@@ -218,16 +237,16 @@ void def2(py::module_& m, const char* name, std::vector<int> tail_of_n, Compute 
   m.def(
       name,
       [compute, tail_of_n](PyModel& p, const py::object& Q, const py::object& QD,
-                           const py::object& threads) {
+                           const py::object& threads, const py::object& out) {
         std::vector<py::ssize_t> tail;
         for (int t : tail_of_n) tail.push_back(t > 0 ? t : p.model.n());
         return run_batch<2>(
-            p, {"Q", "QD"}, {Q, QD}, tail, threads,
+            p, {"Q", "QD"}, {Q, QD}, tail, threads, out,
             [compute, n = p.model.n()](const Model& mo, Data& d, const Rows2& r, double* out) {
               compute(mo, d, CVec(r[0], n), CVec(r[1], n), out);
             });
       },
-      py::arg("model"), py::arg("Q"), py::arg("QD"), kThreads, doc);
+      py::arg("model"), py::arg("Q"), py::arg("QD"), kThreads, kOut, doc);
 }
 
 // f(model, Q, QD, X) -> (N, n)
@@ -236,14 +255,14 @@ void def3(py::module_& m, const char* name, const char* x, Compute compute, cons
   m.def(
       name,
       [compute, x](PyModel& p, const py::object& Q, const py::object& QD, const py::object& X,
-                   const py::object& threads) {
+                   const py::object& threads, const py::object& out) {
         return run_batch<3>(
-            p, {"Q", "QD", x}, {Q, QD, X}, {p.model.n()}, threads,
+            p, {"Q", "QD", x}, {Q, QD, X}, {p.model.n()}, threads, out,
             [compute, n = p.model.n()](const Model& mo, Data& d, const Rows3& r, double* out) {
               compute(mo, d, CVec(r[0], n), CVec(r[1], n), CVec(r[2], n), out);
             });
       },
-      py::arg("model"), py::arg("Q"), py::arg("QD"), py::arg(x), kThreads, doc);
+      py::arg("model"), py::arg("Q"), py::arg("QD"), py::arg(x), kThreads, kOut, doc);
 }
 
 }  // namespace

@@ -94,3 +94,23 @@ def test_batch_in_a_forked_child():
     assert parent.poll(60), "the forked child's batch call did not return"
     assert np.array_equal(parent.recv(), want)
     p.join(10)
+
+
+def test_out_arrays_are_filled_in_place(model):
+    Q, QD, QDD = inputs(model, 300)
+    want = eldyn.batch.rnea(model, Q, QD, QDD)
+    out = np.full((300, model.n), np.nan)
+    got = eldyn.batch.rnea(model, Q, QD, QDD, out=out, threads=2)
+    assert got is out and np.array_equal(out, want)
+    M = np.empty((300, model.n, model.n))
+    assert eldyn.batch.crba(model, Q, out=M) is M and np.array_equal(M, eldyn.batch.crba(model, Q))
+    with pytest.raises(eldyn.ArgumentError, match=r"^out: expected a writable C-contiguous float64 "
+                                                  r"array of shape \(300, %d\), got shape \(300, %d\)$"
+                                                  % (model.n, model.n + 1)):
+        eldyn.batch.rnea(model, Q, QD, QDD, out=np.empty((300, model.n + 1)))
+    with pytest.raises(eldyn.ArgumentError, match="^out: expected"):
+        eldyn.batch.gravity(model, Q, out=np.empty((300, model.n), dtype=np.float32))
+    ro = np.empty((300, model.n))
+    ro.flags.writeable = False
+    with pytest.raises(eldyn.ArgumentError, match="got a read-only array$"):
+        eldyn.batch.gravity(model, Q, out=ro)
