@@ -170,15 +170,17 @@ def throughput(model, N, repeats):
     Q, QD, X = states(model, N, seed=2)
     counts = sorted({1, 2, eldyn.batch.default_threads()})
     out = np.empty((N, model.n))
-    runs = [(k, o) for k in counts for o in (None, out)]
+    runs = [(k, reuse) for k in counts for reuse in (False, True)]
     times = {run: [] for run in runs}
     for _ in range(repeats):
-        for k, o in runs:
-            times[(k, o)] += run_times(lambda: eldyn.batch.rnea(model, Q, QD, X, threads=k, out=o), 1)
+        for k, reuse in runs:
+            o = out if reuse else None
+            times[(k, reuse)] += run_times(
+                lambda: eldyn.batch.rnea(model, Q, QD, X, threads=k, out=o), 1)
     r = {}
-    for k, o in runs:
-        t, best = statistics.median(times[(k, o)]), min(times[(k, o)])
-        r["threads_%d%s" % (k, "" if o is None else "_out")] = {
+    for k, reuse in runs:
+        t, best = statistics.median(times[(k, reuse)]), min(times[(k, reuse)])
+        r["threads_%d%s" % (k, "_out" if reuse else "")] = {
             "seconds": t, "states_per_s": N / t, "best_seconds": best, "best_states_per_s": N / best}
     return r
 
@@ -268,10 +270,12 @@ def report(r):
         if key in p:
             print("| %s | %.0f | %.3f |" % (key[:-3], p[key], o[ours]["python_ns"] / p[key]))
     one = b["threads_1"]["states_per_s"]
-    best = b["threads_1"]["best_states_per_s"]
     print("\n| batch RNEA, 10^6 states | median s | M states/s | × one core | best s | × one core (best) |\n|---|---|---|---|---|---|")
-    for k, v in b.items():
-        print("| %s | %.3f | %.2f | %.2f | %.3f | %.2f |" % (k, v["seconds"], v["states_per_s"] / 1e6, v["states_per_s"] / one, v["best_seconds"], v["best_states_per_s"] / best))
+    for k, v in b.items():  # each against one thread with the same kind of result array
+        base = b["threads_1_out" if k.endswith("_out") else "threads_1"]
+        print("| %s | %.3f | %.2f | %.2f | %.3f | %.2f |" % (
+            k, v["seconds"], v["states_per_s"] / 1e6, v["states_per_s"] / base["states_per_s"],
+            v["best_seconds"], v["best_states_per_s"] / base["best_states_per_s"]))
     if "dask" in r:
         d = r["dask"]
         print("\n| Dask LocalCluster, 2 processes | chunks | s | M states/s | × one core |\n|---|---|---|---|---|")
