@@ -377,42 +377,6 @@ TEST(Codegen, SymbolicParametersAreAnArgumentOfEveryFunction) {
     expect_parametric_agrees(robot.model, "p_random" + std::to_string(robot.seed), 100, robot.seed);
 }
 
-TEST(Codegen, TheGeneratedSincosIsTheStandardOneToRounding) {
-  // NAME_sincos, what every generated function computes its s_i, c_i with: within 3e-16 of
-  // std::sin and std::cos (1.4 ulp of 1) on [-1e5, 1e5], quadrant boundaries included; the
-  // standard functions beyond, and for NaN and infinity
-  const eldyn::Model model = eldyn::load_model(std::string(ELDYN_MODELS_DIR) + "/two_link.urdf");
-  Library lib;
-  ASSERT_TRUE(build(model, "sincos_arm", lib));
-  const auto sincos =
-      reinterpret_cast<void (*)(double, double*, double*)>(dlsym(lib.handle, "sincos_arm_sincos"));
-  ASSERT_NE(sincos, nullptr);
-  std::vector<double> xs = {0.0, -0.0, 1e-300, -1e-300, 1e5, -1e5, 1e5 + 1, -3e7, 1e300};
-  for (int k = -400; k <= 400; ++k) {  // around the multiples of pi/4
-    const double x = k * M_PI / 4;
-    xs.insert(xs.end(), {x, std::nextafter(x, 1e9), std::nextafter(x, -1e9)});
-  }
-  std::mt19937_64 rng(5700);
-  std::uniform_real_distribution<double> U(-1, 1);
-  for (int i = 0; i < 20000; ++i) xs.push_back((i % 2 ? 10.0 : 1e5) * U(rng));
-  double worst = 0;
-  for (const double x : xs) {
-    double s = 0, c = 0;
-    sincos(x, &s, &c);
-    worst = std::max({worst, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
-    if (std::abs(x) > 1e5) {
-      EXPECT_EQ(s, std::sin(x)) << x;
-      EXPECT_EQ(c, std::cos(x)) << x;
-    }
-  }
-  EXPECT_LT(worst, 3e-16);
-  double s = 0, c = 0;
-  sincos(std::nan(""), &s, &c);
-  EXPECT_TRUE(std::isnan(s) && std::isnan(c));
-  sincos(INFINITY, &s, &c);
-  EXPECT_TRUE(std::isnan(s) && std::isnan(c));
-}
-
 TEST(Codegen, NamesAreCIdentifiers) {
   using eldyn::symbolic::c_identifier;
   using eldyn::symbolic::is_c_identifier;
@@ -455,7 +419,7 @@ TEST_F(CodegenCli, WritesTheHeaderWithTheExternCFunctions) {
     EXPECT_NE(h.find(want), std::string::npos) << want << "\n" << h;
   // the sine and cosine of each joint once; the operation counts on stdout and in the source
   const std::string cpp = slurp(dir / "two_link_planar.cpp");
-  EXPECT_NE(cpp.find("sincos_of(q[1], s2, c2);"), std::string::npos) << cpp;
+  EXPECT_NE(cpp.find("const double c2 = std::cos(q[1]);"), std::string::npos) << cpp;
   EXPECT_NE(cpp.find("// operations: "), std::string::npos);
   EXPECT_NE(r.out.find("two_link_planar_inverse_dynamics"), std::string::npos) << r.out;
   // --name and --json
