@@ -27,14 +27,12 @@ _DEFAULT_CHUNK = 100_000
 
 def _as_states(x, n, chunk, arg):
     """x as a dask array of float64 states (N, n), chunked along the states only."""
-    if not isinstance(x, _da.Array):
+    lazy = isinstance(x, _da.Array)
+    if not lazy:
         x = _np.asarray(x, dtype=float)
-        if x.ndim != 2 or x.shape[1] != n:
-            raise ValueError("%s: expected shape (N, %d), got %s" % (arg, n, x.shape))
-        return _da.from_array(x, chunks=(chunk, n))
     if x.ndim != 2 or x.shape[1] != n:
         raise ValueError("%s: expected shape (N, %d), got %s" % (arg, n, x.shape))
-    return x.astype(float).rechunk({1: n})
+    return x.astype(float).rechunk({1: n}) if lazy else _da.from_array(x, chunks=(chunk, n))
 
 
 def _apply(name, model, args, threads, client, chunk):

@@ -328,11 +328,7 @@ void bind_batch(py::module_& parent) {
       m, "christoffel", {0, 0, 0},
       [](const Model& mo, Data& d, const CVec& q, double* out) {
         rec::christoffel(mo, d, q);
-        const long n = d.n;
-        for (long k = 0; k < n; ++k)
-          for (long i = 0; i < n; ++i)
-            for (long j = 0; j < n; ++j)
-              out[(i * n + j) * n + k] = d.christoffel[static_cast<size_t>(k)](i, j);
+        put_christoffel(d, out);
       },
       "(N, n, n, n) c[s, i, j, k] = c_ijk of each state s.");
   def2(

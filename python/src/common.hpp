@@ -100,6 +100,9 @@ inline py::array_t<double> pose_to_numpy(const Pose& X) {
   return to_numpy_matrix(X.matrix());
 }
 
+/// out[(i n + j) n + k] = c_ijk (n^3 doubles) from data.christoffel[k](i, j).
+void put_christoffel(const Data& data, double* out);
+
 /// c[i, j, k] = c_ijk (n, n, n) from data.christoffel[k](i, j).
 py::array_t<double> christoffel_to_numpy(const Data& data);
 

@@ -37,15 +37,19 @@ Eigen::Vector3d vector3(const char* name, const py::handle& obj) {
   return as_vector(a);
 }
 
-py::array_t<double> christoffel_to_numpy(const Data& data) {
+void put_christoffel(const Data& data, double* c) {
   const py::ssize_t n = data.n;
-  py::array_t<double> out({n, n, n});
-  double* c = out.mutable_data();
   for (py::ssize_t k = 0; k < n; ++k) {
     const Eigen::MatrixXd& ck = data.christoffel[static_cast<size_t>(k)];
     for (py::ssize_t i = 0; i < n; ++i)
       for (py::ssize_t j = 0; j < n; ++j) c[(i * n + j) * n + k] = ck(i, j);
   }
+}
+
+py::array_t<double> christoffel_to_numpy(const Data& data) {
+  const py::ssize_t n = data.n;
+  py::array_t<double> out({n, n, n});
+  put_christoffel(data, out.mutable_data());
   return out;
 }
 
