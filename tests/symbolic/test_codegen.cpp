@@ -113,6 +113,23 @@ double rel(const std::vector<double>& a, const std::vector<double>& b, double fl
   return std::sqrt(num) / std::max(std::sqrt(den), floor);
 }
 
+// the textbook path's M, C, g, tau (row-major) and c[(i n + j) n + k] = c_ijk, as the
+// generated code writes them
+void flatten(const eldyn::Data& data, std::vector<double>& M, std::vector<double>& C,
+             std::vector<double>& g, std::vector<double>& tau, std::vector<double>& c) {
+  const int n = static_cast<int>(data.g.size());
+  for (int a = 0; a < n; ++a) {
+    g[static_cast<size_t>(a)] = data.g[a];
+    tau[static_cast<size_t>(a)] = data.tau[a];
+    for (int b = 0; b < n; ++b) {
+      M[static_cast<size_t>(a * n + b)] = data.M(a, b);
+      C[static_cast<size_t>(a * n + b)] = data.C(a, b);
+      for (int k = 0; k < n; ++k)
+        c[static_cast<size_t>((a * n + b) * n + k)] = data.christoffel[k](a, b);
+    }
+  }
+}
+
 // every generated function against lagrange:: at `states` random states: q in the limits (or
 // [-pi, pi]), qd and qdd in [-1, 1]; 1e-10 relative
 void expect_agrees(const eldyn::Model& model, const Library& lib, int states, std::uint64_t seed,
@@ -142,16 +159,7 @@ void expect_agrees(const eldyn::Model& model, const Library& lib, int states, st
     lib.inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
     lib.christoffel(q.data(), c.data());
     lib.mass_coriolis_gravity(q.data(), qd.data(), M3.data(), C3.data(), g3.data());
-    for (int a = 0; a < n; ++a) {
-      gn[static_cast<size_t>(a)] = data.g[a];
-      taun[static_cast<size_t>(a)] = data.tau[a];
-      for (int b = 0; b < n; ++b) {
-        Mn[static_cast<size_t>(a * n + b)] = data.M(a, b);
-        Cn[static_cast<size_t>(a * n + b)] = data.C(a, b);
-        for (int k = 0; k < n; ++k)
-          cn[static_cast<size_t>((a * n + b) * n + k)] = data.christoffel[k](a, b);
-      }
-    }
+    flatten(data, Mn, Cn, gn, taun, cn);
     const double m = data.M.norm(), v = qd.norm();
     const double e[8] = {rel(M, Mn, m),
                          rel(C, Cn, m * (1 + v)),
@@ -331,16 +339,7 @@ void expect_parametric_agrees(const eldyn::Model& model, const std::string& name
       const Eigen::Map<const Eigen::VectorXd> qv(q.data(), n), qdv(qd.data(), n),
           qddv(qdd.data(), n);
       eldyn::lagrange::inverse_dynamics(model, data, qv, qdv, qddv);
-      for (int a = 0; a < n; ++a) {
-        gr[static_cast<size_t>(a)] = data.g[a];
-        taur[static_cast<size_t>(a)] = data.tau[a];
-        for (int b = 0; b < n; ++b) {
-          Mr[static_cast<size_t>(a * n + b)] = data.M(a, b);
-          Cr[static_cast<size_t>(a * n + b)] = data.C(a, b);
-          for (int k = 0; k < n; ++k)
-            cr[static_cast<size_t>((a * n + b) * n + k)] = data.christoffel[k](a, b);
-        }
-      }
+      flatten(data, Mr, Cr, gr, taur, cr);
     } else {  // the closed forms at the perturbed parameters
       const eldyn::symbolic::Evaluator at(d, q, qd, qdd, p);
       for (size_t a = 0; a < N; ++a) {
