@@ -52,4 +52,38 @@ TEST(Aba, AgreesWithTheTextbookPathOnRandomRobots) {
   eldyn::testing::for_each_state(robots, 2, expect_aba_agrees);
 }
 
+// A point mass on link 2 that lies on joint 1's axis at q2 = 0: M(q) is singular there only
+// (the builder checks M at one generic q). aba and mass_matrix_inverse say which joint's
+// articulated inertia vanished rather than return inf or NaN; elsewhere they are finite.
+TEST(Aba, SingularMassMatrixIsANumericalErrorNamingTheJoint) {
+  eldyn::ModelBuilder b("singular");
+  b.add_link({.name = "l1", .parent = "world",
+              .joint = {.name = "j1", .type = eldyn::JointKind::revolute}});
+  b.add_link({.name = "l2", .parent = "l1",
+              .joint = {.name = "j2", .type = eldyn::JointKind::revolute,
+                        .axis = Eigen::Vector3d::UnitX()},
+              .inertia = {1.0, {0, 0, 1}, Eigen::Matrix3d::Zero()}});
+  const eldyn::Model model = b.build();
+  eldyn::Data data(model);
+  const Eigen::Vector2d zero = Eigen::Vector2d::Zero(), tau(1, 0);
+  eldyn::aba(model, data, Eigen::Vector2d(0, 0.5), zero, tau);
+  EXPECT_TRUE(data.qdd.allFinite()) << data.qdd;
+  eldyn::recursive::mass_matrix_inverse(model, data, Eigen::Vector2d(0, 0.5));
+  EXPECT_TRUE(data.Minv.allFinite()) << data.Minv;
+  const std::string expected =
+      ": M(q) is not positive definite at this q (the articulated inertia about joint 'j1' is 0)";
+  try {
+    eldyn::aba(model, data, zero, zero, tau);
+    ADD_FAILURE() << "aba at a singular M(q) did not throw; qdd = " << data.qdd.transpose();
+  } catch (const eldyn::NumericalError& e) {
+    EXPECT_EQ(e.what(), "forward dynamics" + expected);
+  }
+  try {
+    eldyn::recursive::mass_matrix_inverse(model, data, zero);
+    ADD_FAILURE() << "mass_matrix_inverse at a singular M(q) did not throw";
+  } catch (const eldyn::NumericalError& e) {
+    EXPECT_EQ(e.what(), "mass matrix inverse" + expected);
+  }
+}
+
 }  // namespace

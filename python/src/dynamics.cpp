@@ -104,7 +104,7 @@ void bind_recursive(py::module_& m) {
       },
       qdd,
       "ABA: qdd = M^-1 (tau + sum J^T F - C qd - g - tau_f(qd)) (n,), rad/s^2. tau (n,) N m. "
-      "O(n).");
+      "O(n). NumericalError, naming the joint, when M(q) is not positive definite at q.");
   def_q(
       m, "gravity", [](const Model& mo, Data& d, VRef q) { rec::gravity(mo, d, q); }, g,
       "g(q) (n,), N m: the torque that holds the arm still. O(n).");
@@ -139,7 +139,8 @@ void bind_recursive(py::module_& m) {
       m, "mass_matrix_inverse",
       [](const Model& mo, Data& d, VRef q) { rec::mass_matrix_inverse(mo, d, q); },
       [](const Data& d) { return to_numpy_matrix(d.Minv); },
-      "M(q)^-1 (n, n) without forming M, rotor inertia included. O(n^2).");
+      "M(q)^-1 (n, n) without forming M, rotor inertia included. O(n^2). NumericalError, naming "
+      "the joint, when M(q) is not positive definite at q.");
   def_q(
       m, "jacobians", [](const Model& mo, Data& d, VRef q) { rec::jacobians(mo, d, q); },
       [](const Data& d) { return to_numpy_matrix(d.J); },

@@ -146,6 +146,19 @@ def test_numerical_error_when_m_is_singular_at_q():
     with pytest.raises(eldyn.NumericalError,
                        match=r"^forward dynamics: M\(q\) is not positive definite at this q$"):
         eldyn.lagrange.forward_dynamics(model, [0, 0], [0, 0], [1, 0])
+    # the recursive path: ABA's pivot for j1 vanishes; no inf or NaN comes back
+    assert np.isfinite(eldyn.aba(model, [0, 0.5], [0, 0], [1, 0])).all()
+    pivot = r" \(the articulated inertia about joint 'j1' is 0\)$"
+    with pytest.raises(eldyn.NumericalError,
+                       match=r"^forward dynamics: M\(q\) is not positive definite at this q" + pivot):
+        eldyn.aba(model, [0, 0], [0, 0], [1, 0])
+    with pytest.raises(eldyn.NumericalError,
+                       match=r"^mass matrix inverse: M\(q\) is not positive definite at this q" + pivot):
+        eldyn.minv(model, [0, 0])
+    Q = np.array([[0, 0.5], [0, 0.5], [0, 0]])
+    with pytest.raises(eldyn.NumericalError,
+                       match=r"^states\[2\]: forward dynamics: M\(q\) is not positive definite"):
+        eldyn.batch.aba(model, Q, np.zeros((3, 2)), np.ones((3, 2)))
 
 
 def test_resource_error_names_the_size_before_allocating():

@@ -11,6 +11,9 @@
 #include <eldyn/recursive/minv.hpp>
 #include <eldyn/recursive/rnea.hpp>
 
+#include <iomanip>
+#include <sstream>
+
 #include "../mimic.hpp"
 #include "kernels.hpp"
 
@@ -25,6 +28,22 @@ void check_state(const Model& model, const Data& data, const VectorRef& q) {
 void check_state(const Model& model, const Data& data, const VectorRef& q, const VectorRef& qd) {
   check_state(model, data, q);
   check_vector("qd", qd, model.n());
+}
+
+// ABA's pivots d_i = S_i^T IA_i S_i + rotor, those of the M = L^T D L it factors implicitly:
+// M(q) is positive definite if and only if every d_i > 0; otherwise qdd and M^-1 would be inf
+// or NaN, so the call says which joint's articulated inertia vanished instead.
+[[noreturn]] void throw_not_positive_definite(const char* what, const Model& model, int i,
+                                              double d) {
+  std::ostringstream s;
+  s << what << ": M(q) is not positive definite at this q (the articulated inertia about joint '"
+    << model.coordinate_joint(i).joint_name << "' is " << std::setprecision(3) << d << ")";
+  throw NumericalError(s.str());
+}
+void check_pivots(const char* what, const Model& model, const detail::Workspace& w) {
+  for (int i = 0; i < model.n(); ++i)
+    if (!(w.d[i] > 0)) [[unlikely]]
+      throw_not_positive_definite(what, model, i, w.d[i]);
 }
 
 }  // namespace
@@ -80,6 +99,7 @@ void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const 
     return mimic::recursive::forward_dynamics(model, data, q, qd, tau, wrenches);
   kernels::active().forward_dynamics(model.tree(), detail::workspace(data), model.gravity().data(),
                                      q.data(), qd.data(), tau.data(), wrenches, data.qdd.data());
+  check_pivots("forward dynamics", model, detail::workspace(data));
 }
 
 void mass_matrix_inverse(const Model& model, Data& data, const VectorRef& q) {
@@ -89,6 +109,7 @@ void mass_matrix_inverse(const Model& model, Data& data, const VectorRef& q) {
   data.reserve_mass_matrix_inverse();
   kernels::active().mass_matrix_inverse(model.tree(), detail::workspace(data), q.data(),
                                         data.Minv.data());
+  check_pivots("mass matrix inverse", model, detail::workspace(data));
 }
 
 void coriolis_matrix(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {

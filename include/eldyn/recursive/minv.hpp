@@ -10,7 +10,8 @@
 
 namespace eldyn::recursive {
 
-/// data.Minv = M(q)^-1, full and symmetric, rotor inertia included. O(n^2).
+/// data.Minv = M(q)^-1, full and symmetric, rotor inertia included. O(n^2). NumericalError
+/// when M(q) is not positive definite at q, naming the joint (as forward_dynamics).
 ELDYN_API void mass_matrix_inverse(const Model& model, Data& data, const VectorRef& q);
 
 }  // namespace eldyn::recursive
