@@ -7,9 +7,10 @@
 //   MCg    generated: NAME_mass_coriolis_gravity, the three in one call (eldyn: as M+C+g)
 //   tau    generated: NAME_inverse_dynamics;          eldyn: rnea
 //   M, C, g, christoffel: each alone (eldyn: crba, coriolis_matrix, gravity, christoffel)
-// impl: "generated" (g++ -O2, as docs/derive.md compiles it), "generated_native" (the same
-// code under -O2 -march=native) and "eldyn" (the library as the README builds it: the kernel
-// variant the CPU gets). Before timing, every generated function is checked against eldyn at
+// impl: "generated" (g++ -O2, as docs/derive.md compiles it: each function cloned for
+// x86-64-v4, -v3 and x86-64, the loader binding the CPU's), "generated_x86" (the same code
+// with -DELDYN_CODEGEN_NO_CLONES: plain x86-64 only), "generated_native" (-O2 -march=native)
+// and "eldyn" (the library as the README builds it: the kernel variant the CPU gets). Before timing, every generated function is checked against eldyn at
 // the 64 states (max relative difference printed; above 1e-9 the run fails).
 // bench/codegen/report.py turns the JSON into the table of ratios and operation counts.
 #include <benchmark/benchmark.h>
@@ -189,8 +190,10 @@ int main(int argc, char** argv) {
     r->data.reserve_christoffel();
     robots.push_back(r);
     ok = check(*r, gr.plain, "generated") && ok;
+    ok = check(*r, gr.x86, "generated_x86") && ok;
     ok = check(*r, gr.native, "generated_native") && ok;
     register_generated(r, gr.plain, "generated");
+    register_generated(r, gr.x86, "generated_x86");
     register_generated(r, gr.native, "generated_native");
     register_eldyn(r);
   }

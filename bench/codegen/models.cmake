@@ -1,6 +1,8 @@
 # bench_codegen: the generated code of each robot, written at build time by
-# bench_codegen_write (the library's generator, as `eldyn codegen` runs it) and compiled twice:
-# NAME with -O2 (docs/derive.md's flags) and NAME_native with -O2 -march=native.
+# bench_codegen_write (the library's generator, as `eldyn codegen` runs it) and compiled three
+# times: NAME with -O2 (docs/derive.md's flags: each function cloned for x86-64-v4, -v3 and
+# plain x86-64, the loader picking), NAME_x86 with -O2 -DELDYN_CODEGEN_NO_CLONES (plain x86-64
+# only) and NAME_native with -O2 -march=native.
 set(ELDYN_CODEGEN_ROBOTS
   puma560  ${PROJECT_SOURCE_DIR}/models/puma560.yaml
   stanford ${PROJECT_SOURCE_DIR}/models/stanford.yaml
@@ -23,7 +25,7 @@ foreach(i RANGE 0 ${last} 2)
   math(EXPR j "${i} + 1")
   list(GET ELDYN_CODEGEN_ROBOTS ${i} robot)
   list(GET ELDYN_CODEGEN_ROBOTS ${j} file)
-  foreach(name ${robot} ${robot}_native)
+  foreach(name ${robot} ${robot}_x86 ${robot}_native)
     add_custom_command(
       OUTPUT ${gen_dir}/${name}.cpp ${gen_dir}/${name}.h ${gen_dir}/${name}.json
       COMMAND bench_codegen_write ${file} ${gen_dir} ${name}
@@ -33,9 +35,10 @@ foreach(i RANGE 0 ${last} 2)
     string(APPEND includes "#include \"${name}.h\"\n")
   endforeach()
   set_source_files_properties(${gen_dir}/${robot}.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+  set_source_files_properties(${gen_dir}/${robot}_x86.cpp PROPERTIES COMPILE_OPTIONS "-O2;-DELDYN_CODEGEN_NO_CLONES")
   set_source_files_properties(${gen_dir}/${robot}_native.cpp PROPERTIES COMPILE_OPTIONS "-O2;-march=native")
   set(fns "")
-  foreach(name ${robot} ${robot}_native)
+  foreach(name ${robot} ${robot}_x86 ${robot}_native)
     string(APPEND fns "     {${name}_mass_matrix, ${name}_coriolis_matrix, ${name}_gravity, ${name}_inverse_dynamics, ${name}_christoffel, ${name}_mass_coriolis_gravity},\n")
   endforeach()
   string(APPEND table "    {\"${robot}\", \"${file}\",\n${fns}    },\n")
@@ -54,7 +57,7 @@ struct GeneratedFunctions {
 struct GeneratedRobot {
   const char* name;
   const char* model;
-  GeneratedFunctions plain, native;
+  GeneratedFunctions plain, x86, native;  // -O2 (cloned), -O2 plain x86-64, -O2 -march=native
 };
 inline const GeneratedRobot kRobots[] = {
 ${table}};

@@ -4,8 +4,9 @@
 Usage: report.py TIME_JSON GEN_DIR
   TIME_JSON  bench_codegen's Google Benchmark JSON (--benchmark_out), medians of repetitions
   GEN_DIR    the directory of the generated code (NAME.json: operation counts per function)
-Prints one Markdown table per robot: ns per call of the generated code (-O2 and
--O2 -march=native) and of eldyn, the generated/eldyn ratios, and the operations (adds + muls,
+Prints one Markdown table per robot: ns per call of the generated code (-O2, its functions
+cloned per instruction set; -O2 -DELDYN_CODEGEN_NO_CLONES, plain x86-64; -O2 -march=native)
+and of eldyn, the generated/eldyn ratios, and the operations (adds + muls,
 sin/cos) of the generated functions.
 """
 import json
@@ -28,14 +29,14 @@ def main():
     time_json, gen_dir = sys.argv[1], sys.argv[2]
     with open(time_json) as f:
         data = json.load(f)
-    times, robots = {}, []
+    times, order = {}, {}  # order: each robot's first benchmark as registered
     for b in data["benchmarks"]:
         if b.get("aggregate_name", "median") != "median" and b.get("run_type") == "aggregate":
             continue
         robot, op, impl = b.get("run_name", b["name"]).split("/")[:3]
-        if robot not in robots:
-            robots.append(robot)
+        order[robot] = min(order.get(robot, 1 << 30), b.get("family_index", 0))
         times[(robot, op, impl)] = b["cpu_time"] * UNIT[b.get("time_unit", "ns")]
+    robots = sorted(order, key=order.get)  # as bench/codegen/models.cmake lists them
     ctx = data.get("context", {})
     print(f"bench_codegen: {ctx.get('date', '')}, {ctx.get('num_cpus', '?')} CPUs at "
           f"{ctx.get('mhz_per_cpu', '?')} MHz, load {ctx.get('load_avg', '?')}, eldyn's kernel "
@@ -46,11 +47,13 @@ def main():
         with open(os.path.join(gen_dir, robot + ".json")) as f:
             gen = json.load(f)
         print(f"### {robot} (n = {gen['n']}; derivation and generation {gen['seconds']:.2f} s)\n")
-        print("| op | generated -O2 | generated -march=native | eldyn | -O2 / eldyn "
-              "| native / eldyn | operations (adds + muls, sin/cos) |")
-        print("|---|---|---|---|---|---|---|")
+        print("| op | generated -O2 | generated x86-64 only | generated -march=native | eldyn "
+              "| -O2 / eldyn | x86-64 / eldyn | native / eldyn "
+              "| operations (adds + muls, sin/cos) |")
+        print("|---|---|---|---|---|---|---|---|---|")
         for op, what, ref, fns in ROWS:
             g = times.get((robot, op, "generated"))
+            x = times.get((robot, op, "generated_x86"))
             n = times.get((robot, op, "generated_native"))
             e = times.get((robot, ref, "eldyn"))
             if g is None:
@@ -58,8 +61,8 @@ def main():
             ops = [gen["ops"][fn] for fn in fns]
             count = " + ".join(f"{o['adds'] + o['muls']:,}" for o in ops)
             trig = " + ".join(str(o["trig"]) for o in ops)
-            print(f"| {what} | {fmt(g)} | {fmt(n)} | {fmt(e)} | {ratio(g, e)} | {ratio(n, e)} "
-                  f"| {count} ({trig}) |")
+            print(f"| {what} | {fmt(g)} | {fmt(x)} | {fmt(n)} | {fmt(e)} | {ratio(g, e)} "
+                  f"| {ratio(x, e)} | {ratio(n, e)} | {count} ({trig}) |")
         print()
 
 

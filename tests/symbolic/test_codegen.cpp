@@ -50,23 +50,24 @@ struct Library {
   }
 };
 
-// writes the code into its own directory, compiles it with g++ -O2 -Wall -Wextra into a shared
-// object (no warning, under 30 s) and loads it; null on failure
-void* compile_and_load(const eldyn::symbolic::GeneratedCode& code, double generate) {
+// writes the code into its own directory, compiles it with g++ -O2 -Wall -Wextra (and `flags`)
+// into a shared object (no warning, under 30 s) and loads it; null on failure
+void* compile_and_load(const eldyn::symbolic::GeneratedCode& code, double generate,
+                       const std::string& flags = "") {
   const std::string& name = code.name;
   const fs::path dir = scratch() / name;
   fs::create_directories(dir);
   std::ofstream(dir / (name + ".h")) << code.header;
   std::ofstream(dir / (name + ".cpp")) << code.source;
   const fs::path so = dir / ("lib" + name + ".so"), log = dir / "gxx.log";
-  const std::string cmd = "g++ -O2 -std=c++17 -shared -fPIC -Wall -Wextra -o " +
+  const std::string cmd = "g++ -O2 -std=c++17 -shared -fPIC -Wall -Wextra " + flags + " -o " +
                           quote(so.string()) + " " + quote((dir / (name + ".cpp")).string()) +
                           " >" + quote(log.string()) + " 2>&1";
   const auto t1 = std::chrono::steady_clock::now();
   const int rc = std::system(cmd.c_str());
   const double compile = seconds_since(t1);
   std::cout << "[codegen] " << name << " (n = " << code.n << "): generated in " << generate
-            << " s, g++ -O2 " << compile << " s;";
+            << " s, g++ -O2 " << flags << (flags.empty() ? "" : " ") << compile << " s;";
   for (const auto& f : code.functions)
     std::cout << " " << f.name.substr(name.size() + 1) << " " << f.ops.adds << "+/" << f.ops.muls
               << "*";
@@ -80,16 +81,16 @@ void* compile_and_load(const eldyn::symbolic::GeneratedCode& code, double genera
   return handle;
 }
 
-// generates `name` for the model, compiles it with g++ -O2 and loads it
+// generates `name` for the model, compiles it with g++ -O2 (and `flags`) and loads it
 bool build(const eldyn::Model& model, const std::string& name, Library& lib,
            eldyn::symbolic::Source source = eldyn::symbolic::Source::cheaper,
-           bool closed_form_dynamics = true) {
+           bool closed_form_dynamics = true, const std::string& flags = "") {
   const auto t0 = std::chrono::steady_clock::now();
   eldyn::symbolic::DerivationOptions opt;
   opt.closed_form_dynamics = closed_form_dynamics;
   const eldyn::symbolic::Derivation d = eldyn::symbolic::derive(model, opt);
   const eldyn::symbolic::GeneratedCode code = eldyn::symbolic::generate_cpp(model, d, name, source);
-  lib.handle = compile_and_load(code, seconds_since(t0));
+  lib.handle = compile_and_load(code, seconds_since(t0), flags);
   if (!lib.handle) return false;
   const auto sym = [&](const char* what) {
     void* p = dlsym(lib.handle, (name + "_" + what).c_str());
@@ -194,6 +195,37 @@ TEST(Codegen, GeneratedCodeAgreesWithTheTextbookPathOnEveryBundledModel) {
     ASSERT_TRUE(build(model, name, lib)) << file;
     expect_agrees(model, lib, 1000, seed++, file);
   }
+}
+
+// With g++ on x86-64 every function is cloned per instruction set (x86-64-v4, -v3, plain) and
+// bound by the loader (an ifunc symbol); -DELDYN_CODEGEN_NO_CLONES and -march=native build one
+// function each. All three agree with the textbook path.
+TEST(Codegen, InstructionSetClonesAndSingleBuildsAgree) {
+  const eldyn::Model model = eldyn::load_model(std::string(ELDYN_MODELS_DIR) + "/puma560.yaml");
+  const auto ifuncs = [](const std::string& name) {
+    const fs::path so = scratch() / name / ("lib" + name + ".so"), out = scratch() / "nm.txt";
+    const std::string cmd = "nm -D --defined-only " + quote(so.string()) + " >" +
+                            quote(out.string()) + " 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(out);
+    std::istringstream lines(slurp(out));
+    int count = 0;
+    for (std::string address, type, symbol; lines >> address >> type >> symbol;)
+      count += type == "i" && symbol.rfind(name + "_", 0) == 0;
+    return count;
+  };
+  const std::pair<const char*, const char*> builds[] = {
+      {"puma_clones", ""},
+      {"puma_one", "-DELDYN_CODEGEN_NO_CLONES"},
+      {"puma_native", "-march=native"}};
+  for (const auto& [name, flags] : builds) {
+    Library lib;
+    ASSERT_TRUE(build(model, name, lib, eldyn::symbolic::Source::cheaper, true, flags)) << name;
+    expect_agrees(model, lib, 200, 5300, name);
+  }
+#if defined(__x86_64__)
+  EXPECT_EQ(ifuncs("puma_clones"), 6);  // the six functions, each bound by the loader
+#endif
+  (void)ifuncs;
 }
 
 TEST(Codegen, GeneratedCodeAgreesWithTheTextbookPathOnRandomRobots) {
