@@ -57,10 +57,13 @@ TEST(Aba, AgreesWithTheTextbookPathOnRandomRobots) {
 // articulated inertia vanished rather than return inf or NaN; elsewhere they are finite.
 TEST(Aba, SingularMassMatrixIsANumericalErrorNamingTheJoint) {
   eldyn::ModelBuilder b("singular");
-  b.add_link({.name = "l1", .parent = "world",
+  b.add_link({.name = "l1",
+              .parent = "world",
               .joint = {.name = "j1", .type = eldyn::JointKind::revolute}});
-  b.add_link({.name = "l2", .parent = "l1",
-              .joint = {.name = "j2", .type = eldyn::JointKind::revolute,
+  b.add_link({.name = "l2",
+              .parent = "l1",
+              .joint = {.name = "j2",
+                        .type = eldyn::JointKind::revolute,
                         .axis = Eigen::Vector3d::UnitX()},
               .inertia = {1.0, {0, 0, 1}, Eigen::Matrix3d::Zero()}});
   const eldyn::Model model = b.build();

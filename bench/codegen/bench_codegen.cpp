@@ -10,9 +10,10 @@
 // impl: "generated" (g++ -O2, as docs/derive.md compiles it: each function cloned for
 // x86-64-v4, -v3 and x86-64, the loader binding the CPU's), "generated_x86" (the same code
 // with -DELDYN_CODEGEN_NO_CLONES: plain x86-64 only), "generated_native" (-O2 -march=native)
-// and "eldyn" (the library as the README builds it: the kernel variant the CPU gets). Before timing, every generated function is checked against eldyn at
-// the 64 states (max relative difference printed; above 1e-9 the run fails).
-// bench/codegen/report.py turns the JSON into the table of ratios and operation counts.
+// and "eldyn" (the library as the README builds it: the kernel variant the CPU gets). Before
+// timing, every generated function is checked against eldyn at the 64 states (max relative
+// difference printed; above 1e-9 the run fails). bench/codegen/report.py turns the JSON into the
+// table of ratios and operation counts.
 #include <benchmark/benchmark.h>
 
 #include <cmath>

@@ -10,7 +10,6 @@
 #include <eldyn/recursive/jacobians.hpp>
 #include <eldyn/recursive/minv.hpp>
 #include <eldyn/recursive/rnea.hpp>
-
 #include <iomanip>
 #include <sstream>
 

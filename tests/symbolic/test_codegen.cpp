@@ -204,8 +204,8 @@ TEST(Codegen, InstructionSetClonesAndSingleBuildsAgree) {
   const eldyn::Model model = eldyn::load_model(std::string(ELDYN_MODELS_DIR) + "/puma560.yaml");
   const auto ifuncs = [](const std::string& name) {
     const fs::path so = scratch() / name / ("lib" + name + ".so"), out = scratch() / "nm.txt";
-    const std::string cmd = "nm -D --defined-only " + quote(so.string()) + " >" +
-                            quote(out.string()) + " 2>&1";
+    const std::string cmd =
+        "nm -D --defined-only " + quote(so.string()) + " >" + quote(out.string()) + " 2>&1";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(out);
     std::istringstream lines(slurp(out));
     int count = 0;
@@ -213,10 +213,9 @@ TEST(Codegen, InstructionSetClonesAndSingleBuildsAgree) {
       count += type == "i" && symbol.rfind(name + "_", 0) == 0;
     return count;
   };
-  const std::pair<const char*, const char*> builds[] = {
-      {"puma_clones", ""},
-      {"puma_one", "-DELDYN_CODEGEN_NO_CLONES"},
-      {"puma_native", "-march=native"}};
+  const std::pair<const char*, const char*> builds[] = {{"puma_clones", ""},
+                                                        {"puma_one", "-DELDYN_CODEGEN_NO_CLONES"},
+                                                        {"puma_native", "-march=native"}};
   for (const auto& [name, flags] : builds) {
     Library lib;
     ASSERT_TRUE(build(model, name, lib, eldyn::symbolic::Source::cheaper, true, flags)) << name;
