@@ -463,18 +463,23 @@ Derivation derive(const Model& model, const DerivationOptions& options) {
     const Vec3 Rc = mul(d, d.R[u], d.com[u]);
     for (int r = 0; r < 3; ++r) d.p_c[u][r] = d.reduce(o[r] + Rc[r]);
   }
-  // the centre-of-mass Jacobians, root frame (what the report shows)
+  // the centre-of-mass Jacobians, root frame (what the report shows). Joint v's column of body
+  // u, z_v x (p_c,u - o_v), is formed as R_v (a_v x x_vu): x_vu = R_v^T (p_c,u - o_v), the
+  // centre of mass in body v's axes, carried up from x_uu = c_u by x_pu = p_v + R_v,local x_vu,
+  // holds only the joints between v and u, so R_v multiplies it without anything to cancel (the
+  // root-frame difference p_c,u - o_v held all of u's joints, and its product with z_v
+  // cancelled down: 150 s and more for a gripper 10 joints deep, against 0.4 s for the rest of
+  // the kinematics). The same polynomials either way, after reduce.
   d.Jv.assign(N, ExMatrix(3, std::vector<ex>(N, ex(0))));
   d.Jw = d.Jv;
   for (int i = 0; i < n; ++i) {
     const size_t u = static_cast<size_t>(i);
+    Vec3 x_vu = d.com[u];
     for (int k = i; k >= 0; k = model.parent(k)) {
       const size_t v = static_cast<size_t>(k);
       Vec3 lin, ang = zero3();
       if (d.types[v] == JointType::revolute) {
-        Vec3 r;
-        for (int x = 0; x < 3; ++x) r[x] = d.p_c[u][x] - d.o[v][x];
-        lin = cross(d, d.z[v], r);
+        lin = mul(d, d.R[v], cross(d, d.axis[v], x_vu));
         ang = d.z[v];
       } else {
         lin = d.z[v];
@@ -483,6 +488,9 @@ Derivation derive(const Model& model, const DerivationOptions& options) {
         d.Jv[u][static_cast<size_t>(x)][v] = lin[x];
         d.Jw[u][static_cast<size_t>(x)][v] = ang[x];
       }
+      // x_pu = p_v + R_v,local x_vu: the centre of mass in the parent's axes
+      const Vec3 Rx = mul(d, R_local[v], x_vu);
+      for (int x = 0; x < 3; ++x) x_vu[x] = d.reduce(d.p_local[v][x] + Rx[x]);
     }
   }
   // M = sum_i m_i J_v,i^T J_v,i + J_w,i^T R_i I_i R_i^T J_w,i + diag(rotor inertia), summed
