@@ -488,6 +488,7 @@ Derivation derive(const Model& model, const DerivationOptions& options) {
         d.Jv[u][static_cast<size_t>(x)][v] = lin[x];
         d.Jw[u][static_cast<size_t>(x)][v] = ang[x];
       }
+      if (model.parent(k) < 0) break;
       // x_pu = p_v + R_v,local x_vu: the centre of mass in the parent's axes
       const Vec3 Rx = mul(d, R_local[v], x_vu);
       for (int x = 0; x < 3; ++x) x_vu[x] = d.reduce(d.p_local[v][x] + Rx[x]);
