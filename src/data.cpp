@@ -55,11 +55,11 @@ Data::Data(const Model& model)
       M(Eigen::MatrixXd::Zero(n, n)),
       C(Eigen::MatrixXd::Zero(n, n)),
       Mdot(Eigen::MatrixXd::Zero(n, n)),
-
       g(Eigen::VectorXd::Zero(n)),
       tau_f(Eigen::VectorXd::Zero(n)),
       tau(Eigen::VectorXd::Zero(n)),
       qdd(Eigen::VectorXd::Zero(n)),
+      p(Eigen::VectorXd::Zero(n)),
       Cqd(Eigen::VectorXd::Zero(n)),
       b(Eigen::VectorXd::Zero(n)),
       CTqd(Eigen::VectorXd::Zero(n)),
@@ -71,7 +71,6 @@ Data::Data(const Model& model)
       I_world(static_cast<size_t>(model.num_bodies()), Eigen::Matrix3d::Zero()),
       Jv(static_cast<size_t>(model.num_bodies()), Matrix3X::Zero(3, n)),
       Jw(static_cast<size_t>(model.num_bodies()), Matrix3X::Zero(3, n)),
-
       llt(n),
       J6(Matrix6X::Zero(6, n)),
       tmp_n(Eigen::VectorXd::Zero(n)),
@@ -79,7 +78,7 @@ Data::Data(const Model& model)
       structure_(model.coupling_ ? std::shared_ptr<const void>(model.coupling_)
                                  : std::shared_ptr<const void>(model.tree_)),
       work_(std::make_unique<detail::Workspace>(n)),
-      mimic_(model.has_mimic_joints() ? std::make_unique<detail::MimicWork>(model) : nullptr) {}
+      mimic_(model.coupling_ ? std::make_unique<detail::MimicWork>(model) : nullptr) {}
 
 void Data::reserve_christoffel() {
   reserve_tensor(christoffel, n, "the Christoffel symbols");

@@ -2,20 +2,18 @@
 #include <eldyn/error.hpp>
 #include <eldyn/friction.hpp>
 
-#include "mimic.hpp"
+#include "front_door.hpp"
 
 namespace eldyn {
 
 void friction_torque(const Model& model, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> tau_f) {
-  check_vector("qd", qd, model.n());
-  if (tau_f.size() != model.n())
-    throw ArgumentError("tau_f: expected " + std::to_string(model.n()) + " values, got " +
-                        std::to_string(tau_f.size()));
-  if (model.has_mimic_joints()) [[unlikely]]
-    return mimic::friction_torque(model, qd, tau_f);
-  for (int i = 0; i < model.n(); ++i) {
-    tau_f[i] = friction_torque(model.body(i).friction, qd[i]);
-  }
+  // tau_f,i = tau_f(qd_i), joint by joint; coupled joints: mimic.hpp
+  detail::run_without_data_or(
+      model,
+      [](const Model& m, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> tau_f) {
+        for (int i = 0; i < m.n(); ++i) tau_f[i] = friction_torque(m.body(i).friction, qd[i]);
+      },
+      mimic::friction_torque, detail::Qd{qd}, detail::VectorOut{"tau_f", tau_f});
 }
 
 const char* to_string(CoulombLaw law) {

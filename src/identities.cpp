@@ -152,6 +152,11 @@ bool passes(const Property& p, const Measurement& m) {
   return p.lower_bound ? m.error > m.tolerance : m.error <= m.tolerance;
 }
 
+double smallest_eigenvalue(const Eigen::MatrixXd& M) {
+  if (M.size() == 0 || !M.allFinite()) return kNaN;
+  return Eigen::SelfAdjointEigenSolver<MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues()(0);
+}
+
 double mass_matrix_asymmetry(const Model& model, Data& data, const State& state, Path path) {
   const Quantities x = evaluate(model, data, StateRef(state), path);
   if (!x.finite()) return kNaN;
@@ -164,7 +169,7 @@ double mass_matrix_smallest_eigenvalue(const Model& model, Data& data, const Sta
   if (!x.finite()) return kNaN;
   if (Eigen::LLT<MatrixXd>(x.M).info() != Eigen::Success)
     return -std::numeric_limits<double>::infinity();
-  return Eigen::SelfAdjointEigenSolver<MatrixXd>(x.M, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  return smallest_eigenvalue(x.M);
 }
 
 double skew_symmetry_error(const Model& model, Data& data, const State& state, Path path) {

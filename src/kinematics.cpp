@@ -4,8 +4,8 @@
 #include <eldyn/kinematics.hpp>
 
 #include "algebra/joint.hpp"
+#include "front_door.hpp"
 #include "kinematics_detail.hpp"
-#include "mimic.hpp"
 
 namespace eldyn {
 namespace {
@@ -23,45 +23,7 @@ Eigen::Vector3d angular_column(const Model& model, const Data& data, int k) {
   return joint::angular_rate(model.body(k).joint_type, data.axis_world[static_cast<size_t>(k)]);
 }
 
-// The checks of a point Jacobian query: data of this model, body index, J of 6 x n.
-void check_point_query(const Model& model, const Data& data, int body,
-                       const Eigen::Ref<Matrix6X>& J) {
-  check_data(model, data);
-  check_index("body", body, model.num_bodies());
-  if (J.cols() != model.n())
-    throw ArgumentError("J: expected 6 x " + std::to_string(model.n()) + ", got 6 x " +
-                        std::to_string(J.cols()));
-}
-
 }  // namespace
-
-void forward_kinematics(const Model& model, Data& data, const VectorRef& q) {
-  check_data(model, data);
-  check_vector("q", q, model.n());
-  if (model.has_mimic_joints()) [[unlikely]]
-    return mimic::forward_kinematics(model, data, q);
-  for (int i = 0; i < model.num_bodies(); ++i) {
-    const Body& b = model.body(i);
-    const size_t s = static_cast<size_t>(i);
-    // X_0i = X_0,parent * X_tree,i * X_J(q_i)
-    const Pose X =
-        (b.parent < 0 ? b.placement : data.X_world[static_cast<size_t>(b.parent)] * b.placement) *
-        joint::joint_motion(b.joint_type, b.axis, q[i]);
-    data.X_world[s] = X;
-    // z_i = R_i a_i,  p_c,i = X_0i c_i,  R_i I_i R_i^T
-    data.axis_world[s] = X.linear() * b.axis;
-    data.com_world[s] = X * b.inertia.com;
-    data.I_world[s] = X.linear() * b.inertia.inertia * X.linear().transpose();
-  }
-}
-
-Pose frame_pose(const Model& model, Data& data, const VectorRef& q, int frame) {
-  check_index("frame", frame, static_cast<long>(model.frames().size()));
-  forward_kinematics(model, data, q);
-  const Frame& f = model.frames()[static_cast<size_t>(frame)];
-  if (f.body < 0) return f.pose;
-  return data.X_world[static_cast<size_t>(f.body)] * f.pose;
-}
 
 std::vector<int> tip_frames(const Model& model) {
   // the leaf bodies: no body has them as parent
@@ -94,6 +56,22 @@ std::vector<int> tip_frames(const Model& model) {
 
 namespace detail {
 
+void forward_kinematics(const Model& model, Data& data, const VectorRef& q) {
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const Body& b = model.body(i);
+    const size_t s = static_cast<size_t>(i);
+    // X_0i = X_0,parent * X_tree,i * X_J(q_i)
+    const Pose X =
+        (b.parent < 0 ? b.placement : data.X_world[static_cast<size_t>(b.parent)] * b.placement) *
+        joint::joint_motion(b.joint_type, b.axis, q[i]);
+    data.X_world[s] = X;
+    // z_i = R_i a_i,  p_c,i = X_0i c_i,  R_i I_i R_i^T
+    data.axis_world[s] = X.linear() * b.axis;
+    data.com_world[s] = X * b.inertia.com;
+    data.I_world[s] = X.linear() * b.inertia.inertia * X.linear().transpose();
+  }
+}
+
 void com_jacobians(const Model& model, Data& data) {
   for (int i = 0; i < model.n(); ++i) {
     const size_t s = static_cast<size_t>(i);
@@ -116,26 +94,16 @@ void point_jacobian(const Model& model, const Data& data, int body, const Eigen:
   }
 }
 
-}  // namespace detail
-
-void frame_jacobian(const Model& model, Data& data, const VectorRef& q, int frame,
-                    Eigen::Ref<Matrix6X> J, ReferenceFrame rf) {
-  check_index("frame", frame, static_cast<long>(model.frames().size()));
-  if (model.has_mimic_joints()) {
-    check_point_query(model, data, 0, J);
-    check_vector("q", q, model.n());
-    return mimic::frame_jacobian(model, data, q, frame, J, rf);
-  }
-  forward_kinematics(model, data, q);
+// the velocity of the frame's origin o, in the reference frame rf
+void frame_jacobian(const Model& model, const Data& data, int frame, Eigen::Ref<Matrix6X> J,
+                    ReferenceFrame rf) {
   const Frame& f = model.frames()[static_cast<size_t>(frame)];
   if (f.body < 0) {  // a frame on the fixed root does not move
-    check_point_query(model, data, 0, J);
     J.setZero();
     return;
   }
-  // the velocity of the frame's origin o in the root axes
   const Pose X = data.X_world[static_cast<size_t>(f.body)] * f.pose;
-  detail::point_jacobian(model, data, f.body, X.translation(), J);
+  point_jacobian(model, data, f.body, X.translation(), J);
   if (rf == ReferenceFrame::world) {
     // the point at the root origin moving with the frame: v_0 = v_o - w x o
     for (int j = 0; j < model.n(); ++j)
@@ -149,8 +117,6 @@ void frame_jacobian(const Model& model, Data& data, const VectorRef& q, int fram
     }
   }
 }
-
-namespace detail {
 
 void point_jacobian_derivative(const Model& model, const Data& data, int body,
                                const Eigen::Vector3d& p_world, int k, Eigen::Ref<Matrix6X> dJ) {
@@ -193,51 +159,88 @@ void point_jacobian_dot(const Model& model, const Data& data, int body,
 
 }  // namespace detail
 
-// --- the public queries: the checks, the kinematics at q, then the step ---
+// --- the public queries: one description each for the front door (front_door.hpp) ---
+
+using detail::BodyIndex, detail::CoordinateIndex, detail::FrameIndex, detail::JacobianOut,
+    detail::Kinematics, detail::Q, detail::Qd;
+
+void forward_kinematics(const Model& model, Data& data, const VectorRef& q) {
+  // X_0i = X_0,parent X_tree,i X_J(q_i), body by body
+  detail::run<Kinematics>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q) { detail::forward_kinematics(m, d, q); }, Q{q});
+}
+
+Pose frame_pose(const Model& model, Data& data, const VectorRef& q, int frame) {
+  check_index("frame", frame, static_cast<long>(model.frames().size()));
+  forward_kinematics(model, data, q);
+  const Frame& f = model.frames()[static_cast<size_t>(frame)];
+  if (f.body < 0) return f.pose;
+  return data.X_world[static_cast<size_t>(f.body)] * f.pose;
+}
 
 void com_jacobians(const Model& model, Data& data, const VectorRef& q) {
-  if (model.has_mimic_joints()) {
-    check_data(model, data);
-    check_vector("q", q, model.n());
-    return mimic::com_jacobians(model, data, q);
-  }
-  forward_kinematics(model, data, q);
-  detail::com_jacobians(model, data);
+  // J_v,i and J_w,i of every body
+  detail::run<Kinematics, detail::Columns<&Data::Jv>, detail::Columns<&Data::Jw>>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q) {
+        detail::forward_kinematics(m, d, q);
+        detail::com_jacobians(m, d);
+      },
+      Q{q});
 }
 
 void point_jacobian(const Model& model, Data& data, const VectorRef& q, int body,
                     const Eigen::Vector3d& p_world, Eigen::Ref<Matrix6X> J) {
-  check_point_query(model, data, body, J);
-  if (model.has_mimic_joints()) [[unlikely]] {
-    check_vector("q", q, model.n());  // (forward_kinematics checks it on the other path)
-    return mimic::point_jacobian(model, data, q, body, p_world, J);
-  }
-  forward_kinematics(model, data, q);
-  detail::point_jacobian(model, data, body, p_world, J);
+  // the columns of the joints that support body
+  detail::run<Kinematics>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, int body, const Eigen::Vector3d& p,
+         Eigen::Ref<Matrix6X> J) {
+        detail::forward_kinematics(m, d, q);
+        detail::point_jacobian(m, d, body, p, J);
+      },
+      Q{q}, BodyIndex{body}, p_world, JacobianOut{"J", J});
+}
+
+void frame_jacobian(const Model& model, Data& data, const VectorRef& q, int frame,
+                    Eigen::Ref<Matrix6X> J, ReferenceFrame rf) {
+  // the frame's origin's point Jacobian, in rf
+  detail::run<Kinematics>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, int frame, Eigen::Ref<Matrix6X> J,
+         ReferenceFrame rf) {
+        detail::forward_kinematics(m, d, q);
+        detail::frame_jacobian(m, d, frame, J, rf);
+      },
+      Q{q}, FrameIndex{frame}, JacobianOut{"J", J}, rf);
 }
 
 void point_jacobian_derivative(const Model& model, Data& data, const VectorRef& q, int body,
                                const Eigen::Vector3d& p_world, int k, Eigen::Ref<Matrix6X> dJ) {
-  check_point_query(model, data, body, dJ);
-  check_index("k", k, model.n());
-  if (model.has_mimic_joints()) [[unlikely]] {
-    check_vector("q", q, model.n());  // (forward_kinematics checks it on the other path)
-    return mimic::point_jacobian_derivative(model, data, q, body, p_world, k, dJ);
-  }
-  forward_kinematics(model, data, q);
-  detail::point_jacobian_derivative(model, data, body, p_world, k, dJ);
+  // dJ/dq_k analytically; coupled joints: mimic.hpp
+  detail::run_or(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, int body, const Eigen::Vector3d& p, int k,
+         Eigen::Ref<Matrix6X> dJ) {
+        detail::forward_kinematics(m, d, q);
+        detail::point_jacobian_derivative(m, d, body, p, k, dJ);
+      },
+      mimic::point_jacobian_derivative, Q{q}, BodyIndex{body}, p_world, CoordinateIndex{"k", k},
+      JacobianOut{"dJ", dJ});
 }
 
 void point_jacobian_dot(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
                         int body, const Eigen::Vector3d& p_world, Eigen::Ref<Matrix6X> Jdot) {
-  check_point_query(model, data, body, Jdot);
-  check_vector("qd", qd, model.n());
-  if (model.has_mimic_joints()) [[unlikely]] {
-    check_vector("q", q, model.n());  // (forward_kinematics checks it on the other path)
-    return mimic::point_jacobian_dot(model, data, q, qd, body, p_world, Jdot);
-  }
-  forward_kinematics(model, data, q);
-  detail::point_jacobian_dot(model, data, body, p_world, qd, Jdot);
+  // dJ/dt = sum_k dJ/dq_k qd_k
+  detail::run<Kinematics>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, const auto& qd, int body, const Eigen::Vector3d& p,
+         Eigen::Ref<Matrix6X> Jdot) {
+        detail::forward_kinematics(m, d, q);
+        detail::point_jacobian_dot(m, d, body, p, qd, Jdot);
+      },
+      Q{q}, Qd{qd}, BodyIndex{body}, p_world, JacobianOut{"Jdot", Jdot});
 }
 
 }  // namespace eldyn

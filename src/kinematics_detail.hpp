@@ -3,16 +3,23 @@
 #pragma once
 
 #include <eldyn/data.hpp>
+#include <eldyn/kinematics.hpp>
 #include <eldyn/model.hpp>
 #include <eldyn/types.hpp>
 
 namespace eldyn::detail {
 
+/// data.X_world, axis_world, com_world, I_world of every body at q.
+void forward_kinematics(const Model& model, Data& data, const VectorRef& q);
 /// data.Jv, data.Jw of every body. @pre forward_kinematics.
 void com_jacobians(const Model& model, Data& data);
 /// The geometric Jacobian of p_world fixed to `body` (6 x n). @pre forward_kinematics.
 void point_jacobian(const Model& model, const Data& data, int body, const Eigen::Vector3d& p_world,
                     Eigen::Ref<Matrix6X> J);
+/// The geometric Jacobian of a frame's origin in the reference frame rf (6 x n).
+/// @pre forward_kinematics.
+void frame_jacobian(const Model& model, const Data& data, int frame, Eigen::Ref<Matrix6X> J,
+                    ReferenceFrame rf);
 /// dJ/dq_k of that Jacobian. @pre forward_kinematics.
 void point_jacobian_derivative(const Model& model, const Data& data, int body,
                                const Eigen::Vector3d& p_world, int k, Eigen::Ref<Matrix6X> dJ);

@@ -2,13 +2,15 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <eldyn/data.hpp>
 #include <eldyn/error.hpp>
 #include <eldyn/model_builder.hpp>
+#include <eldyn/recursive/mass_matrix.hpp>
 #include <functional>
 #include <map>
 #include <sstream>
 
-#include "recursive/kernels.hpp"
+#include "recursive/tree.hpp"
 
 namespace eldyn {
 namespace {
@@ -223,8 +225,8 @@ Model ModelBuilder::build(const BuildOptions& options) const {
                            // checked, so its problems come with M's
   const std::vector<std::vector<int>> children =
       check_links(options, length, model.warnings_, problems, nonphysical);
+  place_links(children, options, model, problems);
   if (problems.size() > nonphysical) throw ModelError(lines(problems));
-  place_links(children, options, model);
   if (model.num_bodies() == 0) throw ModelError(source_ + ": the model has no moving joint");
   const int nb = model.num_bodies();
   model.tree_ = std::make_shared<const detail::Tree>(detail::build_tree(model.bodies_));
@@ -253,51 +255,69 @@ std::vector<std::vector<int>> ModelBuilder::check_links(const BuildOptions& opti
                                                         std::vector<std::string>& problems,
                                                         size_t& nonphysical) const {
   const std::string src = source_ + ": ";
-  // names are unique, parents exist: children lists in insertion order (last entry: the root)
-  std::map<std::string, int> index;
-  for (size_t l = 0; l < links_.size(); ++l) {
-    const LinkSpec& link = links_[l];
-    if (link.name.empty()) throw ModelError(src + "a link has an empty name");
-    if (link.name == root_ || !index.emplace(link.name, static_cast<int>(l)).second)
-      throw ModelError(src + element_of(link) + ": link name is used twice");
-  }
+  const std::map<std::string, int> index = link_index(problems);
+  // children lists in insertion order (last entry: the root); a link whose parent is unknown
+  // is left out of them (and so not reported again as disconnected)
   std::map<std::string, int> joint_names;
   std::vector<std::vector<int>> children(links_.size() + 1);
   for (size_t l = 0; l < links_.size(); ++l) {
     const LinkSpec& link = links_[l];
     if (!joint_names.emplace(link.joint.name, 0).second)
-      throw ModelError(src + joint_element(link) + ": joint name is used twice");
+      problems.push_back(src + joint_element(link) + ": joint name is used twice");
     int p = static_cast<int>(links_.size());
     if (link.parent != root_) {
-      auto it = index.find(link.parent);
+      const auto it = index.find(link.parent);
       if (it == index.end())
-        throw ModelError(src + joint_element(link) + ": parent link '" + link.parent +
-                         "' does not exist");
-      p = it->second;
+        problems.push_back(src + joint_element(link) + ": parent link '" + link.parent +
+                           "' does not exist");
+      p = it == index.end() ? -1 : it->second;
     }
-    children[static_cast<size_t>(p)].push_back(static_cast<int>(l));
-    // the joint's and the inertia's problems, collected
-    try {
-      check_joint(src + joint_element(link), link.joint);
-    } catch (const ModelError& e) {
-      problems.push_back(e.what());
-    }
-    const InertiaVerdict v = check_inertia(link.inertia, length);
-    if (!v.fatal.empty()) problems.push_back(src + element_of(link) + ": " + v.fatal);
-    if (v.nonphysical.empty()) continue;
-    const std::string msg = src + element_of(link) + ": " + v.nonphysical;
-    if (!(options.allow_nonphysical_inertia || link.allow_nonphysical_inertia)) {
-      problems.push_back(
-          msg + " (to accept it knowingly: " + allow_nonphysical_option(options.vocabulary) + ")");
-      ++nonphysical;
-    } else
-      warnings.push_back(msg + "; accepted as published");
+    if (p >= 0) children[static_cast<size_t>(p)].push_back(static_cast<int>(l));
+    check_link(link, options, length, warnings, problems, nonphysical);
   }
   return children;
 }
 
+std::map<std::string, int> ModelBuilder::link_index(std::vector<std::string>& problems) const {
+  // every link name non-empty and unique: the first link of a name is the one indexed
+  const std::string src = source_ + ": ";
+  std::map<std::string, int> index;
+  for (size_t l = 0; l < links_.size(); ++l) {
+    const LinkSpec& link = links_[l];
+    if (link.name.empty())
+      problems.push_back(src + "a link has an empty name");
+    else if (link.name == root_ || !index.emplace(link.name, static_cast<int>(l)).second)
+      problems.push_back(src + element_of(link) + ": link name is used twice");
+  }
+  return index;
+}
+
+void ModelBuilder::check_link(const LinkSpec& link, const BuildOptions& options, double length,
+                              std::vector<std::string>& warnings,
+                              std::vector<std::string>& problems, size_t& nonphysical) const {
+  // the joint's and the inertia's problems, collected
+  const std::string src = source_ + ": ";
+  try {
+    check_joint(src + joint_element(link), link.joint);
+  } catch (const ModelError& e) {
+    problems.push_back(e.what());
+  }
+  const InertiaVerdict v = check_inertia(link.inertia, length);
+  if (!v.fatal.empty()) problems.push_back(src + element_of(link) + ": " + v.fatal);
+  if (v.nonphysical.empty()) return;
+  const std::string msg = src + element_of(link) + ": " + v.nonphysical;
+  if (!(options.allow_nonphysical_inertia || link.allow_nonphysical_inertia)) {
+    problems.push_back(
+        msg + " (to accept it knowingly: " + allow_nonphysical_option(options.vocabulary) + ")");
+    ++nonphysical;
+  } else {
+    warnings.push_back(msg + "; accepted as published");
+  }
+}
+
 void ModelBuilder::place_links(const std::vector<std::vector<int>>& children,
-                               const BuildOptions& options, Model& model) const {
+                               const BuildOptions& options, Model& model,
+                               std::vector<std::string>& problems) const {
   // depth-first walk from the root: a moving joint starts a new body, a fixed joint welds the
   // link to the body of its parent (owner), lumping its inertia there
   struct Placed {
@@ -328,11 +348,57 @@ void ModelBuilder::place_links(const std::vector<std::vector<int>>& children,
     }
   };
   visit(static_cast<int>(links_.size()));
+  // a link the walk did not reach (below an unknown parent: reported already)
   for (size_t l = 0; l < links_.size(); ++l)
-    if (!visited[l])
-      throw ModelError(source_ + ": " + element_of(links_[l]) + ": not connected to the root '" +
-                       root_ + "' (a loop or a second root)");
+    if (!visited[l] && is_parent_known(links_[l]))
+      problems.push_back(source_ + ": " + element_of(links_[l]) + ": not connected to the root '" +
+                         root_ + "' (a loop or a second root)");
 }
+
+bool ModelBuilder::is_parent_known(const LinkSpec& link) const {
+  // up the chain of parents by name: the root reached, or a loop (reported as such) is known;
+  // a name no link has is not (that link's problem is reported already)
+  const LinkSpec* at = &link;
+  for (size_t step = 0; step <= links_.size(); ++step) {
+    if (at->parent == root_) return true;
+    const auto it = std::find_if(links_.begin(), links_.end(),
+                                 [&](const LinkSpec& l) { return l.name == at->parent; });
+    if (it == links_.end()) return false;
+    at = &*it;
+  }
+  return true;
+}
+
+namespace {
+
+// From the mimic joint `at` up its chain of masters to the independent joint it ends on (left
+// in `at`), multiplying out q = gain q_master + offset; what is wrong with the chain, or "".
+std::string follow_mimics(const std::map<std::string, const JointSpec*>& spec,
+                          const std::map<std::string, int>& body, const JointSpec*& at,
+                          double& gain, double& offset) {
+  const std::string first_master = at->mimic;
+  std::vector<std::string> chain;
+  while (!at->mimic.empty()) {
+    chain.push_back(at->name);
+    offset += gain * at->mimic_offset;
+    gain *= at->mimic_multiplier;
+    const auto next = spec.find(at->mimic);
+    if (std::find(chain.begin(), chain.end(), at->mimic) != chain.end())
+      return "mimics '" + first_master + "', and the chain of mimic joints " + quoted_list(chain) +
+             " closes on itself: none of them is a coordinate";
+    if (next == spec.end())
+      return "mimics '" + at->mimic +
+             "', which is not a joint of the model (missing, or dropped by the root or the tips)";
+    if (!body.count(at->mimic)) return "mimics '" + at->mimic + "', which is a fixed joint";
+    if (!std::isfinite(next->second->mimic_multiplier) ||
+        !std::isfinite(next->second->mimic_offset))
+      return "mimics '" + at->mimic + "', whose multiplier or offset is not finite";
+    at = next->second;
+  }
+  return "";
+}
+
+}  // namespace
 
 void ModelBuilder::resolve_mimics(Model& model, std::vector<std::string>& problems) const {
   // the joint specs by name, the moving bodies by joint name
@@ -364,29 +430,8 @@ void ModelBuilder::resolve_mimics(Model& model, std::vector<std::string>& proble
     }
     // q_j = gain q_k + offset: follow the chain of masters to an independent joint
     double gain = 1, offset = 0;
-    std::vector<std::string> chain;
     const JointSpec* at = &s;
-    std::string problem;
-    while (!at->mimic.empty() && problem.empty()) {
-      chain.push_back(at->name);
-      offset += gain * at->mimic_offset;
-      gain *= at->mimic_multiplier;
-      const auto next = spec.find(at->mimic);
-      if (std::find(chain.begin(), chain.end(), at->mimic) != chain.end())
-        problem = "mimics '" + s.mimic + "', and the chain of mimic joints " + quoted_list(chain) +
-                  " closes on itself: none of them is a coordinate";
-      else if (next == spec.end())
-        problem =
-            "mimics '" + at->mimic +
-            "', which is not a joint of the model (missing, or dropped by the root or the tips)";
-      else if (!body.count(at->mimic))
-        problem = "mimics '" + at->mimic + "', which is a fixed joint";
-      else if (!std::isfinite(next->second->mimic_multiplier) ||
-               !std::isfinite(next->second->mimic_offset))
-        problem = "mimics '" + at->mimic + "', whose multiplier or offset is not finite";
-      else
-        at = next->second;
-    }
+    const std::string problem = follow_mimics(spec, body, at, gain, offset);
     if (!problem.empty()) {
       problems.push_back(src + s.name + "': " + problem);
       continue;
@@ -407,22 +452,18 @@ void ModelBuilder::check_nonsingular(const Model& model, const BuildOptions& opt
                                      std::vector<std::string>& problems) const {
   // M must be non-singular: every joint must move some inertia. Checked at one q inside the
   // limits whose joint angles are not multiples of one another, where no two axes align by
-  // accident; with mimic joints, M = G^T M_bodies G at q_bodies = G q + b.
-  const int n = model.n(), nb = model.num_bodies();
+  // accident.
+  const int n = model.n();
   Eigen::VectorXd q(n);
   for (int i = 0; i < n; ++i) {
     const JointLimits& L = model.coordinate_joint(i).limits;
     q[i] =
         std::clamp(0.3 + 0.17 * i, L.has_position ? L.lower : -1e9, L.has_position ? L.upper : 1e9);
   }
-  // (G only with mimic joints: without, M = M_bodies, and no O(n^3) product for a long chain)
-  const bool mimic = model.has_mimic_joints();
-  const Eigen::MatrixXd G = mimic ? model.coordinate_map() : Eigen::MatrixXd();
-  const Eigen::VectorXd q_bodies = mimic ? Eigen::VectorXd(G * q + model.coordinate_offset()) : q;
-  detail::Workspace w(nb);
-  Eigen::MatrixXd M(nb, nb);
-  kernels::active().mass_matrix(model.tree(), w, q_bodies.data(), M.data());
-  if (mimic) M = G.transpose() * M * G;
+  // M(q) by the recursive path's public front door (with mimic joints: G^T M_b G)
+  Data data(model);
+  recursive::mass_matrix(model, data, q);
+  const Eigen::MatrixXd& M = data.M;
   if (!M.allFinite()) {
     problems.push_back(source_ +
                        ": M(q) overflows double precision: a mass, an inertia or a "

@@ -105,18 +105,9 @@ inline Model random_robot(std::mt19937_64& rng, const RandomRobotOptions& opt = 
 /// A state of the robot (the states the identities are measured at).
 using State = identities::State;
 
-/// A random state: q in the joint limits (or [-pi, pi]), qd and qdd in [-2, 2].
+/// A random state: the library's one sampler (identities::random_state).
 inline State random_state(const Model& model, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> U(-1, 1);
-  State s{Eigen::VectorXd(model.n()), Eigen::VectorXd(model.n()), Eigen::VectorXd(model.n())};
-  for (int i = 0; i < model.n(); ++i) {
-    const JointLimits& L = model.coordinate_joint(i).limits;
-    const double lo = L.has_position ? L.lower : -3.14159, hi = L.has_position ? L.upper : 3.14159;
-    s.q[i] = lo + (hi - lo) * 0.5 * (U(rng) + 1);
-    s.qd[i] = 2 * U(rng);
-    s.qdd[i] = 2 * U(rng);
-  }
-  return s;
+  return identities::random_state(model, rng);
 }
 
 /// ||a - b|| / max(||b||, floor): a relative error that does not blow up at zero.

@@ -57,6 +57,8 @@ class ELDYN_API Data {
   Eigen::VectorXd tau_f;  ///< friction torque tau_f(qd) (n): compute_all, lagrange dynamics
   Eigen::VectorXd tau;    ///< inverse dynamics (n): rnea, lagrange::inverse_dynamics
   Eigen::VectorXd qdd;    ///< forward dynamics (n): aba, lagrange::forward_dynamics
+  /// p = M(q) qd = dK/dqd, the generalized momentum (n): generalized_momentum
+  Eigen::VectorXd p;
 
   // --- recursive path only ---
   Eigen::VectorXd Cqd;   ///< C(q, qd) qd (n): recursive::coriolis_forces
@@ -66,7 +68,6 @@ class ELDYN_API Data {
   /// Joint motion axes in the root frame (6 x n), column j = [v_j; w_j]: w_j the angular
   /// velocity and v_j the velocity of the point at the root origin for unit qd_j; link i's
   /// velocity is the sum of the columns of the joints that support it times qd:
-  /// recursive::jacobians
   /// recursive::jacobians. With mimic joints, column i is the sum of the bodies' columns times
   /// G: J = J_bodies G.
   Matrix6X J;

@@ -6,13 +6,15 @@
 //   eldyn::lagrange::compute_all(model, data, q, qd);            // M, dM, c_ijk, C, Mdot, g
 //
 // The two paths to the same quantities, named alike (docs/architecture.md):
+// each quantity in a header of the same name on both paths (recursive/gravity.hpp and
+// lagrange/gravity.hpp, ...):
 //   recursive::  inverse_dynamics (rnea), mass_matrix (crba), forward_dynamics (aba), gravity,
-//                coriolis_matrix, mass_matrix_dot, christoffel, compute_all, and the
-//                recursive-only coriolis_forces, bias_forces, coriolis_transpose_forces,
-//                mass_matrix_inverse, jacobians, point_jacobian;
+//                coriolis_matrix, mass_matrix_dot, christoffel, generalized_momentum,
+//                compute_all, and the recursive-only coriolis_forces, bias_forces,
+//                coriolis_transpose_forces, mass_matrix_inverse, jacobians, point_jacobian;
 //   lagrange::   inverse_dynamics, mass_matrix, forward_dynamics, gravity, coriolis_matrix,
-//                mass_matrix_dot, christoffel, compute_all, and the textbook-only
-//                mass_matrix_derivatives, kinetic_energy, potential_energy,
+//                mass_matrix_dot, christoffel, generalized_momentum, compute_all, and the
+//                textbook-only mass_matrix_derivatives, kinetic_energy, potential_energy,
 //                generalized_forces, and the other factorization of C,
 //                alternative_coriolis_matrix (factorization.hpp);
 //   identities:: the physical identities as error measures (what `eldyn check` reports).
@@ -39,20 +41,28 @@
 #include <eldyn/io/urdf.hpp>
 #include <eldyn/kinematics.hpp>
 #include <eldyn/lagrange/christoffel.hpp>
+#include <eldyn/lagrange/compute_all.hpp>
+#include <eldyn/lagrange/coriolis.hpp>
 #include <eldyn/lagrange/dynamics.hpp>
 #include <eldyn/lagrange/energy.hpp>
 #include <eldyn/lagrange/factorization.hpp>
+#include <eldyn/lagrange/forward_dynamics.hpp>
+#include <eldyn/lagrange/gravity.hpp>
+#include <eldyn/lagrange/inverse_dynamics.hpp>
 #include <eldyn/lagrange/mass_matrix.hpp>
+#include <eldyn/lagrange/momentum.hpp>
 #include <eldyn/model.hpp>
 #include <eldyn/model_builder.hpp>
-#include <eldyn/recursive/aba.hpp>
 #include <eldyn/recursive/christoffel.hpp>
 #include <eldyn/recursive/compute_all.hpp>
 #include <eldyn/recursive/coriolis.hpp>
-#include <eldyn/recursive/crba.hpp>
+#include <eldyn/recursive/forward_dynamics.hpp>
+#include <eldyn/recursive/gravity.hpp>
+#include <eldyn/recursive/inverse_dynamics.hpp>
 #include <eldyn/recursive/jacobians.hpp>
-#include <eldyn/recursive/minv.hpp>
-#include <eldyn/recursive/rnea.hpp>
+#include <eldyn/recursive/mass_matrix.hpp>
+#include <eldyn/recursive/mass_matrix_inverse.hpp>
+#include <eldyn/recursive/momentum.hpp>
 #include <eldyn/simulation/simulator.hpp>
 #include <eldyn/types.hpp>
 #include <eldyn/wrench.hpp>

@@ -31,8 +31,10 @@
 #include <eldyn/lagrange/factorization.hpp>
 #include <eldyn/model.hpp>
 #include <optional>
+#include <random>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace eldyn::identities {
@@ -47,6 +49,20 @@ ELDYN_API const char* to_string(Path path);
 struct State {
   Eigen::VectorXd q, qd, qdd;
 };
+
+/// The position range a random state draws q_i from: the joint's limits where it has finite
+/// ones, else [-pi, pi] rad (revolute) or [-0.5, 0.5] m (prismatic); limits whose span
+/// overflows (+-1e308) are no limits.
+ELDYN_API std::pair<double, double> position_range(const Body& joint);
+
+/// A random state, the one sampler of `eldyn check`, the derivation report and the tests:
+/// q_i uniform in position_range, qd_i and qdd_i uniform in [-2, 2] (revolute) or [-s, s],
+/// s = min(2, the joint's travel) (prismatic). Deterministic for a given rng state.
+ELDYN_API State random_state(const Model& model, std::mt19937_64& rng);
+
+/// The smallest eigenvalue of the symmetric matrix M (its lower triangle read), by Eigen's
+/// self-adjoint solver; NaN when M is empty or not finite.
+ELDYN_API double smallest_eigenvalue(const Eigen::MatrixXd& M);
 
 /// The error measure of a property at state s on `path`.
 using Measure = double (*)(const Model& model, Data& data, const State& s, Path path);

@@ -37,6 +37,7 @@
 
 #include <eldyn/export.hpp>
 #include <eldyn/model.hpp>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -121,8 +122,13 @@ class ELDYN_API ModelBuilder {
                                             std::vector<std::string>& warnings,
                                             std::vector<std::string>& problems,
                                             size_t& nonphysical) const;
+  std::map<std::string, int> link_index(std::vector<std::string>& problems) const;
+  void check_link(const LinkSpec& link, const BuildOptions& options, double length,
+                  std::vector<std::string>& warnings, std::vector<std::string>& problems,
+                  size_t& nonphysical) const;
   void place_links(const std::vector<std::vector<int>>& children, const BuildOptions& options,
-                   Model& model) const;
+                   Model& model, std::vector<std::string>& problems) const;
+  bool is_parent_known(const LinkSpec& link) const;
   void resolve_mimics(Model& model, std::vector<std::string>& problems) const;
   void check_nonsingular(const Model& model, const BuildOptions& options,
                          std::vector<std::string>& problems) const;

@@ -6,15 +6,13 @@
 #include <eldyn/lagrange/mass_matrix.hpp>
 
 #include "../kinematics_detail.hpp"
-#include "../mimic.hpp"
 #include "detail.hpp"
 
 namespace eldyn::lagrange {
 namespace detail {
 
 void kinematics(const Model& model, Data& data, const VectorRef& q) {
-  check_data(model, data);
-  forward_kinematics(model, data, q);
+  eldyn::detail::forward_kinematics(model, data, q);
   eldyn::detail::com_jacobians(model, data);
 }
 
@@ -70,27 +68,33 @@ void assemble_mass_matrix_derivatives(const Model& model, Data& data) {
   }
 }
 
+void mass_matrix_and_derivatives(const Model& model, Data& data, const VectorRef& q) {
+  kinematics(model, data, q);
+  assemble_mass_matrix(model, data);
+  assemble_mass_matrix_derivatives(model, data);
+}
+
 }  // namespace detail
 
+using eldyn::detail::Q;
+
 void mass_matrix(const Model& model, Data& data, const VectorRef& q) {
-  if (model.has_mimic_joints()) [[unlikely]] {
-    check_data(model, data);
-    check_vector("q", q, model.n());
-    return mimic::lagrange::mass_matrix(model, data, q);
-  }
-  detail::kinematics(model, data, q);
-  detail::assemble_mass_matrix(model, data);
+  // M = sum_i m_i J_v,i^T J_v,i + J_w,i^T I_w,i J_w,i
+  eldyn::detail::run<detail::M>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q) {
+        detail::kinematics(m, d, q);
+        detail::assemble_mass_matrix(m, d);
+      },
+      Q{q});
 }
 
 void mass_matrix_derivatives(const Model& model, Data& data, const VectorRef& q) {
-  if (model.has_mimic_joints()) [[unlikely]] {
-    check_data(model, data);
-    check_vector("q", q, model.n());
-    return mimic::lagrange::mass_matrix_derivatives(model, data, q);
-  }
-  detail::kinematics(model, data, q);
-  detail::assemble_mass_matrix(model, data);
-  detail::assemble_mass_matrix_derivatives(model, data);
+  // dM/dq_k from the analytic dJ/dq_k, and M
+  eldyn::detail::run<detail::M, detail::dM>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q) { detail::mass_matrix_and_derivatives(m, d, q); },
+      Q{q});
 }
 
 }  // namespace eldyn::lagrange

@@ -1,6 +1,6 @@
-// The public functions of the recursive path (include/eldyn/recursive/): each checks its
-// arguments (the Data's model, sizes, finiteness, wrenches) and calls the kernel of the
-// instruction set this CPU runs (kernels.hpp, dispatch.cpp).
+// The public functions of the recursive path (include/eldyn/recursive/): each describes its
+// operation once for the front door (front_door.hpp: the inputs it checks, the Data members it
+// writes) and calls the kernel of the instruction set this CPU runs (kernels.hpp, dispatch.cpp).
 #include <eldyn/friction.hpp>
 #include <eldyn/recursive/aba.hpp>
 #include <eldyn/recursive/christoffel.hpp>
@@ -9,114 +9,125 @@
 #include <eldyn/recursive/crba.hpp>
 #include <eldyn/recursive/jacobians.hpp>
 #include <eldyn/recursive/minv.hpp>
+#include <eldyn/recursive/momentum.hpp>
 #include <eldyn/recursive/rnea.hpp>
-#include <iomanip>
-#include <sstream>
 
-#include "../mimic.hpp"
+#include "../front_door.hpp"
+#include "../pivots.hpp"
 #include "kernels.hpp"
 
 namespace eldyn::recursive {
 namespace {
 
-// The checks every function runs first: data made for model, the state vectors.
-void check_state(const Model& model, const Data& data, const VectorRef& q) {
-  check_data(model, data);
-  check_vector("q", q, model.n());
-}
-void check_state(const Model& model, const Data& data, const VectorRef& q, const VectorRef& qd) {
-  check_state(model, data, q);
-  check_vector("qd", qd, model.n());
-}
+using detail::BodyIndex, detail::Checked, detail::JacobianOut, detail::Q, detail::Qd, detail::Qdd,
+    detail::Wrenches;
+using detail::Columns, detail::Matrix, detail::Tensor, detail::Vector;
 
-// ABA's pivots d_i = S_i^T IA_i S_i + rotor, those of the M = L^T D L it factors implicitly:
-// M(q) is positive definite if and only if every d_i > 0; otherwise qdd and M^-1 would be inf
-// or NaN, so the call says which joint's articulated inertia vanished instead.
-[[noreturn]] void throw_not_positive_definite(const char* what, const Model& model, int i,
-                                              double d) {
-  std::ostringstream s;
-  s << what << ": M(q) is not positive definite at this q (the articulated inertia about joint '"
-    << model.coordinate_joint(i).joint_name << "' is " << std::setprecision(3) << d << ")";
-  throw NumericalError(s.str());
+// the kernel table of this CPU and the workspace of data
+const kernels::Table& K() {
+  return kernels::active();
 }
-void check_pivots(const char* what, const Model& model, const detail::Workspace& w) {
-  for (int i = 0; i < model.n(); ++i)
-    if (!(w.d[i] > 0)) [[unlikely]]
-      throw_not_positive_definite(what, model, i, w.d[i]);
+detail::Workspace& W(Data& data) {
+  return detail::workspace(data);
 }
 
 }  // namespace
 
 void inverse_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
                       const VectorRef& qdd, std::span<const ExternalWrench> wrenches) {
-  check_state(model, data, q, qd);
-  check_vector("qdd", qdd, model.n());
-  check_wrenches(model, wrenches);
-  if (model.has_mimic_joints()) [[unlikely]]
-    return mimic::recursive::inverse_dynamics(model, data, q, qd, qdd, wrenches);
-  kernels::active().inverse_dynamics(model.tree(), detail::workspace(data), model.gravity().data(),
-                                     q.data(), qd.data(), qdd.data(), wrenches, data.tau.data());
+  // tau = RNEA(q, qd, qdd) - sum J^T F
+  detail::run<Vector<&Data::tau>>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, const auto& qd, const auto& qdd, auto f) {
+        K().inverse_dynamics(m.tree(), W(d), m.gravity().data(), q.data(), qd.data(), qdd.data(), f,
+                             d.tau.data());
+      },
+      Q{q}, Qd{qd}, Qdd{qdd}, Wrenches{wrenches});
 }
 
 void gravity(const Model& model, Data& data, const VectorRef& q) {
-  check_state(model, data, q);
-  if (model.has_mimic_joints()) [[unlikely]]
-    return mimic::recursive::gravity(model, data, q);
-  kernels::active().gravity(model.tree(), detail::workspace(data), model.gravity().data(), q.data(),
-                            data.g.data());
+  // g = RNEA(q, 0, 0)
+  detail::run<Vector<&Data::g>>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q) {
+        K().gravity(m.tree(), W(d), m.gravity().data(), q.data(), d.g.data());
+      },
+      Q{q});
 }
 
 void coriolis_forces(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
-  check_state(model, data, q, qd);
-  if (model.has_mimic_joints()) [[unlikely]]
-    return mimic::recursive::coriolis_forces(model, data, q, qd);
-  kernels::active().coriolis_forces(model.tree(), detail::workspace(data), q.data(), qd.data(),
-                                    data.Cqd.data());
+  // C qd = RNEA(q, qd, 0) without gravity
+  detail::run<Vector<&Data::Cqd>>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, const auto& qd) {
+        K().coriolis_forces(m.tree(), W(d), q.data(), qd.data(), d.Cqd.data());
+      },
+      Q{q}, Qd{qd});
 }
 
 void bias_forces(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
-  check_state(model, data, q, qd);
-  if (model.has_mimic_joints()) [[unlikely]]
-    return mimic::recursive::bias_forces(model, data, q, qd);
-  kernels::active().bias_forces(model.tree(), detail::workspace(data), model.gravity().data(),
-                                q.data(), qd.data(), data.b.data());
+  // C qd + g = RNEA(q, qd, 0)
+  detail::run<Vector<&Data::b>>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, const auto& qd) {
+        K().bias_forces(m.tree(), W(d), m.gravity().data(), q.data(), qd.data(), d.b.data());
+      },
+      Q{q}, Qd{qd});
 }
 
 void mass_matrix(const Model& model, Data& data, const VectorRef& q) {
-  check_state(model, data, q);
-  if (model.has_mimic_joints()) [[unlikely]]
-    return mimic::recursive::mass_matrix(model, data, q);
-  kernels::active().mass_matrix(model.tree(), detail::workspace(data), q.data(), data.M.data());
+  // M = CRBA(q)
+  detail::run<Matrix<&Data::M>>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q) {
+        K().mass_matrix(m.tree(), W(d), q.data(), d.M.data());
+      },
+      Q{q});
+}
+
+void generalized_momentum(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
+  // p = M(q) qd in O(n)
+  detail::run<Vector<&Data::p>>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, const auto& qd) {
+        K().generalized_momentum(m.tree(), W(d), q.data(), qd.data(), d.p.data());
+      },
+      Q{q}, Qd{qd});
 }
 
 void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
                       const VectorRef& tau, std::span<const ExternalWrench> wrenches) {
-  check_state(model, data, q, qd);
-  check_vector("tau", tau, model.n());
-  check_wrenches(model, wrenches);
-  if (model.has_mimic_joints()) [[unlikely]]
-    return mimic::recursive::forward_dynamics(model, data, q, qd, tau, wrenches);
-  kernels::active().forward_dynamics(model.tree(), detail::workspace(data), model.gravity().data(),
-                                     q.data(), qd.data(), tau.data(), wrenches, data.qdd.data());
-  check_pivots("forward dynamics", model, detail::workspace(data));
+  // qdd = ABA(q, qd, tau + sum J^T F); coupled joints: mimic.hpp
+  detail::run_or(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, const auto& qd, const auto& tau, auto f) {
+        K().forward_dynamics(m.tree(), W(d), m.gravity().data(), q.data(), qd.data(), tau.data(), f,
+                             d.qdd.data());
+        detail::check_pivots("forward dynamics", m, W(d).d.data());
+      },
+      mimic::recursive::forward_dynamics, Q{q}, Qd{qd}, Checked{"tau", tau}, Wrenches{wrenches});
 }
 
 void mass_matrix_inverse(const Model& model, Data& data, const VectorRef& q) {
-  check_state(model, data, q);
-  if (model.has_mimic_joints()) [[unlikely]]
-    return mimic::recursive::mass_matrix_inverse(model, data, q);
-  data.reserve_mass_matrix_inverse();
-  kernels::active().mass_matrix_inverse(model.tree(), detail::workspace(data), q.data(),
-                                        data.Minv.data());
-  check_pivots("mass matrix inverse", model, detail::workspace(data));
+  // M^-1 from ABA's factorization without forming M; coupled joints: mimic.hpp
+  detail::run_or(
+      model, data,
+      [](const Model& m, Data& d, const auto& q) {
+        d.reserve_mass_matrix_inverse();
+        K().mass_matrix_inverse(m.tree(), W(d), q.data(), d.Minv.data());
+        detail::check_pivots("mass matrix inverse", m, W(d).d.data());
+      },
+      mimic::recursive::mass_matrix_inverse, Q{q});
 }
 
 void coriolis_matrix(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
-  check_state(model, data, q, qd);
-  if (model.has_mimic_joints()) [[unlikely]]
-    return mimic::recursive::coriolis_matrix(model, data, q, qd);
-  kernels::active().coriolis_matrix(model.tree(), detail::workspace(data), q.data(), qd.data(),
-                                    data.C.data());
+  // C(q, qd), Christoffel-consistent
+  detail::run<Matrix<&Data::C>>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, const auto& qd) {
+        K().coriolis_matrix(m.tree(), W(d), q.data(), qd.data(), d.C.data());
+      },
+      Q{q}, Qd{qd});
 }
 
 void mass_matrix_dot(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
@@ -127,48 +138,54 @@ void mass_matrix_dot(const Model& model, Data& data, const VectorRef& q, const V
 
 void coriolis_transpose_forces(const Model& model, Data& data, const VectorRef& q,
                                const VectorRef& qd) {
-  check_state(model, data, q, qd);
-  if (model.has_mimic_joints()) [[unlikely]]
-    return mimic::recursive::coriolis_transpose_forces(model, data, q, qd);
-  kernels::active().coriolis_transpose_forces(model.tree(), detail::workspace(data), q.data(),
-                                              qd.data(), data.CTqd.data());
+  // C(q, qd)^T qd
+  detail::run<Vector<&Data::CTqd>>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, const auto& qd) {
+        K().coriolis_transpose_forces(m.tree(), W(d), q.data(), qd.data(), d.CTqd.data());
+      },
+      Q{q}, Qd{qd});
 }
 
 void christoffel(const Model& model, Data& data, const VectorRef& q) {
-  check_state(model, data, q);
-  if (model.has_mimic_joints()) [[unlikely]]
-    return mimic::recursive::christoffel(model, data, q);
-  data.reserve_christoffel();
-  detail::Workspace& w = detail::workspace(data);
-  for (int k = 0; k < model.n(); ++k) w.christoffel_k[k] = data.christoffel[k].data();
-  kernels::active().christoffel(model.tree(), w, q.data());
+  // c_ijk into christoffel[k](i, j)
+  detail::run<Tensor<&Data::christoffel, &Data::reserve_christoffel>>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q) {
+        d.reserve_christoffel();
+        detail::Workspace& w = W(d);
+        for (int k = 0; k < m.n(); ++k) w.christoffel_k[k] = d.christoffel[k].data();
+        K().christoffel(m.tree(), w, q.data());
+      },
+      Q{q});
 }
 
 void jacobians(const Model& model, Data& data, const VectorRef& q) {
-  check_state(model, data, q);
-  if (model.has_mimic_joints()) [[unlikely]]
-    return mimic::recursive::jacobians(model, data, q);
-  kernels::active().jacobians(model.tree(), detail::workspace(data), q.data(), data.J.data());
+  // J: the joints' motion axes in the root frame
+  detail::run<Columns<&Data::J>>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q) {
+        K().jacobians(m.tree(), W(d), q.data(), d.J.data());
+      },
+      Q{q});
 }
 
 void point_jacobian(const Model& model, Data& data, const VectorRef& q, int body,
                     const Eigen::Vector3d& p_world, Eigen::Ref<Matrix6X> J) {
-  check_index("body", body, model.num_bodies());
-  if (J.cols() != model.n())
-    throw ArgumentError("J: expected 6 x " + std::to_string(model.n()) + ", got 6 x " +
-                        std::to_string(J.cols()));
-  if (model.has_mimic_joints()) {
-    check_state(model, data, q);
-    return mimic::recursive::point_jacobian(model, data, q, body, p_world, J);
-  }
-  jacobians(model, data, q);
-  J.setZero();
-  // velocity of the point p: v_0 + w x p, for each supporting joint
-  for (int j = body; j >= 0; j = model.parent(j)) {
-    const Eigen::Vector3d w = data.J.col(j).tail<3>();
-    J.col(j).head<3>() = data.J.col(j).head<3>() + w.cross(p_world);
-    J.col(j).tail<3>() = w;
-  }
+  // column j of each supporting joint: [v_j + w_j x p; w_j], the velocity of the point p
+  detail::run(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, int body, const Eigen::Vector3d& p,
+         Eigen::Ref<Matrix6X> J) {
+        K().jacobians(m.tree(), W(d), q.data(), d.J.data());
+        J.setZero();
+        for (int j = body; j >= 0; j = m.parent(j)) {
+          const Eigen::Vector3d w = d.J.col(j).tail<3>();
+          J.col(j).head<3>() = d.J.col(j).head<3>() + w.cross(p);
+          J.col(j).tail<3>() = w;
+        }
+      },
+      Q{q}, BodyIndex{body}, p_world, JacobianOut{"J", J});
 }
 
 void compute_all(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {

@@ -1,10 +1,11 @@
 // The recursive algorithms' kernels (private to the library), compiled once per instruction set
-// (CMakeLists.txt, ELDYN_ISA_VARIANTS) into the namespace eldyn::kernels::<ISA>, and the table
-// through which the public functions (dispatch.cpp) reach the variant chosen for this CPU.
+// (cmake/eldyn_library.cmake, ELDYN_KERNEL_SOURCES) into the namespace eldyn::kernels::<ISA>,
+// and the table through which the public functions (api.cpp) reach the variant chosen for this
+// CPU (dispatch.cpp).
 //
 // A kernel takes the tree, the workspace, raw input arrays of n doubles and raw output arrays:
 // vectors of n, matrices n x n column-major (Eigen's layout), the 6 x n Jacobian column-major.
-// It checks nothing: dispatch.cpp has checked every argument before.
+// It checks nothing: the front door (front_door.hpp) has checked every argument before.
 #pragma once
 
 #include <eldyn/wrench.hpp>
@@ -30,6 +31,9 @@ void bias_forces(const detail::Tree&, detail::Workspace&, const double* g0, cons
                  const double* qd, double* b);
 // crba.cpp: M(q)
 void mass_matrix(const detail::Tree&, detail::Workspace&, const double* q, double* M);
+// momentum.cpp: p = M(q) qd
+void generalized_momentum(const detail::Tree&, detail::Workspace&, const double* q,
+                          const double* qd, double* p);
 // aba.cpp: qdd = ABA(q, qd, tau + sum J^T F)
 void forward_dynamics(const detail::Tree&, detail::Workspace&, const double* g0, const double* q,
                       const double* qd, const double* tau, Wrenches, double* qdd);
@@ -47,20 +51,21 @@ void jacobians(const detail::Tree&, detail::Workspace&, const double* q, double*
 
 }  // namespace ELDYN_ISA
 
-/// One variant's kernels.
+// Every kernel, once: the table's members and its initializer (table.cpp) are both made from
+// this list, so an entry cannot name another kernel than its member (a new kernel: its
+// declaration above and its name here).
+#define ELDYN_KERNEL_LIST(X)                                                                     \
+  X(inverse_dynamics)                                                                            \
+  X(gravity) X(coriolis_forces) X(bias_forces) X(mass_matrix) X(generalized_momentum)            \
+      X(forward_dynamics) X(mass_matrix_inverse) X(coriolis_matrix) X(coriolis_transpose_forces) \
+          X(christoffel) X(jacobians)
+
+/// One variant's kernels, a member per kernel of the same name.
 struct Table {
   const char* name;  ///< the variant: "x86-64", "x86-64-v3", "x86-64-v4", "native", ...
-  decltype(&kernels::inverse_dynamics) inverse_dynamics;
-  decltype(&kernels::gravity) gravity;
-  decltype(&kernels::coriolis_forces) coriolis_forces;
-  decltype(&kernels::bias_forces) bias_forces;
-  decltype(&kernels::mass_matrix) mass_matrix;
-  decltype(&kernels::forward_dynamics) forward_dynamics;
-  decltype(&kernels::mass_matrix_inverse) mass_matrix_inverse;
-  decltype(&kernels::coriolis_matrix) coriolis_matrix;
-  decltype(&kernels::coriolis_transpose_forces) coriolis_transpose_forces;
-  decltype(&kernels::christoffel) christoffel;
-  decltype(&kernels::jacobians) jacobians;
+#define ELDYN_TABLE_MEMBER(kernel) decltype(&kernels::kernel) kernel;
+  ELDYN_KERNEL_LIST(ELDYN_TABLE_MEMBER)
+#undef ELDYN_TABLE_MEMBER
 };
 
 inline namespace ELDYN_ISA {

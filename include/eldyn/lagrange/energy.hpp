@@ -1,17 +1,17 @@
-// The energies and the gravity vector (Spong, Hutchinson & Vidyasagar 2006, Secs. 7.2-7.3):
+// The energies (Spong, Hutchinson & Vidyasagar 2006, Secs. 7.2-7.3):
 //
-//   K = 1/2 qd^T M(q) qd,   P(q) = -sum_i m_i g0^T p_c,i,   g(q) = dP/dq
+//   K = 1/2 qd^T M(q) qd,   P(q) = -sum_i m_i g0^T p_c,i
+//
+// g = dP/dq: gravity.hpp (included here too).
 #pragma once
 
 #include <eldyn/data.hpp>
 #include <eldyn/export.hpp>
+#include <eldyn/lagrange/gravity.hpp>
 #include <eldyn/model.hpp>
 #include <eldyn/types.hpp>
 
 namespace eldyn::lagrange {
-
-/// data.g = dP/dq, g_k = -sum_i m_i g0^T J_v,i col k. O(n^2).
-ELDYN_API void gravity(const Model& model, Data& data, const VectorRef& q);
 
 /// K = 1/2 qd^T M qd (sets data.M).
 ELDYN_API double kinetic_energy(const Model& model, Data& data, const VectorRef& q,

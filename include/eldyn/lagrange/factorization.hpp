@@ -3,7 +3,7 @@
 //
 //   (C qd)_k = sum_ij (dm_kj/dq_i - 1/2 dm_ij/dq_k) qd_i qd_j
 //
-// fixes C qd, not C. The Christoffel factorization (lagrange::coriolis_matrix, christoffel.hpp)
+// fixes C qd, not C. The Christoffel factorization (lagrange::coriolis_matrix, coriolis.hpp)
 // C_kj = sum_i c_ijk qd_i is the one with N = Mdot - 2C skew-symmetric; the alternative one
 // reads C' off the unsymmetrized sum,
 //

@@ -1,4 +1,6 @@
-// The Christoffel-consistent Coriolis matrix C(q, qd), Mdot = C + C^T and C^T qd, by the
+// The Coriolis and centrifugal terms: C(q, qd) qd and C qd + g by RNEA (Featherstone, RBDA
+// 2008, Table 5.1 at qdd = 0), and the Christoffel-consistent Coriolis matrix C(q, qd),
+// Mdot = C + C^T and C^T qd by the
 // recursive algorithm of S. Echeandia and P. M. Wensing, "Numerical methods to compute the
 // Coriolis matrix and Christoffel symbols for rigid-body systems", ASME J. Computational and
 // Nonlinear Dynamics, 2021, doi 10.1115/1.4051169 (arXiv 2010.01033): Sec. 3 (the body-level
@@ -24,6 +26,13 @@
 #include <eldyn/types.hpp>
 
 namespace eldyn::recursive {
+
+/// data.Cqd = C(q, qd) qd, the Coriolis and centrifugal torques. O(n).
+ELDYN_API void coriolis_forces(const Model& model, Data& data, const VectorRef& q,
+                               const VectorRef& qd);
+
+/// data.b = C(q, qd) qd + g(q). O(n).
+ELDYN_API void bias_forces(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd);
 
 /// data.C = C(q, qd), the Coriolis matrix made of the Christoffel symbols of the first kind,
 /// C_kj = sum_i c_ijk qd_i (n x n). Allocation-free.

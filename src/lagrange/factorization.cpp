@@ -6,7 +6,6 @@
 #include <eldyn/lagrange/factorization.hpp>
 #include <eldyn/lagrange/mass_matrix.hpp>
 
-#include "../mimic.hpp"
 #include "detail.hpp"
 
 namespace eldyn::lagrange {
@@ -42,16 +41,14 @@ Factorization parse_factorization(const std::string& name) {
 
 void alternative_coriolis_matrix(const Model& model, Data& data, const VectorRef& q,
                                  const VectorRef& qd) {
-  if (model.has_mimic_joints()) [[unlikely]] {
-    check_data(model, data);
-    check_vector("q", q, model.n());
-    check_vector("qd", qd, model.n());
-    return mimic::lagrange::alternative_coriolis_matrix(model, data, q, qd);
-  }
-  check_data(model, data);
-  check_vector("qd", qd, model.n());
-  mass_matrix_derivatives(model, data, q);
-  detail::assemble_alternative_coriolis(model, data, qd);
+  // C' from dM/dq; it is linear in dM/dq and qd: on mimic joints C' = G^T C'_b(G qd) G
+  eldyn::detail::run<detail::M, detail::dM, detail::C>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, const auto& qd) {
+        detail::mass_matrix_and_derivatives(m, d, q);
+        detail::assemble_alternative_coriolis(m, d, qd);
+      },
+      eldyn::detail::Q{q}, eldyn::detail::Qd{qd});
 }
 
 void coriolis_matrix(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,

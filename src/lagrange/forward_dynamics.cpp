@@ -1,0 +1,30 @@
+// Forward dynamics from the Euler-Lagrange equations
+//   qdd = M^-1 (tau + sum_i J_i^T F_i - C qd - g - tau_f(qd))   (Spong 2006, Sec. 7.3).
+#include <eldyn/error.hpp>
+#include <eldyn/lagrange/forward_dynamics.hpp>
+
+#include "detail.hpp"
+
+namespace eldyn::lagrange {
+
+using eldyn::detail::Checked, eldyn::detail::Q, eldyn::detail::Qd, eldyn::detail::Wrenches;
+
+void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
+                      const VectorRef& tau, std::span<const ExternalWrench> wrenches) {
+  // qdd = M^-1 (tau + sum J^T F - C qd - g - tau_f); coupled joints: mimic.hpp
+  eldyn::detail::run_or(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, const auto& qd, const auto& tau, auto w) {
+        detail::all_terms(m, d, q, qd);
+        detail::assemble_generalized_forces(m, d, w, d.tmp_n);
+        d.qdd = tau + d.tmp_n - d.g - d.tau_f;
+        d.qdd.noalias() -= d.C * qd;
+        d.llt.compute(d.M);
+        if (d.llt.info() != Eigen::Success)
+          throw NumericalError("forward dynamics: M(q) is not positive definite at this q");
+        d.llt.solveInPlace(d.qdd);
+      },
+      mimic::lagrange::forward_dynamics, Q{q}, Qd{qd}, Checked{"tau", tau}, Wrenches{wrenches});
+}
+
+}  // namespace eldyn::lagrange
