@@ -6,6 +6,7 @@
     M = eldyn.crba(model, q)                       # (n, n)
     c = eldyn.lagrange.christoffel(model, q)       # (n, n, n), c[i, j, k] = c_ijk
     TAU = eldyn.batch.rnea(model, Q, QD, QDD)      # (N, n), every core
+    TAU = eldyn.dask.rnea(model, dQ, dQD, dQDD)    # dask arrays (eldyn.dask loads on first use)
 
 Shapes: n = model.n; q, qd, qdd, tau are (n,) in rad, rad/s, rad/s^2, N m (m, m/s, N for
 prismatic joints). Every function takes any float64-convertible array-like and returns new
@@ -37,6 +38,19 @@ if has_symbolic:
 from . import batch  # noqa: E402  (after the C++ core)
 
 __version__ = "0.1.0"
+
+
+def __getattr__(name):
+    """eldyn.dask on first use (PEP 562): `import eldyn` does not import dask, and
+    `eldyn.dask.rnea` works without `import eldyn.dask`."""
+    if name == "dask":
+        import importlib
+        return importlib.import_module(__name__ + ".dask")  # also sets eldyn.dask
+    raise AttributeError("module %r has no attribute %r" % (__name__, name))
+
+
+def __dir__():
+    return sorted(set(globals()) | {"dask"})
 
 # the recursive path under the field's names (Pinocchio's where they exist)
 rnea = recursive.inverse_dynamics

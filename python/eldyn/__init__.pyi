@@ -8,6 +8,7 @@ import numpy as np
 import numpy.typing as npt
 
 from . import batch as batch
+from . import dask as dask              # loaded on first use (imports dask then)
 from . import identities as identities
 from . import control as control
 from . import lagrange as lagrange

@@ -265,13 +265,8 @@ void def3(py::module_& m, const char* name, const char* x, Compute compute, cons
       py::arg("model"), py::arg("Q"), py::arg("QD"), py::arg(x), kThreads, kOut, doc);
 }
 
-}  // namespace
-
-void bind_batch(py::module_& parent) {
-  namespace rec = recursive;
-  py::module_ m = parent.def_submodule(
-      "batch",
-      "The per-state algorithms on (N, n) arrays, on a pool of threads (the GIL released).");
+// the pool: the default number of threads
+void bind_batch_threads(py::module_& m) {
   m.def(
       "default_threads", [] { return Pool::instance().default_threads(); },
       "The number of threads a batch call uses without `threads=` (default: every core).");
@@ -282,6 +277,11 @@ void bind_batch(py::module_& parent) {
         Pool::instance().set_default_threads(k);
       },
       py::arg("threads"), "Sets default_threads().");
+}
+
+// the dynamics of each state: RNEA, ABA, CRBA, g(q), M^-1
+void bind_batch_dynamics(py::module_& m) {
+  namespace rec = recursive;
   def3(
       m, "rnea", "QDD",
       [](const Model& mo, Data& d, const CVec& q, const CVec& qd, const CVec& a, double* out) {
@@ -317,6 +317,11 @@ void bind_batch(py::module_& parent) {
         put_matrix(d.Minv, out);
       },
       "(N, n, n) M(q)^-1 of each state.");
+}
+
+// the joint axes, the Christoffel symbols and the velocity terms of each state
+void bind_batch_coriolis(py::module_& m) {
+  namespace rec = recursive;
   def1(
       m, "jacobians", {6, 0},
       [](const Model& mo, Data& d, const CVec& q, double* out) {
@@ -359,6 +364,17 @@ void bind_batch(py::module_& parent) {
         put_matrix(d.Mdot, out);
       },
       "(N, n, n) Mdot = C + C^T of each state.");
+}
+
+}  // namespace
+
+void bind_batch(py::module_& parent) {
+  py::module_ m = parent.def_submodule(
+      "batch",
+      "The per-state algorithms on (N, n) arrays, on a pool of threads (the GIL released).");
+  bind_batch_threads(m);
+  bind_batch_dynamics(m);
+  bind_batch_coriolis(m);
 }
 
 }  // namespace eldyn::python

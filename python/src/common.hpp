@@ -1,13 +1,13 @@
 // What the translation units of the Python module share: the Python-side Model (a Model, the
 // recipe that rebuilds it for pickling, and a workspace for calls without a Data), argument
-// conversion from any float64-convertible array-like, and results as NumPy arrays.
+// conversion from any float64-convertible array-like, results as NumPy arrays, and the binding
+// function of each part of the module (one translation unit each, module.cpp calls them).
 #pragma once
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <cstring>
 #include <eldyn/eldyn.hpp>
 #include <memory>
 #include <string>
@@ -44,10 +44,7 @@ struct PyData {
 };
 
 /// The workspace of a call: the user's Data, or the model's own when `data` is None.
-inline Data& workspace(PyModel& m, const py::object& data) {
-  if (data.is_none()) return m.data;
-  return data.cast<PyData&>().data;
-}
+Data& workspace(PyModel& m, const py::object& data);
 
 /// `obj` as a float64 array; TypeError naming the argument when it is not numbers.
 Array to_array(const char* name, const py::handle& obj);
@@ -59,12 +56,8 @@ std::string shape_string(const py::array& a);
 /// (7, 1)". Its length is checked by the C++ function it goes to (check_vector).
 void check_1d(const char* name, const Array& a, long n);
 
-/// The 1-D array `a` as an Eigen vector, without a copy.
-inline Eigen::Map<const Eigen::VectorXd> as_vector(const Array& a) {
-  return {a.data(), a.shape(0)};
-}
-
-/// A vector argument: converted, checked 1-D, kept alive with its Eigen view.
+/// A vector argument: converted, checked 1-D, kept alive with its Eigen view (no copy). Its
+/// length and values are checked by the C++ function it goes to.
 struct VectorArg {
   VectorArg(const char* name, const py::handle& obj, long n)
       : array(to_array(name, obj)), map(checked(name, array, n)) {}
@@ -76,15 +69,14 @@ struct VectorArg {
   Eigen::Map<const Eigen::VectorXd> map;
 };
 
+/// An (n,) vector argument, copied: ArgumentError unless it has n finite values.
+Eigen::VectorXd vec(const char* name, const py::object& obj, long n);
+
 /// A 3-vector argument (a point, a force): ArgumentError unless it has 3 finite values.
 Eigen::Vector3d vector3(const char* name, const py::handle& obj);
 
 /// v as a new (n,) array.
-inline py::array_t<double> to_numpy(const Eigen::VectorXd& v) {
-  py::array_t<double> out(v.size());
-  std::memcpy(out.mutable_data(), v.data(), sizeof(double) * static_cast<size_t>(v.size()));
-  return out;
-}
+py::array_t<double> to_numpy(const Eigen::VectorXd& v);
 
 /// m as a new (rows, cols) row-major array.
 template <typename Derived>
@@ -96,9 +88,7 @@ py::array_t<double> to_numpy_matrix(const Eigen::MatrixBase<Derived>& m) {
 }
 
 /// A pose as its (4, 4) homogeneous matrix.
-inline py::array_t<double> pose_to_numpy(const Pose& X) {
-  return to_numpy_matrix(X.matrix());
-}
+py::array_t<double> pose_to_numpy(const Pose& X);
 
 /// out[(i n + j) n + k] = c_ijk (n^3 doubles) from data.christoffel[k](i, j).
 void put_christoffel(const Data& data, double* out);
@@ -112,9 +102,18 @@ py::array_t<double> tensor_to_numpy(const std::vector<Eigen::MatrixXd>& t);
 /// The external wrenches of a call: None or a sequence of ExternalWrench.
 std::vector<ExternalWrench> wrenches(const py::object& obj);
 
-// the parts of the module, one per translation unit
-void bind_dynamics(py::module_& m);  // dynamics.cpp: eldyn.recursive, eldyn.lagrange, aliases
-void bind_batch(py::module_& m);     // batch.cpp: eldyn.batch (thread pool)
-void bind_extras(py::module_& m);    // extras.cpp: simulation, control, symbolic
+// the parts of the module, one per translation unit; each takes the module eldyn._eldyn and
+// adds its functions there or in its submodule
+void bind_model(py::module_& m);       // model.cpp: exceptions, records, Model, Data
+void bind_io(py::module_& m);          // io.cpp: loading, formats, what this build supports
+void bind_kinematics(py::module_& m);  // kinematics.cpp: poses, Jacobians, friction torque
+void bind_recursive(py::module_& m);   // recursive.cpp: eldyn.recursive
+void bind_lagrange(py::module_& m);    // lagrange.cpp: eldyn.lagrange
+void bind_batch(py::module_& m);       // batch.cpp: eldyn.batch (thread pool)
+void bind_control(py::module_& m);     // control.cpp: eldyn.control
+void bind_simulation(py::module_& m);  // simulation.cpp: eldyn.simulate
+void bind_builder(py::module_& m);     // builder.cpp: eldyn.ModelBuilder
+void bind_identities(py::module_& m);  // identities.cpp: eldyn.identities
+void bind_symbolic(py::module_& m);    // symbolic.cpp: eldyn.symbolic, eldyn.has_symbolic
 
 }  // namespace eldyn::python

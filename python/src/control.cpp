@@ -1,0 +1,159 @@
+// eldyn.control: the controllers and trajectories of include/eldyn/control, the inertia-scaled
+// gains and models with parameter errors.
+#include "common.hpp"
+
+namespace eldyn::python {
+
+namespace {
+
+// a reference (q_d, qd_d, qdd_d) from Python values (None: zeros)
+control::Reference reference(const py::object& q, const py::object& qd, const py::object& qdd,
+                             long n) {
+  control::Reference r(static_cast<int>(n));
+  if (!q.is_none()) r.q = vec("q_d", q, n);
+  if (!qd.is_none()) r.qd = vec("qd_d", qd, n);
+  if (!qdd.is_none()) r.qdd = vec("qdd_d", qdd, n);
+  return r;
+}
+
+// Controller: the base class, its torque and Lyapunov function
+void bind_controller_base(py::module_& m) {
+  py::class_<control::Controller, std::shared_ptr<control::Controller>>(
+      m, "Controller", "A joint controller: tau = law(q, qd, reference).")
+      .def_property_readonly("name",
+                             [](const control::Controller& c) { return std::string(c.name()); })
+      .def_property_readonly("n", &control::Controller::n)
+      .def(
+          "torque",
+          [](control::Controller& c, const py::object& q, const py::object& qd,
+             const py::object& q_d, const py::object& qd_d, const py::object& qdd_d) {
+            const long n = c.n();
+            const control::Reference r = reference(q_d, qd_d, qdd_d, n);
+            Eigen::VectorXd tau(n);
+            c.torque(r, vec("q", q, n), vec("qd", qd, n), tau);
+            return to_numpy(tau);
+          },
+          py::arg("q"), py::arg("qd"), py::arg("q_d") = py::none(), py::arg("qd_d") = py::none(),
+          py::arg("qdd_d") = py::none(),
+          "(n,) torque, N m, at the state q, qd (n,) for the reference q_d, qd_d, qdd_d (n,; "
+          "None: zeros).")
+      .def(
+          "lyapunov",
+          [](control::Controller& c, const py::object& q, const py::object& qd,
+             const py::object& q_d, const py::object& qd_d, const py::object& qdd_d) {
+            const long n = c.n();
+            return c.lyapunov(reference(q_d, qd_d, qdd_d, n), vec("q", q, n), vec("qd", qd, n));
+          },
+          py::arg("q"), py::arg("qd"), py::arg("q_d") = py::none(), py::arg("qd_d") = py::none(),
+          py::arg("qdd_d") = py::none(), "The closed loop's Lyapunov function (J), NaN if none.");
+}
+
+// PdGravity, ComputedTorque, SlotineLi: the controllers, built from the model and their gains
+// (the one place the module builds controllers; the CLI builds them by name in
+// apps/eldyn/simulate.cpp)
+void bind_controllers(py::module_& m) {
+  py::class_<control::PdGravity, control::Controller, std::shared_ptr<control::PdGravity>>(
+      m, "PdGravity", "tau = Kp (q_d - q) + Kd (qd_d - qd) + g(q).")
+      .def(py::init([](const PyModel& p, const py::object& kp, const py::object& kd) {
+             const long n = p.model.n();
+             return std::make_shared<control::PdGravity>(p.model, vec("kp", kp, n),
+                                                         vec("kd", kd, n));
+           }),
+           py::arg("model"), py::arg("kp"), py::arg("kd"), "kp (n,) N m/rad, kd (n,) N m s/rad.");
+  py::class_<control::ComputedTorque, control::Controller,
+             std::shared_ptr<control::ComputedTorque>>(
+      m, "ComputedTorque", "tau = M (qdd_d + Kd e' + Kp e) + C qd + g + tau_f.")
+      .def(py::init([](const PyModel& p, const py::object& kp, const py::object& kd) {
+             const long n = p.model.n();
+             return std::make_shared<control::ComputedTorque>(p.model, vec("kp", kp, n),
+                                                              vec("kd", kd, n));
+           }),
+           py::arg("model"), py::arg("kp"), py::arg("kd"), "kp (n,) 1/s^2, kd (n,) 1/s.");
+  py::class_<control::SlotineLi, control::Controller, std::shared_ptr<control::SlotineLi>>(
+      m, "SlotineLi", "tau = M qdd_r + C qd_r + g + tau_f - Kd s (passivity-based tracking).")
+      .def(py::init([](const PyModel& p, const py::object& lambda, const py::object& kd,
+                       const std::string& factorization) {
+             const long n = p.model.n();
+             return std::make_shared<control::SlotineLi>(
+                 p.model, vec("lambda_", lambda, n), vec("kd", kd, n),
+                 lagrange::parse_factorization(factorization));
+           }),
+           py::arg("model"), py::arg("lambda_"), py::arg("kd"),
+           py::arg("factorization") = "christoffel",
+           "lambda_ (n,) 1/s, kd (n,) N m s/rad; factorization 'christoffel' or 'alternative'.");
+}
+
+// Trajectory and Setpoint, Quintic, Sinusoid: the references, built from their vectors (the one
+// place the module builds trajectories; the CLI builds them by name in apps/eldyn/simulate.cpp)
+void bind_trajectories(py::module_& m) {
+  py::class_<control::Trajectory, std::shared_ptr<control::Trajectory>>(
+      m, "Trajectory", "A reference q_d(t) with qd_d(t), qdd_d(t).")
+      .def_property_readonly("n", &control::Trajectory::n)
+      .def(
+          "evaluate",
+          [](const control::Trajectory& tr, double t) {
+            control::Reference r(tr.n());
+            tr.evaluate(t, r);
+            return py::make_tuple(to_numpy(r.q), to_numpy(r.qd), to_numpy(r.qdd));
+          },
+          py::arg("t"), "(q_d, qd_d, qdd_d), each (n,), at time t >= 0 s.");
+  py::class_<control::Setpoint, control::Trajectory, std::shared_ptr<control::Setpoint>>(
+      m, "Setpoint", "A set point: q_d = q_goal (n,), qd_d = qdd_d = 0.")
+      .def(py::init([](const py::object& q) {
+             const Array a = to_array("q_goal", q);
+             return std::make_shared<control::Setpoint>(vec("q_goal", q, a.size()));
+           }),
+           py::arg("q_goal"));
+  py::class_<control::Quintic, control::Trajectory, std::shared_ptr<control::Quintic>>(
+      m, "Quintic",
+      "Point to point in tf seconds, zero velocity and acceleration at both ends, then holds.")
+      .def(py::init([](const py::object& q0, const py::object& q_goal, double tf) {
+             const long n = to_array("q0", q0).size();
+             return std::make_shared<control::Quintic>(vec("q0", q0, n), vec("q_goal", q_goal, n),
+                                                       tf);
+           }),
+           py::arg("q0"), py::arg("q_goal"), py::arg("tf"));
+  py::class_<control::Sinusoid, control::Trajectory, std::shared_ptr<control::Sinusoid>>(
+      m, "Sinusoid", "q_d = centre + amplitude sin(2 pi frequency t), per joint.")
+      .def(py::init([](const py::object& c, const py::object& a, const py::object& f) {
+             const long n = to_array("centre", c).size();
+             return std::make_shared<control::Sinusoid>(vec("centre", c, n), vec("amplitude", a, n),
+                                                        vec("frequency", f, n));
+           }),
+           py::arg("centre"), py::arg("amplitude"), py::arg("frequency"));
+}
+
+// the gains of a model at q, and a model with parameter errors (the controller's model)
+void bind_control_models(py::module_& m) {
+  m.def(
+      "inertia_scaled_gains",
+      [](const PyModel& p, const py::object& q, double omega) {
+        const long n = p.model.n();
+        Eigen::VectorXd kp(n), kd(n);
+        control::inertia_scaled_gains(p.model, vec("q", q, n), omega, kp, kd);
+        return py::make_tuple(to_numpy(kp), to_numpy(kd));
+      },
+      py::arg("model"), py::arg("q"), py::arg("omega"),
+      "(kp, kd), each (n,): omega^2 M_ii(q) and 2 omega M_ii(q), bandwidth omega rad/s.");
+  m.def(
+      "with_parameter_error",
+      [](const PyModel& p, double percent, std::uint64_t seed) {
+        return std::make_shared<PyModel>(control::with_parameter_error(p.model, percent, seed), "",
+                                         "", py::dict());
+      },
+      py::arg("model"), py::arg("percent"), py::arg("seed"),
+      "A copy with masses, inertias and COMs off by up to percent % (seeded); not picklable.");
+}
+
+}  // namespace
+
+void bind_control(py::module_& parent) {
+  py::module_ m =
+      parent.def_submodule("control", "Model-based controllers and reference trajectories.");
+  bind_controller_base(m);
+  bind_controllers(m);
+  bind_trajectories(m);
+  bind_control_models(m);
+}
+
+}  // namespace eldyn::python

@@ -1,0 +1,151 @@
+// Loading models into eldyn._eldyn: files by format and text in a named format (what pickling
+// rebuilds from), the loader options of a Python call, and what this build supports (MJCF, the
+// kernel variants).
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "common.hpp"
+
+namespace eldyn::python {
+
+namespace {
+
+// the text of a file (empty when it cannot be read: the loader has reported that already)
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// "urdf", "mjcf", "dh_yaml" or "unknown"
+std::string format_name(ModelFormat f) {
+  switch (f) {
+    case ModelFormat::urdf:
+      return "urdf";
+    case ModelFormat::mjcf:
+      return "mjcf";
+    case ModelFormat::dh_yaml:
+      return "dh_yaml";
+    default:
+      return "unknown";
+  }
+}
+
+// The loader options of a Python call as the C++ loaders take them.
+struct Loading {
+  LoadOptions load;  ///< URDF, MJCF and build options
+  DhOptions dh;      ///< DH table options
+  /// gravity to set after loading: the formats whose loader has no option for it (not URDF)
+  std::optional<Eigen::Vector3d> gravity_after;
+};
+
+// an option of the dict, None when absent
+py::object option(const py::dict& o, const char* key) {
+  return o.contains(key) ? py::object(o[key]) : py::object(py::none());
+}
+
+// an option for some formats only, given for another
+void refuse(const py::dict& o, const char* key, const char* kind, const std::string& format) {
+  if (!option(o, key).is_none())
+    throw ArgumentError(std::string(key) + ": a " + kind + " option (the model is " + format + ")");
+}
+
+// The loader options of a Python call (keys checked by eldyn.load) as the C++ structs, checked
+// against the format: the one place that knows which option applies to which format. It
+// duplicates the library's rules (apps/eldyn/common.cpp has the CLI's copy) until the library
+// validates loader options itself (src/io/).
+Loading loader_options(const py::dict& o, const std::string& format) {
+  Loading l;
+  BuildOptions& build = l.load.build;
+  if (!option(o, "allow_nonphysical_inertia").is_none())
+    build.allow_nonphysical_inertia = option(o, "allow_nonphysical_inertia").cast<bool>();
+  if (!option(o, "ignore_friction").is_none())
+    build.ignore_friction = option(o, "ignore_friction").cast<bool>();
+  // root and tips: URDF only; locked joints: URDF and MJCF
+  if (format != "urdf") {
+    refuse(o, "root", "URDF", format);
+    refuse(o, "tips", "URDF", format);
+  }
+  UrdfOptions& urdf = l.load.urdf;
+  if (!option(o, "root").is_none()) urdf.root = option(o, "root").cast<std::string>();
+  if (!option(o, "tips").is_none()) urdf.tips = option(o, "tips").cast<std::vector<std::string>>();
+  if (!option(o, "locked_joints").is_none()) {
+    urdf.locked_joints = option(o, "locked_joints").cast<std::map<std::string, double>>();
+    l.load.mjcf.locked_joints = urdf.locked_joints;
+  }
+  if (format == "dh_yaml" && !urdf.locked_joints.empty())
+    throw ArgumentError("locked_joints: a URDF and MJCF option (the model is a DH table)");
+  // gravity: the URDF loader's option, set after loading for the others
+  if (!option(o, "gravity").is_none()) {
+    urdf.gravity = vector3("gravity", option(o, "gravity"));
+    if (format != "urdf") l.gravity_after = urdf.gravity;
+  }
+  urdf.build = l.load.mjcf.build = l.dh.build = build;
+  // the DH table's own options, refused for URDF and MJCF (an unknown format is the caller's)
+  if (format == "dh_yaml") {
+    if (!option(o, "include_rotor_inertia").is_none())
+      l.dh.include_rotor_inertia = option(o, "include_rotor_inertia").cast<bool>();
+    if (!option(o, "include_friction").is_none())
+      l.dh.include_friction = option(o, "include_friction").cast<bool>();
+  } else if (format == "urdf" || format == "mjcf") {
+    refuse(o, "include_rotor_inertia", "DH", format);
+    refuse(o, "include_friction", "DH", format);
+  }
+  return l;
+}
+
+// the model from text in a format
+Model load_text(const std::string& text, const std::string& format, const std::string& source,
+                const py::dict& o) {
+  const Loading l = loader_options(o, format);
+  Model m = [&] {
+    if (format == "urdf") return load_urdf_string(text, l.load.urdf, source);
+    if (format == "dh_yaml") return load_dh_yaml_string(text, l.dh, source);
+    if (format == "mjcf") return load_mjcf_string(text, l.load.mjcf, source);
+    throw ArgumentError("format: expected 'urdf', 'mjcf' or 'dh_yaml', got '" + format + "'");
+  }();
+  if (l.gravity_after) return m.with_gravity(*l.gravity_after);
+  return m;
+}
+
+// the model of a file (the C++ file loaders, so that messages and includes are theirs), with its
+// text for pickling
+PyModel load_file(const std::string& path, const py::dict& o) {
+  const std::string format = format_name(model_format(path));
+  if (format == "unknown") load_model(path);  // throws the loader's ModelError
+  const Loading l = loader_options(o, format);
+  Model m = format == "dh_yaml" ? load_dh_yaml(path, l.dh) : load_model(path, l.load);
+  if (l.gravity_after) m = m.with_gravity(*l.gravity_after);
+  return PyModel(std::move(m), format, read_text(path), o);
+}
+
+}  // namespace
+
+void bind_io(py::module_& m) {
+  m.def(
+      "_load",
+      [](const std::string& path, const py::dict& o) {
+        return std::make_shared<PyModel>(load_file(path, o));
+      },
+      py::arg("path"), py::arg("options"));
+  m.def(
+      "_load_string",
+      [](const py::bytes& text, const std::string& format, const std::string& source,
+         const py::dict& o) {
+        const std::string t = text;
+        return std::make_shared<PyModel>(load_text(t, format, source, o), format, t, o);
+      },
+      py::arg("text"), py::arg("format"), py::arg("source"), py::arg("options"));
+  m.def(
+      "model_format", [](const std::string& path) { return format_name(model_format(path)); },
+      py::arg("path"), "'urdf', 'mjcf', 'dh_yaml' or 'unknown': the format of a file.");
+  // what this build supports
+  m.def("mjcf_supported", &mjcf_supported, "True when this build reads MJCF (MuJoCo).");
+  m.def("kernel_variant", &kernel_variant,
+        "The kernel variant this process runs ('x86-64-v4', ...).");
+  m.def("kernel_variants", &kernel_variants, "Every kernel variant compiled into the library.");
+}
+
+}  // namespace eldyn::python
