@@ -368,6 +368,7 @@ void bind_batch_coriolis(py::module_& m) {
 
 }  // namespace
 
+// eldyn.batch: the submodule and its functions
 void bind_batch(py::module_& parent) {
   py::module_ m = parent.def_submodule(
       "batch",

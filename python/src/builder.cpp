@@ -103,6 +103,7 @@ void bind_builder_links(BuilderClass& c) {
 
 }  // namespace
 
+// eldyn.ModelBuilder: the class, its gravity, links and frames, build()
 void bind_builder(py::module_& m) {
   BuilderClass c(m, "ModelBuilder",
                  "Builds a Model in code: add_link for each link (its joint and inertia, in the "

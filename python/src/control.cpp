@@ -147,6 +147,7 @@ void bind_control_models(py::module_& m) {
 
 }  // namespace
 
+// eldyn.control: the submodule with its controllers, trajectories and gains
 void bind_control(py::module_& parent) {
   py::module_ m =
       parent.def_submodule("control", "Model-based controllers and reference trajectories.");

@@ -38,6 +38,7 @@ py::list check(PyModel& p, const py::object& q, const py::object& qd, const py::
 
 }  // namespace
 
+// eldyn.identities: the submodule and check()
 void bind_identities(py::module_& parent) {
   py::module_ m = parent.def_submodule("identities", "The physical identities as error measures.");
   m.def("check", &check, py::arg("model"), py::arg("q"), py::arg("qd"), py::arg("qdd") = py::none(),

@@ -123,6 +123,7 @@ PyModel load_file(const std::string& path, const py::dict& o) {
 
 }  // namespace
 
+// loading (eldyn._load, _load_string: eldyn.load and pickling call them), formats, the build
 void bind_io(py::module_& m) {
   m.def(
       "_load",

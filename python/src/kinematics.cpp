@@ -207,6 +207,7 @@ void bind_point_jacobians(py::module_& m) {
 
 }  // namespace
 
+// the kinematics functions of eldyn, and the friction torque
 void bind_kinematics(py::module_& m) {
   bind_poses(m);
   bind_frame_jacobians(m);

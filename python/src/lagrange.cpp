@@ -106,6 +106,7 @@ void bind_lagrange_dynamics(py::module_& m) {
 
 }  // namespace
 
+// eldyn.lagrange: the submodule and its functions
 void bind_lagrange(py::module_& parent) {
   py::module_ m = parent.def_submodule("lagrange",
                                        "The textbook Euler-Lagrange path: M from the "

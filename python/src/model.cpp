@@ -285,6 +285,7 @@ void bind_data(py::module_& m) {
 
 }  // namespace
 
+// the exceptions and records, then the Model by topic, then Data
 void bind_model(py::module_& m) {
   bind_exceptions(m);
   bind_joint_records(m);

@@ -102,6 +102,7 @@ void bind_recursive_jacobians(py::module_& m) {
 
 }  // namespace
 
+// eldyn.recursive: the submodule and its functions
 void bind_recursive(py::module_& parent) {
   py::module_ m = parent.def_submodule("recursive",
                                        "The recursive (spatial algebra) path: O(n) "

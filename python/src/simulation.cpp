@@ -90,6 +90,7 @@ py::dict simulate(PyModel& p, const py::object& q0, const py::object& qd0,
 
 }  // namespace
 
+// eldyn.simulate and its defaults
 void bind_simulation(py::module_& m) {
   m.def("simulate", &simulate, py::arg("model"), py::arg("q0"), py::arg("qd0") = py::none(),
         py::arg("controller") = nullptr, py::arg("trajectory") = nullptr,

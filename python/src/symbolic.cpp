@@ -229,6 +229,7 @@ void bind_closed_form(py::module_& m) {
 }  // namespace
 #endif
 
+// eldyn.symbolic when built with GiNaC, and eldyn.has_symbolic either way
 void bind_symbolic(py::module_& parent) {
 #ifdef ELDYN_HAVE_SYMBOLIC
   py::module_ m = parent.def_submodule("symbolic", "The closed form on GiNaC: derive, codegen.");
