@@ -1,6 +1,8 @@
 // The one sampler of random states (identities.hpp): `eldyn check`, the derivation report and
 // the tests draw their states here.
+#include <algorithm>
 #include <cmath>
+#include <eldyn/error.hpp>
 #include <eldyn/identities.hpp>
 #include <numbers>
 
@@ -25,18 +27,23 @@ std::pair<double, double> position_range(const Body& joint) {
   return {lo, hi};
 }
 
-State random_state(const Model& model, std::mt19937_64& rng) {
-  State s{Eigen::VectorXd(model.n()), Eigen::VectorXd(model.n()), Eigen::VectorXd(model.n())};
+void random_state(const Model& model, std::mt19937_64& rng, Eigen::Ref<Eigen::VectorXd> q,
+                  Eigen::Ref<Eigen::VectorXd> qd, Eigen::Ref<Eigen::VectorXd> qdd) {
+  for (const auto& [name, v] : {std::pair<const char*, const Eigen::Ref<Eigen::VectorXd>*>{"q", &q},
+                                {"qd", &qd},
+                                {"qdd", &qdd}})
+    if (v->size() != model.n())
+      throw ArgumentError(std::string(name) + ": expected " + std::to_string(model.n()) +
+                          " values, got " + std::to_string(v->size()));
   for (int i = 0; i < model.n(); ++i) {
     // q_i in the position range; qd_i, qdd_i in [-v, v], v = 2 or min(2, travel)
     const Body& b = model.coordinate_joint(i);
     const auto [lo, hi] = position_range(b);
     const double v = b.joint_type == JointType::prismatic ? std::min(2.0, hi - lo) : 2.0;
-    s.q[i] = uniform(rng, lo, hi);
-    s.qd[i] = uniform(rng, -v, v);
-    s.qdd[i] = uniform(rng, -v, v);
+    q[i] = uniform(rng, lo, hi);
+    qd[i] = uniform(rng, -v, v);
+    qdd[i] = uniform(rng, -v, v);
   }
-  return s;
 }
 
 }  // namespace eldyn::identities

@@ -32,6 +32,17 @@ void expect_near(const nlohmann::json& j, const std::vector<double>& expected, d
     EXPECT_NEAR(j[i].get<double>(), expected[i], tol) << i;
 }
 
+TEST_F(Cli, EvalJsonMomentumIsTwoLinkMTimesQdOnBothPaths) {
+  // M(q2 = pi/3) = [3.14 0.64; 0.64 0.34], qd = (1, -0.5): p = M qd = (2.82, 0.47)
+  for (const char* method : {"recursive", "lagrange"}) {
+    std::vector<std::string> args{"eval", model("two_link.urdf"), "--json", "--method", method};
+    args.insert(args.end(), kS2.begin(), kS2.end());
+    const Outcome r = run(args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    expect_near(nlohmann::json::parse(r.out)["p"], {2.82, 0.47}, 1e-9);
+  }
+}
+
 TEST_F(Cli, EvalJsonMatchesTwoLinkClosedFormAtS2) {
   std::vector<std::string> args{"eval", model("two_link.urdf"), "--json"};
   args.insert(args.end(), kS2.begin(), kS2.end());
@@ -43,8 +54,8 @@ TEST_F(Cli, EvalJsonMatchesTwoLinkClosedFormAtS2) {
   for (const auto& [k, v] : j.items()) keys.push_back(k);
   std::sort(keys.begin(), keys.end());
   EXPECT_EQ(keys, (std::vector<std::string>{"C", "M", "Mdot", "factorization", "g", "joints",
-                                            "kinetic_energy", "potential_energy", "q", "qd", "qdd",
-                                            "tau"}));
+                                            "kinetic_energy", "p", "potential_energy", "q", "qd",
+                                            "qdd", "tau"}));
   EXPECT_EQ(j["joints"], (std::vector<std::string>{"joint1", "joint2"}));
   expect_near(j["q"], {0.7853981633974483, 1.0471975511965976}, 0);
   expect_near(j["M"][0], {3.14, 0.64}, 1e-9);

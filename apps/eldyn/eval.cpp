@@ -1,4 +1,4 @@
-// eldyn eval MODEL --q ... --qd ... --qdd ...: M, C, g, tau, Mdot, K, P at one state, as text or
+// eldyn eval MODEL --q ... --qd ... --qdd ...: M, C, g, tau, Mdot, p, K, P at one state, as text or
 // JSON, computed on the recursive path (default) or the textbook Euler-Lagrange path, with C
 // factored the Christoffel way (default) or the alternative way (--factorization, textbook path).
 #include <algorithm>
@@ -27,6 +27,7 @@ struct EvalOptions {
 struct Result {
   std::vector<std::string> joints;
   Eigen::VectorXd q, qd, qdd, g, tau, tau_f;
+  Eigen::VectorXd p;  ///< the generalized momentum M(q) qd (n)
   Eigen::MatrixXd M, C, Mdot;
   std::vector<Eigen::MatrixXd> christoffel;  ///< christoffel[k](i, j) = c_ijk
   double K = 0, P = 0;
@@ -50,6 +51,7 @@ Result compute(const Model& model, const EvalOptions& o) {
       lagrange::alternative_coriolis_matrix(model, data, r.q, r.qd);
       data.tau = data.M * r.qdd + data.C * r.qd + data.g + data.tau_f;
     }
+    lagrange::generalized_momentum(model, data, r.q, r.qd);
   } else {
     // recursive::compute_all without the n^3 tensor unless it is asked for (8 GB at n = 1000)
     recursive::mass_matrix(model, data, r.q);
@@ -58,6 +60,7 @@ Result compute(const Model& model, const EvalOptions& o) {
     friction_torque(model, r.qd, data.tau_f);
     if (o.christoffel) recursive::christoffel(model, data, r.q);
     rnea(model, data, r.q, r.qd, r.qdd);
+    recursive::generalized_momentum(model, data, r.q, r.qd);
   }
   r.M = data.M;
   r.C = data.C;
@@ -66,6 +69,7 @@ Result compute(const Model& model, const EvalOptions& o) {
   r.christoffel = data.christoffel;
   r.tau_f = data.tau_f;
   r.tau = data.tau;
+  r.p = data.p;
   r.K = 0.5 * r.qd.dot(r.M * r.qd);
   r.P = lagrange::potential_energy(model, data, r.q);
   return r;
@@ -79,6 +83,7 @@ void check_finite(const Result& r) {
   require_finite("g", r.g);
   require_finite("tau", r.tau);
   require_finite("tau_f", r.tau_f);
+  require_finite("p", r.p);
   for (const auto& c : r.christoffel) require_finite("christoffel", c);
   require_finite("kinetic energy", Eigen::MatrixXd::Constant(1, 1, r.K));
   require_finite("potential energy", Eigen::MatrixXd::Constant(1, 1, r.P));
@@ -121,6 +126,7 @@ std::string json_report(const Result& r, const EvalOptions& o) {
   j["factorization"] = lagrange::to_string(o.f);
   j["g"] = to_json(r.g);
   j["tau"] = to_json(r.tau), j["Mdot"] = rows_json(r.Mdot);
+  j["p"] = to_json(r.p);
   j["kinetic_energy"] = r.K, j["potential_energy"] = r.P;
   if (o.friction || r.has_friction) j["tau_f"] = to_json(r.tau_f);
   if (o.christoffel) j["christoffel"] = christoffel_json(r.christoffel);
@@ -154,7 +160,9 @@ std::string text_report(const Model& model, const Result& r, const EvalOptions& 
   os << "tau = M qdd + C qd + g + tau_f:\n"
      << format_matrix(r.tau, L) << "\n"
      << "Mdot:\n"
-     << format_matrix(r.Mdot, L, I) << "\n";
+     << format_matrix(r.Mdot, L, I) << "\n"
+     << "p = M qd, the generalized momentum:\n"
+     << format_matrix(r.p, L) << "\n";
   for (size_t k = 0; o.christoffel && k < r.christoffel.size(); ++k)
     os << "christoffel c_ijk, k = " << k << " (" << L[k] << "), rows i, columns j:\n"
        << format_matrix(r.christoffel[k], L, I) << "\n";
@@ -167,7 +175,7 @@ std::string text_report(const Model& model, const Result& r, const EvalOptions& 
 
 void add_eval(CLI::App& app, int& status) {
   auto o = std::make_shared<EvalOptions>();
-  CLI::App* sub = app.add_subcommand("eval", "evaluate M, C, g, tau, Mdot, K and P at one state");
+  CLI::App* sub = app.add_subcommand("eval", "evaluate M, C, g, tau, Mdot, p, K and P at one state");
   add_model_options(*sub, o->model);
   o->q_opt =
       sub->add_option("--q", o->q, "joint positions, rad or m (default 0)")->type_name("V1,V2,...");

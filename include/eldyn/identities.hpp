@@ -57,8 +57,18 @@ ELDYN_API std::pair<double, double> position_range(const Body& joint);
 
 /// A random state, the one sampler of `eldyn check`, the derivation report and the tests:
 /// q_i uniform in position_range, qd_i and qdd_i uniform in [-2, 2] (revolute) or [-s, s],
-/// s = min(2, the joint's travel) (prismatic). Deterministic for a given rng state.
-ELDYN_API State random_state(const Model& model, std::mt19937_64& rng);
+/// s = min(2, the joint's travel) (prismatic), drawn joint by joint in the order q_i, qd_i,
+/// qdd_i. Deterministic for a given rng state. @param[out] q, qd, qdd n values each.
+ELDYN_API void random_state(const Model& model, std::mt19937_64& rng, Eigen::Ref<Eigen::VectorXd> q,
+                            Eigen::Ref<Eigen::VectorXd> qd, Eigen::Ref<Eigen::VectorXd> qdd);
+
+/// The same as a State; its vectors are made here, on the caller's side of the library
+/// boundary (architecture.md: no Eigen buffer is freed by the side that did not make it).
+inline State random_state(const Model& model, std::mt19937_64& rng) {
+  State s{Eigen::VectorXd(model.n()), Eigen::VectorXd(model.n()), Eigen::VectorXd(model.n())};
+  random_state(model, rng, s.q, s.qd, s.qdd);
+  return s;
+}
 
 /// The smallest eigenvalue of the symmetric matrix M (its lower triangle read), by Eigen's
 /// self-adjoint solver; NaN when M is empty or not finite.

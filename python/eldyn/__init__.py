@@ -65,6 +65,7 @@ mass_matrix_dot = recursive.mass_matrix_dot
 christoffel = recursive.christoffel
 jacobians = recursive.jacobians
 compute_all = recursive.compute_all
+generalized_momentum = recursive.generalized_momentum
 
 _LOAD_KEYS = ("root", "tips", "locked_joints", "gravity", "allow_nonphysical_inertia",
               "ignore_friction", "include_rotor_inertia", "include_friction")

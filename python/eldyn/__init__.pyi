@@ -128,6 +128,7 @@ def aba(model: Model, q: ArrayLike, qd: ArrayLike, tau: ArrayLike,
 def crba(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
 def minv(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
 def gravity(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,)
+def generalized_momentum(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,) p = M(q) qd
 def coriolis_forces(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,)
 def bias_forces(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,)
 def coriolis_matrix(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)

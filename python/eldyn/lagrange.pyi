@@ -11,6 +11,7 @@ def coriolis_matrix(model: Model, q: ArrayLike, qd: ArrayLike, factorization: st
 def alternative_coriolis_matrix(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
 def mass_matrix_dot(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
 def gravity(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,)
+def generalized_momentum(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,) p = M(q) qd
 def kinetic_energy(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> float: ...  # J
 def potential_energy(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> float: ...  # J
 def inverse_dynamics(model: Model, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike,

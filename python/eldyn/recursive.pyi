@@ -12,6 +12,7 @@ def gravity(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: 
 def coriolis_forces(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,)
 def bias_forces(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,)
 def coriolis_transpose_forces(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,)
+def generalized_momentum(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,) p = M(q) qd
 def coriolis_matrix(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
 def mass_matrix_dot(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
 def christoffel(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n, n)

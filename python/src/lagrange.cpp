@@ -29,6 +29,11 @@ void bind_lagrange_inertia(py::module_& m) {
   def_q(
       m, "gravity", [](const Model& mo, Data& d, VRef q) { lag::gravity(mo, d, q); }, g,
       "g(q) = dP/dq (n,), N m. O(n^2).");
+  def_q_qd(
+      m, "generalized_momentum",
+      [](const Model& mo, Data& d, VRef q, VRef qd) { lag::generalized_momentum(mo, d, q, qd); },
+      [](const Data& d) { return to_numpy(d.p); },
+      "p = dK/dqd = M(q) qd (n,), kg m^2/s or kg m/s, from the textbook M. O(n^2).");
 }
 
 // C(q, qd) in both factorizations, and the energies

@@ -60,6 +60,12 @@ void bind_recursive_coriolis(py::module_& m) {
       },
       [](const Data& d) { return to_numpy(d.CTqd); }, "C(q, qd)^T qd (n,), N m. O(n).");
   def_q_qd(
+      m, "generalized_momentum",
+      [](const Model& mo, Data& d, VRef q, VRef qd) { rec::generalized_momentum(mo, d, q, qd); },
+      [](const Data& d) { return to_numpy(d.p); },
+      "p = M(q) qd = dK/dqd (n,), kg m^2/s or kg m/s, rotor inertia included, without forming "
+      "M. O(n).");
+  def_q_qd(
       m, "coriolis_matrix",
       [](const Model& mo, Data& d, VRef q, VRef qd) { rec::coriolis_matrix(mo, d, q, qd); }, C,
       "C(q, qd) (n, n), N m s: C_kj = sum_i c_ijk qd_i (Mdot - 2C skew). O(N d).");

@@ -95,3 +95,19 @@ def test_point_jacobians_and_their_derivatives_agree():
               eldyn.point_jacobian(model, q - e, body, (Xm @ local)[:3])) / (2 * h)
         np.testing.assert_allclose(eldyn.point_jacobian_derivative(model, q, body, p, k), fd,
                                    rtol=0, atol=1e-7)
+
+
+@pytest.mark.parametrize("file", ["models/panda.urdf", "models/puma560.yaml",
+                                  "tests/data/urdf/panda_with_hand.urdf"])
+def test_generalized_momentum_is_m_times_qd_on_both_paths(file):
+    """p = M(q) qd: the recursive O(n) pass and the textbook M qd, against crba's M times qd
+    (the Panda with its hand: a mimic finger, p = G^T M_b G qd)."""
+    options = {"allow_nonphysical_inertia": True} if file.endswith(".yaml") else {}
+    model = eldyn.load(path(file), **options)
+    for q, qd, _, _ in states(model.n):
+        want = eldyn.crba(model, q) @ qd
+        scale = np.linalg.norm(eldyn.crba(model, q)) * np.linalg.norm(qd)
+        for p in (eldyn.generalized_momentum(model, q, qd),
+                  eldyn.lagrange.generalized_momentum(model, q, qd)):
+            assert p.shape == (model.n,)
+            assert np.max(np.abs(p - want)) <= 1e-13 * scale
