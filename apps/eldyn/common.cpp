@@ -174,14 +174,8 @@ Model load(const ModelOptions& opts) {
   lo.mjcf.locked_joints = lo.urdf.locked_joints;
   lo.build.allow_nonphysical_inertia = opts.allow_nonphysical;
   lo.build.vocabulary = Vocabulary::command_line;  // messages name the flags
-  // DH tables take no URDF options; MJCF takes --lock only
-  const ModelFormat format = model_format(opts.path);
-  if (format == ModelFormat::dh_yaml &&
-      (!opts.root.empty() || !opts.tips.empty() || !opts.locks.empty()))
-    throw std::invalid_argument(opts.path + ": --root, --tip and --lock apply to URDF models only");
-  if (format == ModelFormat::mjcf && (!opts.root.empty() || !opts.tips.empty()))
-    throw std::invalid_argument(opts.path +
-                                ": --root and --tip apply to URDF models only (MJCF takes --lock)");
+  // the options the file's format takes (DH tables none of --root, --tip, --lock; MJCF --lock)
+  lo.check(model_format(opts.path), opts.path);
   // parse --gravity first: a bad argument is reported before the file is read
   const bool own_gravity = !opts.gravity.empty();
   const Eigen::VectorXd g0 = parse_vector("--gravity", opts.gravity, 3, !own_gravity);

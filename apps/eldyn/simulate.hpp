@@ -1,11 +1,109 @@
-// `eldyn simulate`: the columns of its CSV (simulate.cpp writes it) and the figure gnuplot draws
-// from it (plot.cpp).
+// `eldyn simulate`, by job: the options made into a plan (simulate_plan.cpp), the command that
+// runs it and writes the CSV (simulate.cpp), the summary (simulate_summary.cpp), and the figure
+// gnuplot draws from the CSV (plot.cpp).
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "common.hpp"
+
 namespace eldyn::cli {
+
+// --- the plan (simulate_plan.cpp) ---
+
+/// The options as given. Numbers and vectors are kept as text and parsed with parse_number and
+/// parse_joint_vector, so that every bad value is reported the same way, naming its option.
+struct SimulateOptions {
+  ModelOptions model;
+  std::string controller = "none";
+  std::string trajectory;  ///< empty: quintic with a controller, none without
+  std::string integrator = "rk4", factorization = "christoffel", limits = "ignore",
+              friction = "tanh";
+  std::string qgoal, tf = "2", amplitude, frequency = "0.5";
+  std::string duration, dt = "0.001", rtol, atol;
+  std::string q0, qd0 = "0", model_error = "0", seed = "0";
+  std::string friction_velocity, stribeck_ratio, stribeck_velocity, max_step;
+  std::string omega = "10", kp, kd, lambda;
+  std::string out, plot;
+  bool no_saturation = false, json = false, no_friction = false;
+};
+
+/// Everything the run is made of, resolved and checked.
+struct Plan {
+  std::string controller, trajectory;
+  simulation::Options sim;
+  lagrange::Factorization factorization = lagrange::Factorization::christoffel;
+  double tf = 2, omega = 10, model_error = 0;
+  std::uint64_t seed = 0;
+  Eigen::VectorXd q0, qd0, qgoal, amplitude, frequency;
+  /// The gains given (empty: the controller's default), then (make_controller) the gains the
+  /// controller took (empty: one it does not have).
+  Eigen::VectorXd kp, kd, lambda;
+};
+
+/// The options that do not need the model: names, numbers, and which options go together.
+/// Throws std::invalid_argument naming the option.
+Plan parse_settings(const CLI::App& sub, const SimulateOptions& o);
+
+/// The vectors, which need the model's size and limits, and the gains given.
+void resolve_vectors(const SimulateOptions& o, const Model& model, Plan& p);
+
+/// The plan's controller on the controller's model (control::make_controller; empty for none);
+/// the gains it took are written into p.kp, p.kd, p.lambda.
+std::unique_ptr<control::Controller> make_controller(Plan& p, const Model& controller_model);
+
+/// The plan's reference (control::make_trajectory; empty for none).
+std::unique_ptr<control::Trajectory> make_trajectory(const Plan& p);
+
+// --- the summary (simulate_summary.cpp) ---
+
+/// What the summary reports, gathered sample by sample.
+struct Stats {
+  long samples = 0;
+  double E0 = 0, P0 = 0, K_max = 0, drift = 0, balance = 0;  ///< max|E - E0|, max|E - E0 - W|
+  double E_end = 0, W_end = 0, t_end = 0;
+  double err_max = 0, err_max_t = 0, err_end = 0;
+  int err_max_joint = -1, err_end_joint = -1;
+  Eigen::VectorXd e_end, q_end;  ///< q - q_d and q at the last sample
+  double V0 = 0, V_end = 0, V_min = 0, V_max = 0, V_rise = 0, V_positive_min = 0;
+
+  void add(const simulation::Sample& s, bool lyapunov);
+  /// The scale of the energy errors: S = max(|E(0)|, max K), 1 J when both are 0.
+  double scale() const;
+};
+
+/// The run and what it gave.
+struct Result {
+  simulation::Report report;
+  Stats stats;
+  double wall = 0;  ///< s
+  long rows = 0;    ///< CSV rows
+};
+
+/// Where PD + gravity with a wrong g^ settles, q - q_d = Kp^-1 (g^ - g)(q)
+/// (control::pd_gravity_offset): a priori at q = q_d, and at the final q as a check of the
+/// equilibrium.
+struct Offsets {
+  Eigen::VectorXd at_goal, at_end;  ///< empty when it does not apply (another controller, ...)
+};
+
+/// The offsets of the run, when its controller is PD + gravity with model error and a goal.
+Offsets predicted_offsets(const Plan& p, const Model& model, const Model& controller,
+                          const Eigen::VectorXd& q_end);
+
+/// The one-line description of the run (the summary's and the figure's title).
+std::string describe(const Plan& p, const Model& model);
+
+/// The summary as text or as JSON.
+std::string text_summary(const Plan& p, const Model& model, const Result& r,
+                         const SimulateOptions& o, const Offsets& offset);
+std::string json_summary(const Plan& p, const Model& model, const Result& r,
+                         const SimulateOptions& o, const Offsets& offset);
+
+// --- the CSV and the figure (plot.cpp) ---
 
 /// The CSV's columns, 0-based: t, then q_<joint> for every joint, then qd_, qdes_, tau_, then
 /// kinetic_energy, potential_energy, energy, lyapunov (only for a controller that has one), work.

@@ -25,6 +25,7 @@
 #include <eldyn/build_info.hpp>
 #include <eldyn/control/computed_torque.hpp>
 #include <eldyn/control/controller.hpp>
+#include <eldyn/control/factory.hpp>
 #include <eldyn/control/model_error.hpp>
 #include <eldyn/control/pd_gravity.hpp>
 #include <eldyn/control/slotine_li.hpp>

@@ -1,7 +1,10 @@
 // PD control with gravity compensation (control/pd_gravity.hpp).
 #include <eldyn/control/pd_gravity.hpp>
+#include <eldyn/error.hpp>
 #include <eldyn/recursive/crba.hpp>
 #include <eldyn/recursive/rnea.hpp>
+#include <limits>
+#include <string>
 
 namespace eldyn::control {
 
@@ -35,5 +38,26 @@ double PdGravity::lyapunov(const Reference& r, const VectorRef& q, const VectorR
 }
 
 PdGravity::~PdGravity() = default;
+
+void pd_gravity_offset(const Model& plant, const Model& controller_model, const VectorRef& kp,
+                       const VectorRef& q, Eigen::Ref<Eigen::VectorXd> offset) {
+  const int n = plant.n();
+  if (controller_model.n() != n)
+    throw ArgumentError("controller_model: has " + std::to_string(controller_model.n()) +
+                        " joints, the plant " + std::to_string(n));
+  check_vector("kp", kp, n);
+  check_vector("q", q, n);
+  if (offset.size() != n)
+    throw ArgumentError("offset: must have " + std::to_string(n) + " entries, has " +
+                        std::to_string(offset.size()));
+  // g(q) of the plant, g^(q) of the controller's model
+  Data d(plant), dc(controller_model);
+  recursive::gravity(plant, d, q);
+  recursive::gravity(controller_model, dc, q);
+  // Kp^-1 (g^ - g), NaN where kp_i = 0
+  offset = (dc.g - d.g).cwiseQuotient(kp);
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (kp[i] == 0) offset[i] = std::numeric_limits<double>::quiet_NaN();
+}
 
 }  // namespace eldyn::control

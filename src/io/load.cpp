@@ -1,6 +1,8 @@
+// Loading a model file by its format (io/load.hpp), and which options each format takes.
 #include <eldyn/error.hpp>
 #include <eldyn/io/load.hpp>
 #include <filesystem>
+#include <string>
 
 #include "file.hpp"
 
@@ -41,10 +43,18 @@ Model load_mjcf_file(const std::string& path, const LoadOptions& options) {
   return load_mjcf(path, m);
 }
 
+// root and tips given for a model that is not URDF, in the library's words
+void refuse_urdf_options(const LoadOptions& o, ModelFormat format) {
+  const std::string is = " (the model is " + to_string(format) + ")";
+  if (!o.urdf.root.empty()) throw ArgumentError("root: a URDF option" + is);
+  if (!o.urdf.tips.empty()) throw ArgumentError("tips: a URDF option" + is);
+}
+
 // An .xml file: its root element says which format it is.
 Model load_xml(const std::string& path, const LoadOptions& options) {
   const std::string text = detail::read_model_file(path);
   const std::string root = detail::xml_root_element(text);
+  if (xml_format(root) != ModelFormat::unknown) options.check(xml_format(root), path);
   switch (xml_format(root)) {
     case ModelFormat::urdf:
       return load_urdf_text(text, path, options);
@@ -59,6 +69,39 @@ Model load_xml(const std::string& path, const LoadOptions& options) {
 }
 
 }  // namespace
+
+std::string to_string(ModelFormat format) {
+  switch (format) {
+    case ModelFormat::urdf:
+      return "urdf";
+    case ModelFormat::mjcf:
+      return "mjcf";
+    case ModelFormat::dh_yaml:
+      return "dh_yaml";
+    case ModelFormat::unknown:
+      break;
+  }
+  return "unknown";
+}
+
+void LoadOptions::check(ModelFormat format, const std::string& source) const {
+  // an unknown format is refused by the loader, whatever the options
+  if (format == ModelFormat::urdf || format == ModelFormat::unknown) return;
+  const bool urdf_only = !urdf.root.empty() || !urdf.tips.empty();
+  const bool locks = !urdf.locked_joints.empty() || !mjcf.locked_joints.empty();
+  if (build.vocabulary == Vocabulary::command_line) {
+    // DH tables take none of the URDF options; MJCF takes --lock only
+    if (format == ModelFormat::dh_yaml && (urdf_only || locks))
+      throw ArgumentError(source + ": --root, --tip and --lock apply to URDF models only");
+    if (format == ModelFormat::mjcf && urdf_only)
+      throw ArgumentError(source +
+                          ": --root and --tip apply to URDF models only (MJCF takes --lock)");
+    return;
+  }
+  refuse_urdf_options(*this, format);
+  if (format == ModelFormat::dh_yaml && locks)
+    throw ArgumentError("locked_joints: a URDF and MJCF option (the model is a DH table)");
+}
 
 ModelFormat model_format(const std::string& path) {
   const std::string ext = extension(path);
@@ -77,7 +120,9 @@ Model load_model(const std::string& path, const LoadOptions& options) {
   const std::string ext = extension(path);
   if (ext == ".xml") return load_xml(path, options);
   if (ext == ".sdf") not_read(path, "SDF is not read");
-  switch (model_format(path)) {
+  const ModelFormat format = model_format(path);
+  options.check(format, path);
+  switch (format) {
     case ModelFormat::urdf:
       return load_urdf_text(detail::read_model_file(path), path, options);
     case ModelFormat::mjcf:

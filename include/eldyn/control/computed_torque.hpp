@@ -21,6 +21,8 @@ class ELDYN_API ComputedTorque final : public Controller {
   int n() const override { return model_.n(); }
   void torque(const Reference& r, const VectorRef& q, const VectorRef& qd,
               Eigen::Ref<Eigen::VectorXd> tau) override;
+  const Eigen::VectorXd& kp() const { return kp_; }  ///< n, 1/s^2
+  const Eigen::VectorXd& kd() const { return kd_; }  ///< n, 1/s
 
  private:
   Model model_;

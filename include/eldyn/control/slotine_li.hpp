@@ -33,6 +33,8 @@ class ELDYN_API SlotineLi final : public Controller {
   /// V = 1/2 s^T M(q) s + e^T Lambda Kd e.
   double lyapunov(const Reference& r, const VectorRef& q, const VectorRef& qd) override;
   lagrange::Factorization factorization() const { return factorization_; }
+  const Eigen::VectorXd& lambda() const { return lambda_; }  ///< n, 1/s
+  const Eigen::VectorXd& kd() const { return kd_; }          ///< n, N m s/rad
 
  private:
   // e, qd_r, s into e_, qd_r_, s_

@@ -21,15 +21,30 @@ enum class ModelFormat {
 /// opened and its root element decides. Throws nothing.
 ELDYN_API ModelFormat model_format(const std::string& path);
 
+/// "urdf", "mjcf", "dh_yaml" or "unknown".
+ELDYN_API std::string to_string(ModelFormat format);
+
 struct LoadOptions {
   UrdfOptions urdf;  ///< root, tips, locked joints (URDF only)
   MjcfOptions mjcf;  ///< locked joints (MJCF only)
   BuildOptions build;
+
+  /// Throws ArgumentError when an option is set that a model of `format` does not take: root
+  /// and tips are URDF options, locked joints (urdf.locked_joints or mjcf.locked_joints) URDF
+  /// and MJCF ones. The message names the options as build.vocabulary does:
+  ///   library       "root: a URDF option (the model is mjcf)", "tips: ...",
+  ///                 "locked_joints: a URDF and MJCF option (the model is a DH table)"
+  ///   command_line  "<source>: --root, --tip and --lock apply to URDF models only" (DH),
+  ///                 "<source>: --root and --tip apply to URDF models only (MJCF takes --lock)"
+  /// `source` (the file) is named by the command line's messages only. load_model checks this
+  /// itself; a caller that loads by format (load_urdf_string, ...) calls it first.
+  ELDYN_API void check(ModelFormat format, const std::string& source) const;
 };
 
 /// Loads the file in its format (model_format). Throws ModelError naming the file when it is
 /// missing, not a regular file, larger than 64 MiB, unreadable, of an unknown format (SDF
-/// included) or bad.
+/// included) or bad; ArgumentError when `options` has one the format does not take
+/// (LoadOptions::check).
 ELDYN_API Model load_model(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace eldyn

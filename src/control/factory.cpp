@@ -1,0 +1,127 @@
+// Controllers and trajectories by name (control/factory.hpp).
+#include <algorithm>
+#include <cmath>
+#include <eldyn/control/computed_torque.hpp>
+#include <eldyn/control/factory.hpp>
+#include <eldyn/control/pd_gravity.hpp>
+#include <eldyn/control/slotine_li.hpp>
+#include <eldyn/error.hpp>
+
+namespace eldyn::control {
+namespace {
+
+// "a, b, c"
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& x : names) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+// ArgumentError "unknown <what> 'name' (valid: ...)" unless `name` is one of `valid`
+void require_known(const char* what, const std::string& name,
+                   const std::vector<std::string>& valid) {
+  if (std::find(valid.begin(), valid.end(), name) == valid.end())
+    throw ArgumentError("unknown " + std::string(what) + " '" + name +
+                        "' (valid: " + joined(valid) + ")");
+}
+
+// an option given to a controller or trajectory that does not use it
+void refuse_unused(const char* option, const Eigen::VectorXd& value, bool used,
+                   const std::string& why) {
+  if (value.size() && !used) throw ArgumentError(std::string(option) + ": " + why);
+}
+
+// the options that `name` does not use are empty
+void refuse_unused(const std::string& name, const ControllerOptions& o) {
+  const bool controlled = name != "none", slotine = name == "slotine-li";
+  const std::string why = "not used by controller " + name;
+  refuse_unused("kp", o.kp, controlled && !slotine,
+                why + (slotine ? " (its gains are lambda and kd)" : ""));
+  refuse_unused("kd", o.kd, controlled, why);
+  refuse_unused("lambda", o.lambda, slotine, why + " (only slotine-li has a lambda)");
+  refuse_unused("q", o.q, controlled, why);
+  if (o.factorization != lagrange::Factorization::christoffel && !slotine)
+    throw ArgumentError("factorization " + std::string(lagrange::to_string(o.factorization)) +
+                        ": " + why + " (only slotine-li uses a factorization of C)");
+}
+
+// the inertia-scaled defaults kp = omega^2 M_ii(q), kd = 2 omega M_ii(q) on `model`
+void inertia_scaled(const Model& model, const ControllerOptions& o, Eigen::VectorXd& kp,
+                    Eigen::VectorXd& kd) {
+  const int n = model.n();
+  const Eigen::VectorXd q = o.q.size() ? o.q : Eigen::VectorXd::Zero(n);
+  check_vector("q", q, n);
+  kp.resize(n);
+  kd.resize(n);
+  inertia_scaled_gains(model, q, o.omega, kp, kd);
+}
+
+}  // namespace
+
+const std::vector<std::string>& controller_names() {
+  static const std::vector<std::string> names{"none", "pd-gravity", "computed-torque",
+                                              "slotine-li"};
+  return names;
+}
+
+const std::vector<std::string>& trajectory_names() {
+  static const std::vector<std::string> names{"setpoint", "quintic", "sine", "none"};
+  return names;
+}
+
+std::unique_ptr<Controller> make_controller(const std::string& name, const Model& model,
+                                            const ControllerOptions& options) {
+  require_known("controller", name, controller_names());
+  refuse_unused(name, options);
+  if (name == "none") return nullptr;
+  const int n = model.n();
+  // the defaults of the gains not given: computed torque's are accelerations, the others'
+  // inertia-scaled on the controller's model
+  Eigen::VectorXd kp = options.kp, kd = options.kd, lambda = options.lambda;
+  if (name == "computed-torque") {
+    if (!(options.omega > 0) || !std::isfinite(options.omega))
+      throw ArgumentError("omega = " + std::to_string(options.omega) +
+                          ": the bandwidth must be > 0 rad/s");
+    if (!kp.size()) kp = Eigen::VectorXd::Constant(n, options.omega * options.omega);
+    if (!kd.size()) kd = Eigen::VectorXd::Constant(n, 2 * options.omega);
+    return std::make_unique<ComputedTorque>(model, kp, kd);
+  }
+  const bool slotine = name == "slotine-li";
+  if (!kd.size() || (!slotine && !kp.size())) {
+    Eigen::VectorXd kp0, kd0;
+    inertia_scaled(model, options, kp0, kd0);
+    if (!kp.size() && !slotine) kp = kp0;
+    if (!kd.size()) kd = kd0;
+  }
+  if (!slotine) return std::make_unique<PdGravity>(model, kp, kd);
+  if (!lambda.size()) lambda = Eigen::VectorXd::Constant(n, options.omega);
+  return std::make_unique<SlotineLi>(model, lambda, kd, options.factorization);
+}
+
+std::unique_ptr<Trajectory> make_trajectory(const std::string& name,
+                                            const TrajectoryOptions& options) {
+  require_known("trajectory", name, trajectory_names());
+  const TrajectoryOptions& o = options;
+  const bool goal = name == "setpoint" || name == "quintic", sine = name == "sine";
+  const std::string why = "not used by trajectory " + name;
+  refuse_unused("q0", o.q0, name == "quintic" || sine, why);
+  refuse_unused("q_goal", o.q_goal, goal, why);
+  refuse_unused("amplitude", o.amplitude, sine, why);
+  refuse_unused("frequency", o.frequency, sine, why);
+  // the vectors it needs
+  const auto need = [&name](const char* option, const Eigen::VectorXd& v) {
+    if (!v.size()) throw ArgumentError(std::string(option) + ": needed by trajectory " + name);
+  };
+  if (name == "quintic" || sine) need("q0", o.q0);
+  if (goal) need("q_goal", o.q_goal);
+  if (sine) {
+    need("amplitude", o.amplitude);
+    need("frequency", o.frequency);
+  }
+  if (name == "setpoint") return std::make_unique<Setpoint>(o.q_goal);
+  if (name == "quintic") return std::make_unique<Quintic>(o.q0, o.q_goal, o.tf);
+  if (sine) return std::make_unique<Sinusoid>(o.q0, o.amplitude, o.frequency);
+  return nullptr;
+}
+
+}  // namespace eldyn::control
