@@ -68,18 +68,25 @@ std::string panel(double x, double y, double w, double h, const std::string& tit
   return s.str();
 }
 
-// the whole script
-std::string script(const Figure& f) {
-  const CsvColumns& c = f.columns;
-  const int n = c.n;
-  const bool v = c.lyapunov;
-  const std::string pos = f.prismatic ? "rad or m" : "rad";
-  const std::string torque = f.prismatic ? "N m or N" : "N m";
-  // rows of the canvas: two of 2 panels, then V across the whole width
-  const double top = 0.95;  // the figure's title above
-  const double h1 = v ? 0.36 * top : 0.5 * top, h3 = top - 2 * h1;
+// x with 17 significant digits, as gnuplot reads it back exactly
+std::string exact(double x) {
   std::ostringstream s;
-  s << "set terminal pngcairo size 1200," << (v ? 1200 : 900)
+  s.precision(17);
+  s << x;
+  return s.str();
+}
+
+// the rows of the canvas: two of 2 panels of height h1 under the figure's title, then V (h3)
+// across the whole width
+struct Layout {
+  double top = 0.95, h1 = 0, h3 = 0;
+  explicit Layout(bool lyapunov) : h1(lyapunov ? 0.36 * top : 0.5 * top), h3(top - 2 * h1) {}
+};
+
+// the terminal, the output, the data file and what every panel shares
+std::string preamble(const Figure& f) {
+  std::ostringstream s;
+  s << "set terminal pngcairo size 1200," << (f.columns.lyapunov ? 1200 : 900)
     << " noenhanced font 'sans,10' linewidth 1.2\n"
     << "set output " << quoted(f.png) << "\n"
     << "data = " << quoted(f.csv) << "\n"
@@ -87,68 +94,84 @@ std::string script(const Figure& f) {
     << "set grid\nset key outside top center horizontal Left reverse samplen 2 width -2 maxrows 2 "
        "font ',9'\nset xlabel 't (s)'\n"
     << "set lmargin 12\nset multiplot title " << quoted(f.title) << " font ',12'\n";
+  return s.str();
+}
+
+// the top row: q and q_des; the tracking error q - q_des, or the velocities without a reference
+std::string motion_panels(const Figure& f, const Layout& l) {
+  const CsvColumns& c = f.columns;
+  const std::string pos = f.prismatic ? "rad or m" : "rad";
   // 1: q (solid) and q_des (dashed), one colour per joint
   std::vector<std::string> curves;
-  for (int j = 0; j < n; ++j)
+  for (int j = 0; j < c.n; ++j)
     curves.push_back(curve(col(c.q(j)), "lc " + std::to_string(j + 1) + " dt 1",
                            f.joints[static_cast<size_t>(j)]));
   if (f.reference)
-    for (int j = 0; j < n; ++j)
+    for (int j = 0; j < c.n; ++j)
       curves.push_back(curve(col(c.qdes(j)), "lc " + std::to_string(j + 1) + " dt 2", ""));
-  s << panel(0, top - h1, 0.5, h1,
-             f.reference ? "joint positions: q (solid), q_des (dashed)" : "joint positions q",
-             "q (" + pos + ")")
-    << plot(curves);
+  std::string s =
+      panel(0, l.top - l.h1, 0.5, l.h1,
+            f.reference ? "joint positions: q (solid), q_des (dashed)" : "joint positions q",
+            "q (" + pos + ")") +
+      plot(curves);
   // 2: the tracking error q - q_des, or the velocities when there is no reference
   curves.clear();
-  for (int j = 0; j < n; ++j)
+  for (int j = 0; j < c.n; ++j)
     curves.push_back(curve(f.reference ? col(c.q(j)) + " - " + col(c.qdes(j)) : col(c.qd(j)),
                            "lc " + std::to_string(j + 1), f.joints[static_cast<size_t>(j)]));
-  s << panel(0.5, top - h1, 0.5, h1,
-             f.reference ? "tracking error q - q_des" : "joint velocities qd (no reference)",
-             f.reference ? "q - q_des (" + pos + ")" : "qd (" + pos + "/s)")
-    << plot(curves);
-  // 3: the torques, or for an unactuated arm the energy balance E(t) - E(0) - W(t)
-  curves.clear();
-  std::ostringstream e0;
-  e0.precision(17);
-  e0 << f.energy0;
+  return s +
+         panel(0.5, l.top - l.h1, 0.5, l.h1,
+               f.reference ? "tracking error q - q_des" : "joint velocities qd (no reference)",
+               f.reference ? "q - q_des (" + pos + ")" : "qd (" + pos + "/s)") +
+         plot(curves);
+}
+
+// the second row: the torques (or for an unactuated arm the energy balance E - E(0) - W), and
+// the energies from their values at t = 0
+std::string effort_panels(const Figure& f, const Layout& l) {
+  const CsvColumns& c = f.columns;
+  const std::string e0 = exact(f.energy0), p0 = exact(f.potential0);
+  // 3: the torques, or the energy balance error
+  std::vector<std::string> curves;
+  std::string s;
   if (f.actuated) {
-    for (int j = 0; j < n; ++j)
+    for (int j = 0; j < c.n; ++j)
       curves.push_back(
           curve(col(c.tau(j)), "lc " + std::to_string(j + 1), f.joints[static_cast<size_t>(j)]));
-    s << panel(0, top - 2 * h1, 0.5, h1, "applied torques tau (after saturation)",
-               "tau (" + torque + ")");
+    s = panel(0, l.top - 2 * l.h1, 0.5, l.h1, "applied torques tau (after saturation)",
+              std::string("tau (") + (f.prismatic ? "N m or N" : "N m") + ")");
   } else {
-    curves.push_back(curve(col(c.energy()) + " - (" + e0.str() + ") - " + col(c.work()), "lc 7",
-                           "E - E(0) - W"));
-    s << panel(0, top - 2 * h1, 0.5, h1, "energy balance error E(t) - E(0) - W(t) (no controller)",
-               "E - E(0) - W (J)");
+    curves.push_back(
+        curve(col(c.energy()) + " - (" + e0 + ") - " + col(c.work()), "lc 7", "E - E(0) - W"));
+    s = panel(0, l.top - 2 * l.h1, 0.5, l.h1,
+              "energy balance error E(t) - E(0) - W(t) (no controller)", "E - E(0) - W (J)");
   }
-  s << plot(curves);
+  s += plot(curves);
   // 4: the energies from their values at t = 0 (P's zero is arbitrary), and the work W, which
   // E - E(0) follows (the power balance)
-  std::ostringstream p0;
-  p0.precision(17);
-  p0 << f.potential0;
   curves = {curve(col(c.kinetic()), "lc rgb '#1f77b4'", "K"),
-            curve(col(c.potential()) + " - (" + p0.str() + ")", "lc rgb '#2ca02c'", "P - P(0)"),
-            curve(col(c.energy()) + " - (" + e0.str() + ")", "lc rgb '#000000' lw 1.5", "E - E(0)"),
+            curve(col(c.potential()) + " - (" + p0 + ")", "lc rgb '#2ca02c'", "P - P(0)"),
+            curve(col(c.energy()) + " - (" + e0 + ")", "lc rgb '#000000' lw 1.5", "E - E(0)"),
             curve(col(c.work()), "lc rgb '#d62728' dt 2", "W")};
-  s << panel(0.5, top - 2 * h1, 0.5, h1,
-             "energy from t = 0: E(0) = " + fmt(f.energy0, 6) +
-                 " J, P(0) = " + fmt(f.potential0, 6) + " J",
-             "energy (J)")
-    << plot(curves);
+  return s +
+         panel(0.5, l.top - 2 * l.h1, 0.5, l.h1,
+               "energy from t = 0: E(0) = " + fmt(f.energy0, 6) +
+                   " J, P(0) = " + fmt(f.potential0, 6) + " J",
+               "energy (J)") +
+         plot(curves);
+}
+
+// the whole script
+std::string script(const Figure& f) {
+  const Layout l(f.columns.lyapunov);
+  std::string s = preamble(f) + motion_panels(f, l) + effort_panels(f, l);
   // 5: the controller's Lyapunov function
-  if (v) {
-    s << panel(0, 0, 1, h3, "Lyapunov function V of the controller (its model)",
-               std::string("V (J)") + (f.lyapunov_log ? ", log scale" : ""))
-      << (f.lyapunov_log ? "set logscale y\nset format y '%.0e'\n" : "")
-      << plot({curve(col(c.lyapunov_column()), "lc rgb '#9467bd' lw 1.5", "V")});
-  }
-  s << "unset multiplot\nset output\n";
-  return s.str();
+  if (f.columns.lyapunov)
+    s += panel(0, 0, 1, l.h3, "Lyapunov function V of the controller (its model)",
+               std::string("V (J)") + (f.lyapunov_log ? ", log scale" : "")) +
+         (f.lyapunov_log ? "set logscale y\nset format y '%.0e'\n" : "") +
+         plot({curve(col(f.columns.lyapunov_column()), "lc rgb '#9467bd' lw 1.5", "V")});
+  return s + "unset multiplot\nset output\n";
 }
 
 // the last non-empty line of a file ("" when none)
