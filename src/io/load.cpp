@@ -54,7 +54,7 @@ void refuse_urdf_options(const LoadOptions& o, ModelFormat format) {
 Model load_xml(const std::string& path, const LoadOptions& options) {
   const std::string text = detail::read_model_file(path);
   const std::string root = detail::xml_root_element(text);
-  if (xml_format(root) != ModelFormat::unknown) options.check(xml_format(root), path);
+  options.check(xml_format(root), path);
   switch (xml_format(root)) {
     case ModelFormat::urdf:
       return load_urdf_text(text, path, options);
