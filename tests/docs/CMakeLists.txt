@@ -13,7 +13,7 @@ get_target_property(ELDYN_DOCS_EIGEN Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES
 list(TRANSFORM ELDYN_DOCS_EIGEN PREPEND "-isystem ")
 list(JOIN ELDYN_DOCS_EIGEN " " ELDYN_DOCS_EIGEN)
 add_test(NAME Docs.blocks
-         COMMAND ${ELDYN_DOCS_PYTHON} -m pytest -q -rs -p no:cacheprovider --durations=5
+         COMMAND ${ELDYN_DOCS_PYTHON} -m pytest -v -rs -p no:cacheprovider --durations=5
                  ${CMAKE_CURRENT_SOURCE_DIR}/run_blocks.py)
 set_tests_properties(Docs.blocks PROPERTIES TIMEOUT 900 ENVIRONMENT
   "ELDYN_SOURCE_DIR=${PROJECT_SOURCE_DIR};\

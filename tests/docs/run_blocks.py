@@ -12,9 +12,9 @@ The convention (README.md, "Tests"):
 
 How a block runs:
 - in a fresh temporary directory that looks like the repository root: its top-level entries
-  are links to the source tree's, and build/ holds links to the built tool (build/eldyn) and
+  are links to those of a copy of the source tree (made once per run), and build/ holds links to the built tool (build/eldyn) and
   Python package (build/python); `eldyn` and `python3` on PATH are these, PYTHONPATH is
-  build/python. Whatever a block writes stays in the temporary directory.
+  build/python. Whatever a block writes stays in the temporary directories: the tree stays clean.
 - sh: `bash -e -o pipefail -x` (a failing command fails the block; the commands are echoed);
   python: the built-for python3 reading the block on standard input, as pasted; cpp: a complete
   program compiled with the project's compiler against the public headers and libeldyn, then
@@ -28,6 +28,7 @@ ELDYN_* variables; by hand, from the repository root with a build in build/:
 """
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -134,12 +135,28 @@ def missing(block):
     return sorted(k for k in needs(block) if not built[k])
 
 
-def workdir(tmp, document):
-    """A directory like the repository root: links to the sources, build/ with the tool and the
-    module, bin/ with eldyn and python3, and the document's file blocks written out."""
-    for entry in os.listdir(SOURCE):
-        if entry != ".git" and not entry.startswith("build"):
-            os.symlink(os.path.join(SOURCE, entry), os.path.join(tmp, entry))
+@pytest.fixture(scope="session")
+def sources():
+    """A copy of the source tree (without .git and the build trees), made once: what a block
+    writes below the repository root's folders changes the copy, never the tree."""
+    with tempfile.TemporaryDirectory(prefix="eldyn-docs-tree-") as copy:
+        for entry in os.listdir(SOURCE):
+            if entry == ".git" or entry.startswith("build"):
+                continue
+            source, target = os.path.join(SOURCE, entry), os.path.join(copy, entry)
+            if os.path.isdir(source):
+                shutil.copytree(source, target, symlinks=True,
+                                ignore=shutil.ignore_patterns("__pycache__"))
+            else:
+                shutil.copy2(source, target)
+        yield copy
+
+
+def workdir(tmp, sources, document):
+    """A directory like the repository root: links to the copy of the sources, build/ with the
+    tool and the module, .bin/ with eldyn and python3, the document's file blocks written out."""
+    for entry in os.listdir(sources):
+        os.symlink(os.path.join(sources, entry), os.path.join(tmp, entry))
     os.makedirs(os.path.join(tmp, "build"))
     os.makedirs(os.path.join(tmp, ".bin"))
     os.symlink(sys.executable, os.path.join(tmp, ".bin", "python3"))
@@ -194,16 +211,16 @@ def run(argv, stdin, cwd, env):
 
 
 @pytest.mark.parametrize("block", CASES, ids=[b.name for b in CASES])
-def test_block(block):
+def test_block(block, sources):
     if block.marker:
-        pytest.skip("not run: " + block.marker[1])
+        pytest.skip("%s not run: %s" % (block.name, block.marker[1]))
     if missing(block):
-        pytest.skip("built without " + ", ".join(missing(block)))
+        pytest.skip("%s needs %s, not built" % (block.name, " and ".join(missing(block))))
     if block.runner in ("cpp", "c") and not re.search(r"\bint\s+main\s*\(", block.text):
         pytest.fail("%s: a %s block that is no complete program: mark it "
                     "<!-- not run: reason --> or <!-- file: NAME -->" % (block.name, block.lang))
     with tempfile.TemporaryDirectory(prefix="eldyn-docs-") as tmp:
-        env = workdir(tmp, block.path)
+        env = workdir(tmp, sources, block.path)
         for argv, stdin in commands(block, tmp):
             code, output = run(argv, stdin, tmp, env)
             if code is None:
