@@ -12,9 +12,10 @@ The convention (README.md, "Tests"):
 
 How a block runs:
 - in a fresh temporary directory that looks like the repository root: its top-level entries
-  are links to those of a copy of the source tree (made once per run), and build/ holds links to the built tool (build/eldyn) and
-  Python package (build/python); `eldyn` and `python3` on PATH are these, PYTHONPATH is
-  build/python. Whatever a block writes stays in the temporary directories: the tree stays clean.
+  are links to those of a copy of the source tree (made once per run), and build/ holds links
+  to the built tool (build/eldyn) and Python package (build/python); `eldyn` and `python3` on
+  PATH are these, PYTHONPATH is build/python. Whatever a block writes stays in the temporary
+  directories: the tree stays clean.
 - sh: `bash -e -o pipefail -x` (a failing command fails the block; the commands are echoed);
   python: the built-for python3 reading the block on standard input, as pasted; cpp: a complete
   program compiled with the project's compiler against the public headers and libeldyn, then
@@ -118,12 +119,14 @@ CASES = [b for b in BLOCKS if b.runner and (not b.marker or b.marker[0] == "not 
 
 
 def needs(block):
-    """What of the build a block uses: the tool, the Python module, the symbolic engine."""
+    """What of the build a block uses: the tool, the module, the library, the symbolic engine."""
     text, wanted = block.text, set()
     if block.runner == "sh" and re.search(r"(^|[\s/;&|(])eldyn\s", text, re.M):
         wanted.add("the command-line tool")
     if block.runner == "python" or (block.runner == "sh" and re.search(r"\bpython3?\b", text)):
         wanted.add("the Python module")
+    if block.runner == "cpp":
+        wanted.add("the library")
     if re.search(r"\beldyn(\s+|\.)(derive|codegen|symbolic)\b", text):
         wanted.add("the symbolic engine")
     return wanted
@@ -131,7 +134,7 @@ def needs(block):
 
 def missing(block):
     built = {"the command-line tool": bool(CLI), "the Python module": bool(PYTHON_DIR),
-             "the symbolic engine": HAVE_SYMBOLIC}
+             "the library": bool(LIBRARY), "the symbolic engine": HAVE_SYMBOLIC}
     return sorted(k for k in needs(block) if not built[k])
 
 
@@ -217,8 +220,8 @@ def test_block(block, sources):
     if missing(block):
         pytest.skip("%s needs %s, not built" % (block.name, " and ".join(missing(block))))
     if block.runner in ("cpp", "c") and not re.search(r"\bint\s+main\s*\(", block.text):
-        pytest.fail("%s: a %s block that is no complete program: mark it "
-                    "<!-- not run: reason --> or <!-- file: NAME -->" % (block.name, block.lang))
+        pytest.fail("%s: a %s block that is no complete program: mark it <!-- not run: "
+                    "reason --> or <!-- file: NAME -->" % (block.name, block.lang), pytrace=False)
     with tempfile.TemporaryDirectory(prefix="eldyn-docs-") as tmp:
         env = workdir(tmp, sources, block.path)
         for argv, stdin in commands(block, tmp):
@@ -229,7 +232,7 @@ def test_block(block, sources):
             if code != 0:
                 pytest.fail("%s (%s block): %s exited with %d:\n%s" % (
                     block.name, block.lang, os.path.basename(argv[0]), code,
-                    "\n".join(output.splitlines()[-80:])), pytrace=False)
+                    "\n".join(output.splitlines()[-25:])), pytrace=False)
 
 
 def test_markers_are_well_formed():
@@ -249,7 +252,8 @@ def test_markers_are_well_formed():
                                                      "a reason" if kind == "not run" else "a name"))
         if kind == "file" and not re.fullmatch(r"[\w.-]+", arg):
             problems.append("%s: file '%s' is not a plain file name" % (b.name, arg))
-    assert not problems, "\n".join(problems)
+    if problems:
+        pytest.fail("\n".join(problems), pytrace=False)
 
 
 def test_some_blocks_run():
