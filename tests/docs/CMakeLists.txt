@@ -14,9 +14,11 @@ list(TRANSFORM ELDYN_DOCS_EIGEN PREPEND "-isystem ")
 list(JOIN ELDYN_DOCS_EIGEN " " ELDYN_DOCS_EIGEN)
 add_test(NAME Docs.blocks
          COMMAND ${ELDYN_DOCS_PYTHON} -m pytest -v -rs -p no:cacheprovider --durations=5
-                 ${CMAKE_CURRENT_SOURCE_DIR}/run_blocks.py)
+                 tests/docs/run_blocks.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(Docs.blocks PROPERTIES TIMEOUT 900 ENVIRONMENT
-  "ELDYN_SOURCE_DIR=${PROJECT_SOURCE_DIR};\
+  "PYTHONDONTWRITEBYTECODE=1;\
+ELDYN_SOURCE_DIR=${PROJECT_SOURCE_DIR};\
 ELDYN_CLI=$<$<TARGET_EXISTS:eldyn_cli>:$<TARGET_FILE:eldyn_cli>>;\
 ELDYN_PYTHON_DIR=$<$<TARGET_EXISTS:_eldyn>:$<TARGET_FILE_DIR:_eldyn>/..>;\
 ELDYN_HAVE_SYMBOLIC=$<TARGET_EXISTS:eldyn_symbolic>;\
