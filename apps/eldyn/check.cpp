@@ -163,39 +163,7 @@ std::string report(const Model& model, const CheckOptions& o, const std::vector<
   return os.str();
 }
 
-// position range of joint i: its limits when present, else [-pi, pi] rad or [-0.5, 0.5] m
-std::pair<double, double> position_range(const Body& b) {
-  const bool prismatic = b.joint_type == JointType::prismatic;
-  const double d = prismatic ? 0.5 : std::numbers::pi;
-  if (!b.limits.has_position) return {-d, d};
-  const double lo = std::isfinite(b.limits.lower) ? b.limits.lower : -d;
-  const double hi = std::isfinite(b.limits.upper) ? b.limits.upper : d;
-  // limits so wide that their span overflows (+-1e308) are no limits
-  if (!std::isfinite(hi - lo)) return {-d, d};
-  return {lo, hi};
-}
-
-// uniform in [lo, hi] (lo when the range is a point)
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return hi > lo ? std::uniform_real_distribution<double>(lo, hi)(rng) : lo;
-}
-
 }  // namespace
-
-// a random state: q in the position range, qd and qdd in [-2, 2] (revolute) or in
-// [-s, s], s = min(2, travel) (prismatic)
-State random_state(const Model& model, std::mt19937_64& rng) {
-  State s{Eigen::VectorXd(model.n()), Eigen::VectorXd(model.n()), Eigen::VectorXd(model.n())};
-  for (int i = 0; i < model.n(); ++i) {
-    const Body& b = model.coordinate_joint(i);
-    const auto [lo, hi] = position_range(b);
-    const double v = b.joint_type == JointType::prismatic ? std::min(2.0, hi - lo) : 2.0;
-    s.q[i] = uniform(rng, lo, hi);
-    s.qd[i] = uniform(rng, -v, v);
-    s.qdd[i] = uniform(rng, -v, v);
-  }
-  return s;
-}
 
 void add_check(CLI::App& app, int& status) {
   auto o = std::make_shared<CheckOptions>();

@@ -19,18 +19,11 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
-// "urdf", "mjcf", "dh_yaml" or "unknown"
-std::string format_name(ModelFormat f) {
-  switch (f) {
-    case ModelFormat::urdf:
-      return "urdf";
-    case ModelFormat::mjcf:
-      return "mjcf";
-    case ModelFormat::dh_yaml:
-      return "dh_yaml";
-    default:
-      return "unknown";
-  }
+// the format of its name ("urdf", "mjcf", "dh_yaml"; anything else: unknown)
+ModelFormat format_of(const std::string& name) {
+  for (ModelFormat f : {ModelFormat::urdf, ModelFormat::mjcf, ModelFormat::dh_yaml})
+    if (name == to_string(f)) return f;
+  return ModelFormat::unknown;
 }
 
 // The loader options of a Python call as the C++ loaders take them.
@@ -53,9 +46,8 @@ void refuse(const py::dict& o, const char* key, const char* kind, const std::str
 }
 
 // The loader options of a Python call (keys checked by eldyn.load) as the C++ structs, checked
-// against the format: the one place that knows which option applies to which format. It
-// duplicates the library's rules (apps/eldyn/common.cpp has the CLI's copy) until the library
-// validates loader options itself (src/io/).
+// against the format by the library (LoadOptions::check, the rules the CLI and load_model
+// apply); the DH table's own options, which LoadOptions does not carry, are checked here.
 Loading loader_options(const py::dict& o, const std::string& format) {
   Loading l;
   BuildOptions& build = l.load.build;
@@ -63,11 +55,6 @@ Loading loader_options(const py::dict& o, const std::string& format) {
     build.allow_nonphysical_inertia = option(o, "allow_nonphysical_inertia").cast<bool>();
   if (!option(o, "ignore_friction").is_none())
     build.ignore_friction = option(o, "ignore_friction").cast<bool>();
-  // root and tips: URDF only; locked joints: URDF and MJCF
-  if (format != "urdf") {
-    refuse(o, "root", "URDF", format);
-    refuse(o, "tips", "URDF", format);
-  }
   UrdfOptions& urdf = l.load.urdf;
   if (!option(o, "root").is_none()) urdf.root = option(o, "root").cast<std::string>();
   if (!option(o, "tips").is_none()) urdf.tips = option(o, "tips").cast<std::vector<std::string>>();
@@ -75,8 +62,8 @@ Loading loader_options(const py::dict& o, const std::string& format) {
     urdf.locked_joints = option(o, "locked_joints").cast<std::map<std::string, double>>();
     l.load.mjcf.locked_joints = urdf.locked_joints;
   }
-  if (format == "dh_yaml" && !urdf.locked_joints.empty())
-    throw ArgumentError("locked_joints: a URDF and MJCF option (the model is a DH table)");
+  // root and tips: URDF only; locked joints: URDF and MJCF
+  l.load.check(format_of(format), "");
   // gravity: the URDF loader's option, set after loading for the others
   if (!option(o, "gravity").is_none()) {
     urdf.gravity = vector3("gravity", option(o, "gravity"));
@@ -113,7 +100,7 @@ Model load_text(const std::string& text, const std::string& format, const std::s
 // the model of a file (the C++ file loaders, so that messages and includes are theirs), with its
 // text for pickling
 PyModel load_file(const std::string& path, const py::dict& o) {
-  const std::string format = format_name(model_format(path));
+  const std::string format = to_string(model_format(path));
   if (format == "unknown") load_model(path);  // throws the loader's ModelError
   const Loading l = loader_options(o, format);
   Model m = format == "dh_yaml" ? load_dh_yaml(path, l.dh) : load_model(path, l.load);
@@ -140,7 +127,7 @@ void bind_io(py::module_& m) {
       },
       py::arg("text"), py::arg("format"), py::arg("source"), py::arg("options"));
   m.def(
-      "model_format", [](const std::string& path) { return format_name(model_format(path)); },
+      "model_format", [](const std::string& path) { return to_string(model_format(path)); },
       py::arg("path"), "'urdf', 'mjcf', 'dh_yaml' or 'unknown': the format of a file.");
   // what this build supports
   m.def("mjcf_supported", &mjcf_supported, "True when this build reads MJCF (MuJoCo).");
