@@ -1,14 +1,14 @@
 // The derivation report of `eldyn derive` (docs/derive.md): the lecture's steps for one robot,
-// in Markdown with LaTeX math or as a LaTeX document, and the printer of expressions.
+// in Markdown with LaTeX math or as a LaTeX document (the expressions printed by printer.hpp).
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cstdio>
 #include <eldyn/eldyn.hpp>
 #include <eldyn/symbolic/report.hpp>
 #include <random>
-#include <set>
 #include <sstream>
-#include <tuple>
+
+#include "printer.hpp"
 
 namespace eldyn::symbolic {
 
@@ -17,225 +17,9 @@ using GiNaC::numeric;
 
 namespace {
 
-// --- numbers ---
-
-std::string str(const numeric& x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
-
-// |x| as LaTeX: a short decimal when its expansion is finite (2^a 5^b denominators), else a
-// fraction
-std::string number(const numeric& x0) {
-  const numeric x = GiNaC::abs(x0);
-  if (x.is_integer()) return str(x);
-  numeric q = x.denom();
-  int twos = 0, fives = 0;
-  while (GiNaC::irem(q, 2).is_zero()) q = GiNaC::iquo(q, 2), ++twos;
-  while (GiNaC::irem(q, 5).is_zero()) q = GiNaC::iquo(q, 5), ++fives;
-  const std::string p = str(x.numer()), den = str(x.denom());
-  if (q != 1) {
-    if (p.size() <= 6 && den.size() <= 6) return "\\frac{" + p + "}{" + den + "}";
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.12g", x.to_double());
-    return buf;
-  }
-  const int k = std::max(twos, fives);
-  std::string digits = str(x * numeric(10).power(k));
-  // significant digits and the decimal exponent of the leading one
-  std::string sig = digits;
-  while (sig.size() > 1 && sig.back() == '0') sig.pop_back();
-  const int lead = static_cast<int>(digits.size()) - 1 - k;  // x = d.ddd 10^lead
-  if (sig.size() > 15) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.12g", x.to_double());
-    return buf;
-  }
-  if (lead < -4) {
-    std::string m = sig.substr(0, 1);
-    if (sig.size() > 1) m += "." + sig.substr(1);
-    return m + " \\cdot 10^{" + std::to_string(lead) + "}";
-  }
-  if (static_cast<int>(digits.size()) <= k)
-    digits.insert(0, static_cast<size_t>(k) + 1 - digits.size(), '0');
-  std::string s = digits.substr(0, digits.size() - static_cast<size_t>(k)) + "." +
-                  digits.substr(digits.size() - static_cast<size_t>(k));
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  return s;
-}
-
-// --- expressions ---
-
-// Prints expressions with the factors of a product in the textbook's order: number,
-// parameters, prismatic coordinates, sines and cosines, velocities, accelerations, friction
-// indicators; sums of terms with the lowest powers of the sines and cosines first.
-class Printer {
-  static constexpr int kTrig = 100000, kVelocity = 200000;  // where the ranks of symbols start
-
- public:
-  explicit Printer(const Derivation& d) {
-    // parameters: masses, offsets, centres of mass, inertias, rotor inertias, friction, gravity
-    int index = 0;
-    for (const Parameter& p : d.parameters) {
-      const std::string name = p.symbol.get_name();
-      const auto starts = [&](const char* s) { return name.rfind(s, 0) == 0; };
-      const int kind = starts("m")                                   ? 0
-                       : starts("p") || starts("a") || starts("d")   ? 1
-                       : starts("rc")                                ? 2
-                       : starts("Ir")                                ? 4
-                       : starts("I")                                 ? 3
-                       : starts("b") || starts("fc") || starts("fo") ? 5
-                                                                     : 6;
-      rank_[p.symbol] = kTrig / 10 * kind + index++;
-    }
-    for (int i = 0; i < d.n; ++i) {
-      const size_t u = static_cast<size_t>(i);
-      rank_[d.q[u]] = kTrig - 1000 + i;
-      rank_[d.c[u]] = kTrig + 2 * i;
-      rank_[d.s[u]] = kTrig + 2 * i + 1;
-      rank_[d.qd[u]] = kVelocity + i;
-      rank_[d.qdd[u]] = kVelocity + 1000 + i;
-      rank_[d.coulomb[u].sign] = kVelocity + 2000 + 3 * i;
-      rank_[d.coulomb[u].positive] = kVelocity + 2001 + 3 * i;
-      rank_[d.coulomb[u].negative] = kVelocity + 2002 + 3 * i;
-    }
-    index = 0;
-    for (const AngleSum& a : d.sums) {
-      rank_[a.c] = kTrig + 1000 + 2 * index;
-      rank_[a.s] = kTrig + 1001 + 2 * index++;
-    }
-  }
-
-  /// The signed terms of e: "2.54", "+ 1.2 c_{2}", "- 0.6 s_{2}"; {"0"} for zero.
-  std::vector<std::string> terms(const ex& e) const {
-    if (e.is_zero()) return {"0"};
-    std::vector<ex> ts;
-    if (GiNaC::is_a<GiNaC::add>(e))
-      for (size_t i = 0; i < e.nops(); ++i) ts.push_back(e.op(i));
-    else
-      ts.push_back(e);
-    std::vector<std::pair<Key, std::pair<bool, std::string>>> keyed;
-    for (const ex& t : ts) {
-      bool negative = false;
-      const std::string body = term(t, negative);
-      keyed.push_back({trig_key(t), {negative, body}});
-    }
-    std::stable_sort(keyed.begin(), keyed.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    std::vector<std::string> out;
-    for (size_t i = 0; i < keyed.size(); ++i) {
-      const bool neg = keyed[i].second.first;
-      out.push_back((i == 0 ? (neg ? "-" : "") : (neg ? "- " : "+ ")) + keyed[i].second.second);
-    }
-    return out;
-  }
-
-  std::string operator()(const ex& e) const {
-    std::string s;
-    for (const std::string& t : terms(e)) s += (s.empty() ? "" : " ") + t;
-    return s;
-  }
-
- private:
-  int rank(const ex& f) const {
-    if (GiNaC::is_a<GiNaC::symbol>(f)) {
-      const auto it = rank_.find(f);
-      return it == rank_.end() ? 0 : it->second;
-    }
-    if (GiNaC::is_a<GiNaC::power>(f)) return rank(f.op(0));
-    int r = 1 << 30;  // a sum: where its first symbol goes
-    for (GiNaC::const_preorder_iterator it = f.preorder_begin(); it != f.preorder_end(); ++it)
-      if (GiNaC::is_a<GiNaC::symbol>(*it)) r = std::min(r, rank(*it));
-    return r == (1 << 30) ? 0 : r;
-  }
-
-  bool is_trig(const ex& f) const {
-    const int r = rank(f);
-    return r >= kTrig && r < kVelocity && !GiNaC::is_a<GiNaC::add>(f);
-  }
-
-  // the order of terms: by their degree in the sines and cosines, then by which ones (joint
-  // order, sums after the joints), then by their other factors
-  struct Key {
-    int degree = 0;
-    std::vector<int> trig, rest;
-    bool operator<(const Key& o) const {
-      return std::tie(degree, trig, rest) < std::tie(o.degree, o.trig, o.rest);
-    }
-  };
-  Key trig_key(const ex& t) const {
-    Key key;
-    for (const ex& f : factors(t)) {
-      if (GiNaC::is_a<numeric>(f)) continue;
-      const int times = GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<numeric>(f.op(1))
-                            ? std::max(1, GiNaC::ex_to<numeric>(f.op(1)).to_int())
-                            : 1;
-      for (int k = 0; k < times; ++k) (is_trig(f) ? key.trig : key.rest).push_back(rank(f));
-    }
-    key.degree = static_cast<int>(key.trig.size());
-    std::sort(key.trig.begin(), key.trig.end());
-    std::sort(key.rest.begin(), key.rest.end());
-    return key;
-  }
-
-  static std::vector<ex> factors(const ex& t) {
-    std::vector<ex> fs;
-    if (GiNaC::is_a<GiNaC::mul>(t))
-      for (size_t i = 0; i < t.nops(); ++i) fs.push_back(t.op(i));
-    else
-      fs.push_back(t);
-    return fs;
-  }
-
-  std::string factor(const ex& f, bool& negative) const {
-    if (GiNaC::is_a<numeric>(f)) {
-      negative = GiNaC::ex_to<numeric>(f).is_negative();
-      return number(GiNaC::ex_to<numeric>(f));
-    }
-    if (GiNaC::is_a<GiNaC::symbol>(f)) return GiNaC::ex_to<GiNaC::symbol>(f).get_TeX_name();
-    if (GiNaC::is_a<GiNaC::power>(f)) {
-      bool n = false;
-      const ex base = f.op(0);
-      const std::string b = GiNaC::is_a<GiNaC::symbol>(base)
-                                ? factor(base, n)
-                                : "\\left(" + (*this)(base) + "\\right)";
-      return b + "^{" + (*this)(f.op(1)) + "}";
-    }
-    if (GiNaC::is_a<GiNaC::add>(f)) return "\\left(" + (*this)(f) + "\\right)";
-    std::ostringstream os;
-    os << GiNaC::latex << f;
-    return os.str();
-  }
-
-  // |t| printed, its sign in `negative`
-  std::string term(const ex& t, bool& negative) const {
-    std::vector<ex> fs = factors(t);
-    numeric coeff = 1;
-    std::vector<ex> rest;
-    for (const ex& f : fs)
-      if (GiNaC::is_a<numeric>(f))
-        coeff *= GiNaC::ex_to<numeric>(f);
-      else
-        rest.push_back(f);
-    std::stable_sort(rest.begin(), rest.end(),
-                     [this](const ex& a, const ex& b) { return rank(a) < rank(b); });
-    negative = coeff.is_negative();
-    std::string s;
-    if (rest.empty() || GiNaC::abs(coeff) != 1) s = number(coeff);
-    for (const ex& f : rest) {
-      bool n = false;
-      s += (s.empty() ? "" : " ") + factor(f, n);
-    }
-    return s;
-  }
-
-  std::map<ex, int, GiNaC::ex_is_less> rank_;
-};
-
 // --- the document ---
 
+// The document in one of the two formats: headings, paragraphs, displayed math, lists.
 class Writer {
  public:
   explicit Writer(ReportFormat f) : f_(f) {}
@@ -247,12 +31,14 @@ class Writer {
       os_ << std::string(static_cast<size_t>(level), '#') << " " << text << "\n\n";
   }
   void para(const std::string& text) { os_ << text << "\n\n"; }
+  // $$ ... $$ (Markdown, rendered by GitHub) or \[ ... \]
   void display(const std::string& math) {
     if (latex())
       os_ << "\\[\n" << math << "\n\\]\n\n";
     else
       os_ << "$$\n" << math << "\n$$\n\n";
   }
+  // a bulleted list
   void items(const std::vector<std::string>& list) {
     if (list.empty()) return;
     if (latex()) os_ << "\\begin{itemize}\n";
@@ -260,6 +46,7 @@ class Writer {
     if (latex()) os_ << "\\end{itemize}\n";
     os_ << "\n";
   }
+  // s as code: `s`, or \texttt{s} with TeX's special characters escaped
   std::string code(const std::string& s) const {
     if (!latex()) return "`" + s + "`";
     std::string e;
@@ -275,6 +62,7 @@ class Writer {
   std::ostringstream os_;
 };
 
+// a 0-based index as the 1-based one of the symbols' names
 std::string idx(int i) {
   return std::to_string(i + 1);
 }
@@ -282,10 +70,16 @@ std::string idx(int i) {
 // i, j, k as a subscript: "12" (n < 10), "1,2" otherwise
 std::string sub(const Derivation& d, std::initializer_list<int> is) {
   std::string s;
-  for (int i : is) s += (s.empty() || d.n < 10 ? "" : ",") + idx(i);
+  // appended piece by piece: g++ 12 warns falsely (-Wrestrict, GCC bug 105651) on
+  // "literal" + std::string
+  for (int i : is) {
+    if (!s.empty() && d.n >= 10) s += ',';
+    s += idx(i);
+  }
   return s;
 }
 
+// The report: one method per section of the lecture's derivation, in its order.
 class Report {
  public:
   Report(const Model& model, const Derivation& d, const ReportOptions& o)
@@ -303,6 +97,7 @@ class Report {
     coriolis();
     equations();
     skew();
+    // the entries left out, and the LaTeX document around the text
     if (omitted_ > 0)
       w_.para(std::to_string(omitted_) + " entries have more than " + std::to_string(o_.max_terms) +
               " terms and are not printed; " + w_.code(o_.full_command) + " prints every entry.");
@@ -315,6 +110,7 @@ class Report {
   }
 
  private:
+  // printed at all: at most max_terms terms (0: no limit)
   bool fits(const ex& e) const { return o_.max_terms == 0 || Derivation::size(e) <= o_.max_terms; }
 
   // an entry's right-hand side: its pretty form, or its size when too long
@@ -326,6 +122,7 @@ class Report {
     return print_.terms(d_.pretty(e));
   }
 
+  // the right-hand side on one line
   std::string inline_rhs(const ex& e) {
     std::string s;
     for (const std::string& t : rhs(e)) s += (s.empty() ? "" : " ") + t;
@@ -343,6 +140,7 @@ class Report {
     return s;
   }
 
+  // an aligned display of `lhs &= rhs` lines
   void block(const std::vector<std::pair<std::string, ex>>& entries) {
     if (entries.empty()) return;
     std::string s = "\\begin{aligned}\n";
@@ -374,10 +172,12 @@ class Report {
     return false;
   }
 
+  // "revolute" or "prismatic"
   std::string joint_kind(int i) const {
     return d_.types[static_cast<size_t>(i)] == JointType::revolute ? "revolute" : "prismatic";
   }
 
+  // the title, what the report is, and the sizes of its results
   void preamble() {
     w_.heading(1, "Equations of motion of " + w_.code(model_.name()));
     w_.para(
@@ -414,6 +214,7 @@ class Report {
                       : ""));
   }
 
+  // section 1: the coordinates, the mimic joints, the abbreviations, the parameters' values
   void coordinates() {
     w_.heading(2, "1. Generalized coordinates");
     std::vector<std::string> list;
@@ -424,28 +225,8 @@ class Report {
                      w_.code(b.name));
     }
     w_.items(list);
-    if (model_.has_mimic_joints()) {  // theta_j = G q_k + b of the bodies that follow
-      std::vector<std::string> mimics;
-      for (const Mimic& m : model_.mimic_joints()) {
-        char gain[32], offset[32];
-        std::snprintf(gain, sizeof gain, "%g", m.gain);
-        std::snprintf(offset, sizeof offset, "%+g", m.total_offset);
-        mimics.push_back("joint " + w_.code(m.joint) + " (body " + idx(m.body) + ", " +
-                         w_.code(model_.body(m.body).name) + ") follows $q_{" + idx(m.coordinate) +
-                         "}$: $\\theta_{" + idx(m.body) + "} = " +
-                         (m.gain == 1    ? ""
-                          : m.gain == -1 ? "-"
-                                         : std::string(gain) + "\\,") +
-                         "q_{" + idx(m.coordinate) + "}" +
-                         (m.total_offset == 0 ? "" : std::string(offset)) + "$");
-      }
-      w_.para(
-          "Mimic joints: they are not coordinates; each body's joint position $\\theta_j$ "
-          "follows one of them, $\\theta = G q + b$, and every quantity below is the "
-          "reduced one ($M = G^T M_\\theta G$, $J_i = J_{\\theta,i} G$, $\\tau = G^T "
-          "\\tau_\\theta$):");
-      w_.items(mimics);
-    }
+    if (model_.has_mimic_joints()) mimic_joints();
+    // s_i, c_i and the joint sums
     std::string abbrev =
         "Abbreviations: $s_i = \\sin q_i$, $c_i = \\cos q_i$ for the revolute joints";
     if (!d_.sums.empty()) {
@@ -460,18 +241,46 @@ class Report {
       }
     }
     w_.para(abbrev + ".");
-    if (!d_.parameters.empty()) {
-      std::vector<std::string> ps;
-      for (const Parameter& p : d_.parameters) {
-        char buf[40];
-        std::snprintf(buf, sizeof buf, "%.10g", p.value);
-        ps.push_back("$" + p.symbol.get_TeX_name() + " = " + buf + "$: " + p.meaning);
-      }
-      w_.para("Parameters (SI units; those that are zero in the model are 0 here):");
-      w_.items(ps);
-    }
+    if (!d_.parameters.empty()) parameters();
   }
 
+  // theta_j = G q_k + b of the bodies that follow a coordinate
+  void mimic_joints() {
+    std::vector<std::string> mimics;
+    for (const Mimic& m : model_.mimic_joints()) {
+      char gain[32], offset[32];
+      std::snprintf(gain, sizeof gain, "%g", m.gain);
+      std::snprintf(offset, sizeof offset, "%+g", m.total_offset);
+      mimics.push_back("joint " + w_.code(m.joint) + " (body " + idx(m.body) + ", " +
+                       w_.code(model_.body(m.body).name) + ") follows $q_{" + idx(m.coordinate) +
+                       "}$: $\\theta_{" + idx(m.body) + "} = " +
+                       (m.gain == 1    ? ""
+                        : m.gain == -1 ? "-"
+                                       : std::string(gain) + "\\,") +
+                       "q_{" + idx(m.coordinate) + "}" +
+                       (m.total_offset == 0 ? "" : std::string(offset)) + "$");
+    }
+    w_.para(
+        "Mimic joints: they are not coordinates; each body's joint position $\\theta_j$ "
+        "follows one of them, $\\theta = G q + b$, and every quantity below is the "
+        "reduced one ($M = G^T M_\\theta G$, $J_i = J_{\\theta,i} G$, $\\tau = G^T "
+        "\\tau_\\theta$):");
+    w_.items(mimics);
+  }
+
+  // the symbolic parameters and their values in the model
+  void parameters() {
+    std::vector<std::string> ps;
+    for (const Parameter& p : d_.parameters) {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "%.10g", p.value);
+      ps.push_back("$" + p.symbol.get_TeX_name() + " = " + buf + "$: " + p.meaning);
+    }
+    w_.para("Parameters (SI units; those that are zero in the model are 0 here):");
+    w_.items(ps);
+  }
+
+  // section 2: each body's homogeneous transform in its parent's frame
   void frames() {
     w_.heading(2, "2. Frames and transforms");
     w_.para(
@@ -483,6 +292,7 @@ class Report {
                           "$\\alpha$. "
                         : "") +
         "The homogeneous transform of body $i$ in its parent's frame:");
+    // T = (R_local p_local; 0 1), at the coordinate that moves the body
     for (int i = 0; i < model_.num_bodies(); ++i) {
       const size_t u = static_cast<size_t>(i);
       const int p = model_.parent(i);
@@ -499,6 +309,7 @@ class Report {
     }
   }
 
+  // section 3: each body's centre of mass and its Jacobians
   void jacobians() {
     w_.heading(2, "3. Centres of mass and their Jacobians");
     w_.para(
@@ -507,6 +318,7 @@ class Report {
         "$z_k \\times (p_{c,i} - o_k)$ and $z_k$ for a revolute joint, $z_k$ and 0 for a "
         "prismatic one, and zero for the joints that do not move body $i$.");
     const size_t n = static_cast<size_t>(d_.n);
+    // p_c,i, then J_v,i and J_w,i
     for (int i = 0; i < model_.num_bodies(); ++i) {
       const size_t u = static_cast<size_t>(i);
       w_.para("Body " + idx(i) + " (" + w_.code(model_.body(i).name) + "):");
@@ -522,6 +334,7 @@ class Report {
         w_.display("J_{v," + idx(i) + "} = " + pmatrix(d_.Jv[u]) + ", \\quad J_{\\omega," + idx(i) +
                    "} = " + pmatrix(d_.Jw[u]));
       } else {
+        // the columns of the joints that move the body, the others named as zero
         std::string zero;
         for (size_t k = 0; k < n; ++k) {
           if (moves(static_cast<int>(k), i)) {
@@ -541,6 +354,7 @@ class Report {
     }
   }
 
+  // the coordinates e depends on: "q_{1}, q_{3}"
   std::string depends(const ex& e) const {
     std::string s;
     for (int k = 0; k < d_.n; ++k) {
@@ -552,12 +366,14 @@ class Report {
     return s;
   }
 
+  // section 4: K and M(q)
   void mass_matrix() {
     w_.heading(2, "4. Kinetic energy and the inertia matrix");
     w_.display(
         "K = \\tfrac12\\,\\dot q^T M(q)\\,\\dot q, \\qquad M(q) = \\sum_i m_i\\,J_{v,i}^T "
         "J_{v,i} + J_{\\omega,i}^T R_i I_i R_i^T J_{\\omega,i} + "
         "\\operatorname{diag}(I_{r,i})");
+    // the upper triangle, row by row
     const int n = d_.n;
     for (int a = 0; a < n; ++a) {
       std::vector<std::pair<std::string, ex>> row;
@@ -566,9 +382,16 @@ class Report {
             {"M_{" + sub(d_, {a, b}) + "}", d_.M[static_cast<size_t>(a)][static_cast<size_t>(b)]});
       block(row);
     }
-    // the properties
+    mass_matrix_properties();
+  }
+
+  // M's properties: symmetric (exactly), positive definite (sampled), which joints each entry
+  // depends on
+  void mass_matrix_properties() {
+    const int n = d_.n;
     bool symmetric = true;
     std::vector<std::string> constant, dep;
+    // M_ij - M_ji, and the joints of each entry of the upper triangle
     for (int a = 0; a < n; ++a)
       for (int b = 0; b < n; ++b) {
         const ex& e = d_.M[static_cast<size_t>(a)][static_cast<size_t>(b)];
@@ -579,28 +402,11 @@ class Report {
         (on.empty() ? constant : dep)
             .push_back("$M_{" + sub(d_, {a, b}) + "}$" + (on.empty() ? "" : " on $" + on + "$"));
       }
-    // positive definite: Cholesky of the numeric M at random states in the joint limits
-    Data data(model_);
-    std::mt19937_64 rng(1);
-    std::uniform_real_distribution<double> U(0, 1);
-    double smallest = std::numeric_limits<double>::infinity();
     const int samples = 200;
-    for (int k = 0; k < samples; ++k) {
-      Eigen::VectorXd q(n);
-      for (int i = 0; i < n; ++i) {
-        const JointLimits& L = model_.coordinate_joint(i).limits;
-        const double lo = L.has_position ? L.lower : -3.14159,
-                     hi = L.has_position ? L.upper : 3.14159;
-        q[i] = lo + (hi - lo) * U(rng);
-      }
-      lagrange::mass_matrix(model_, data, q);
-      smallest = std::min(
-          smallest, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(data.M, Eigen::EigenvaluesOnly)
-                        .eigenvalues()
-                        .minCoeff());
-    }
+    const double smallest = smallest_eigenvalue(samples);
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.4g", smallest);
+    // the three properties as a list
     std::vector<std::string> props;
     props.push_back(std::string(symmetric
                                     ? "symmetric: $M_{ij} - M_{ji}$ is exactly 0 for every entry"
@@ -617,18 +423,47 @@ class Report {
     w_.items(props);
   }
 
+  // positive definite: the smallest eigenvalue of the numeric M at random states in the joint
+  // limits
+  double smallest_eigenvalue(int samples) const {
+    const int n = d_.n;
+    Data data(model_);
+    std::mt19937_64 rng(1);
+    std::uniform_real_distribution<double> U(0, 1);
+    double smallest = std::numeric_limits<double>::infinity();
+    // q uniform in the joint limits (+-3.14159 without), M(q) numerically, its eigenvalues
+    for (int k = 0; k < samples; ++k) {
+      Eigen::VectorXd q(n);
+      for (int i = 0; i < n; ++i) {
+        const JointLimits& L = model_.coordinate_joint(i).limits;
+        const double lo = L.has_position ? L.lower : -3.14159,
+                     hi = L.has_position ? L.upper : 3.14159;
+        q[i] = lo + (hi - lo) * U(rng);
+      }
+      lagrange::mass_matrix(model_, data, q);
+      smallest = std::min(
+          smallest, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(data.M, Eigen::EigenvaluesOnly)
+                        .eigenvalues()
+                        .minCoeff());
+    }
+    return smallest;
+  }
+
+  // "a, b, c"
   static std::string join(const std::vector<std::string>& v) {
     std::string s;
     for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
     return s;
   }
 
+  // section 5: P and g = dP/dq
   void gravity() {
     w_.heading(2, "5. Potential energy and the gravity vector");
     std::string g0;
     for (int r = 0; r < 3; ++r) g0 += (r ? ", " : "") + inline_rhs(d_.gravity[r]);
     w_.display("P = -\\sum_i m_i\\, g_0^T p_{c,i}, \\qquad g_0 = (" + g0 + ")");
     block({{"P", d_.P}});
+    // g_k = dP/dq_k
     std::vector<std::pair<std::string, ex>> g;
     for (int k = 0; k < d_.n; ++k)
       g.push_back({"g_{" + idx(k) + "} = \\frac{\\partial P}{\\partial q_{" + idx(k) + "}}",
@@ -636,6 +471,7 @@ class Report {
     block(g);
   }
 
+  // section 6: L and, per coordinate, dL/dqd_k, its time derivative and dL/dq_k
   void lagrangian() {
     w_.heading(2, "6. The Euler-Lagrange equations");
     w_.display(
@@ -659,6 +495,8 @@ class Report {
         ++omitted_;
         continue;
       }
+      // dL/dqd_k = sum_j M_kj qd_j, d/dt = sum_j M_kj qdd_j + sum_ij dM_kj/dq_i qd_i qd_j,
+      // dL/dq_k = 1/2 sum_ij dM_ij/dq_k qd_i qd_j - g_k
       ex p = 0, dt = 0, dq = -d_.g[k];
       for (size_t j = 0; j < n; ++j) {
         p += d_.M[k][j] * d_.qd[j];
@@ -675,6 +513,7 @@ class Report {
     }
   }
 
+  // section 7: the non-zero c_ijk, i <= j, grouped by k
   void christoffel() {
     w_.heading(2, "7. Christoffel symbols");
     w_.display(
@@ -697,6 +536,7 @@ class Report {
     w_.para("Non-zero symbols with $i \\le j$: " + std::to_string(nonzero) + "; all others are 0.");
   }
 
+  // section 8: C_kj = sum_i c_ijk qd_i, row by row
   void coriolis() {
     w_.heading(2, "8. The Coriolis matrix");
     w_.display("C_{kj}(q, \\dot q) = \\sum_i c_{ijk}\\,\\dot q_i");
@@ -709,6 +549,7 @@ class Report {
     }
   }
 
+  // section 9: tau_f and tau
   void equations() {
     w_.heading(2, "9. The equations of motion");
     w_.display(
@@ -721,6 +562,7 @@ class Report {
         "(f, n)$ at a point of body $b$ adds $-J_w^T F_w$, $J_w$ the point's Jacobian "
         "(built as $J_{v,b}$, $J_{\\omega,b}$ above, with the point for $p_{c,b}$).");
     const size_t n = static_cast<size_t>(d_.n);
+    // tau_f,k and tau_k; tau_f only when the model has friction
     std::vector<std::pair<std::string, ex>> f, t;
     for (size_t k = 0; k < n; ++k) {
       f.push_back({"\\tau_{f," + idx(int(k)) + "}", d_.tau_f[k]});
@@ -736,6 +578,7 @@ class Report {
     w_.para("(each $\\tau_k$ above is without the external wrenches' $-J_w^T F_w$)");
   }
 
+  // section 10: N = Mdot - 2C, its entries above the diagonal, and N + N^T = 0 checked
   void skew() {
     w_.heading(2, "10. Check: $\\dot M - 2C$ is skew-symmetric");
     w_.display(
@@ -754,6 +597,7 @@ class Report {
               {"N_{" + sub(d_, {int(k), int(j)}) + "} = -N_{" + sub(d_, {int(j), int(k)}) + "}",
                N});
       }
+    // the verdict
     block(entries);
     w_.para(skew
                 ? "Every $N_{kj} + N_{jk}$ expands to exactly 0 (and $N_{kk} = 0$): $\\dot M - 2C$ "
@@ -770,10 +614,6 @@ class Report {
 };
 
 }  // namespace
-
-std::string to_latex(const GiNaC::ex& e, const Derivation& d) {
-  return Printer(d)(e);
-}
 
 std::string report(const Model& model, const Derivation& d, const ReportOptions& options) {
   return Report(model, d, options).run();

@@ -51,7 +51,8 @@ struct Library {
 };
 
 // writes the code into its own directory, compiles it with g++ -O2 -Wall -Wextra (and `flags`)
-// into a shared object (no warning, under 30 s) and loads it; null on failure
+// into a shared object (no warning) and loads it; null on failure (the times are printed, not
+// asserted: they belong in the benchmark)
 void* compile_and_load(const eldyn::symbolic::GeneratedCode& code, double generate,
                        const std::string& flags = "") {
   const std::string& name = code.name;
@@ -74,7 +75,6 @@ void* compile_and_load(const eldyn::symbolic::GeneratedCode& code, double genera
   std::cout << std::endl;
   EXPECT_EQ(rc, 0) << name << ":\n" << slurp(log);
   if (rc != 0) return nullptr;
-  EXPECT_LT(compile, 30.0) << name << ": g++ -O2 took " << compile << " s";
   EXPECT_TRUE(slurp(log).empty()) << name << ": warnings of g++ -Wall -Wextra:\n" << slurp(log);
   void* handle = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
   EXPECT_NE(handle, nullptr) << dlerror();

@@ -1,9 +1,9 @@
 // The Euler-Lagrange equations of motion of a model in closed form, on GiNaC (library
 // eldyn_symbolic, docs/derive.md): the textbook path of eldyn::lagrange run on symbols.
 //
-// Representation ("mode C" of the feasibility probe): a revolute joint's angle q_i enters only
-// through two plain symbols s_i = sin q_i and c_i = cos q_i, differentiated by the chain rule
-// (ds_i/dq_i = c_i, dc_i/dq_i = -s_i); a prismatic joint's q_i is a polynomial variable. Every
+// Representation: a revolute joint's angle q_i enters only through two plain symbols s_i =
+// sin q_i and c_i = cos q_i, differentiated by the chain rule (ds_i/dq_i = c_i, dc_i/dq_i =
+// -s_i), not through GiNaC's sin and cos; a prismatic joint's q_i is a polynomial variable. Every
 // stage is expanded and reduced with s_i^2 -> 1 - c_i^2, so that each quantity is a polynomial
 // in a canonical form: two expressions are equal exactly when their difference expands to 0.
 // The parameters are exact rationals (the model's doubles, rounded to 12 significant digits)
