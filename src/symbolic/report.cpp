@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <eldyn/eldyn.hpp>
+#include <eldyn/identities.hpp>
 #include <eldyn/symbolic/report.hpp>
 #include <random>
 #include <sstream>
@@ -423,28 +424,16 @@ class Report {
     w_.items(props);
   }
 
-  // positive definite: the smallest eigenvalue of the numeric M at random states in the joint
-  // limits
+  // positive definite: the smallest eigenvalue of the numeric M at random states (the
+  // library's one sampler, identities::random_state: q in the joint limits)
   double smallest_eigenvalue(int samples) const {
-    const int n = d_.n;
     Data data(model_);
     std::mt19937_64 rng(1);
-    std::uniform_real_distribution<double> U(0, 1);
     double smallest = std::numeric_limits<double>::infinity();
-    // q uniform in the joint limits (+-3.14159 without), M(q) numerically, its eigenvalues
     for (int k = 0; k < samples; ++k) {
-      Eigen::VectorXd q(n);
-      for (int i = 0; i < n; ++i) {
-        const JointLimits& L = model_.coordinate_joint(i).limits;
-        const double lo = L.has_position ? L.lower : -3.14159,
-                     hi = L.has_position ? L.upper : 3.14159;
-        q[i] = lo + (hi - lo) * U(rng);
-      }
-      lagrange::mass_matrix(model_, data, q);
-      smallest = std::min(
-          smallest, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(data.M, Eigen::EigenvaluesOnly)
-                        .eigenvalues()
-                        .minCoeff());
+      const identities::State x = identities::random_state(model_, rng);
+      lagrange::mass_matrix(model_, data, x.q);
+      smallest = std::min(smallest, identities::smallest_eigenvalue(data.M));
     }
     return smallest;
   }
