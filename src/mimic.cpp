@@ -46,6 +46,21 @@ void add_columns(const Model& model, const In& J, Out&& out, double s = 1) {
 
 }  // namespace
 
+namespace {
+
+// the full model's workspace at q_b = G q + b, qd_b = G qd and qdd_b = 0 (a forward dynamics'
+// bias is the inverse dynamics there)
+detail::MimicWork& at_zero_acceleration(const Model& model, Data& data, const VectorRef& q,
+                                        const VectorRef& qd) {
+  detail::MimicWork& w = detail::mimic_work(data);
+  expand_position(model, q, w.q);
+  expand_rate(model, qd, w.qd);
+  w.qdd.setZero();
+  return w;
+}
+
+}  // namespace
+
 void expand_position(const Model& model, const VectorRef& q, Eigen::VectorXd& out) {
   // q_b = G q + b
   const Map G = map_of(model);
@@ -131,11 +146,8 @@ void factor_reduced_mass_matrix(const char* what, const Model& model, Data& data
 
 void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
                       const VectorRef& tau, std::span<const ExternalWrench> wrenches) {
-  detail::MimicWork& w = detail::mimic_work(data);
-  expand_position(model, q, w.q);
-  expand_rate(model, qd, w.qd);
   // the bias G^T (C qd + g - J^T F)_b from RNEA at qdd = 0, then M qdd = tau - bias
-  w.qdd.setZero();
+  detail::MimicWork& w = at_zero_acceleration(model, data, q, qd);
   eldyn::recursive::inverse_dynamics(model.full_model(), w.full, w.q, w.qd, w.qdd, wrenches);
   reduce(model, w.full.tau, data.qdd);
   data.qdd = tau - data.qdd;
@@ -158,11 +170,8 @@ namespace lagrange {
 
 void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
                       const VectorRef& tau, std::span<const ExternalWrench> wrenches) {
-  detail::MimicWork& w = detail::mimic_work(data);
-  expand_position(model, q, w.q);
-  expand_rate(model, qd, w.qd);
   // the full model's quantities at qdd = 0 (tau = the bias), reduced
-  w.qdd.setZero();
+  detail::MimicWork& w = at_zero_acceleration(model, data, q, qd);
   eldyn::lagrange::inverse_dynamics(model.full_model(), w.full, w.q, w.qd, w.qdd, wrenches);
   const Data& f = w.full;
   reduce(model, f.M, data.M);
