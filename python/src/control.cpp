@@ -1,5 +1,7 @@
 // eldyn.control: the controllers and trajectories of include/eldyn/control, the inertia-scaled
 // gains and models with parameter errors.
+#include <eldyn/control/factory.hpp>
+
 #include "common.hpp"
 
 namespace eldyn::python {
@@ -49,8 +51,7 @@ void bind_controller_base(py::module_& m) {
 }
 
 // PdGravity, ComputedTorque, SlotineLi: the controllers, built from the model and their gains
-// (the one place the module builds controllers; the CLI builds them by name in
-// apps/eldyn/simulate.cpp)
+// (by name: bind_control_factory, the library's control/factory.hpp)
 void bind_controllers(py::module_& m) {
   py::class_<control::PdGravity, control::Controller, std::shared_ptr<control::PdGravity>>(
       m, "PdGravity", "tau = Kp (q_d - q) + Kd (qd_d - qd) + g(q).")
@@ -83,8 +84,8 @@ void bind_controllers(py::module_& m) {
            "lambda_ (n,) 1/s, kd (n,) N m s/rad; factorization 'christoffel' or 'alternative'.");
 }
 
-// Trajectory and Setpoint, Quintic, Sinusoid: the references, built from their vectors (the one
-// place the module builds trajectories; the CLI builds them by name in apps/eldyn/simulate.cpp)
+// Trajectory and Setpoint, Quintic, Sinusoid: the references, built from their vectors (by name:
+// bind_control_factory)
 void bind_trajectories(py::module_& m) {
   py::class_<control::Trajectory, std::shared_ptr<control::Trajectory>>(
       m, "Trajectory", "A reference q_d(t) with qd_d(t), qdd_d(t).")
@@ -145,6 +146,69 @@ void bind_control_models(py::module_& m) {
       "A copy with masses, inertias and COMs off by up to percent % (seeded); not picklable.");
 }
 
+// an optional vector argument: empty when None (the factory's "take the default")
+Eigen::VectorXd optional_vector(const char* name, const py::object& v, long n) {
+  return v.is_none() ? Eigen::VectorXd() : vec(name, v, n);
+}
+
+// an optional vector whose size the caller sets (trajectories: the first one given)
+Eigen::VectorXd optional_vector(const char* name, const py::object& v) {
+  return v.is_none() ? Eigen::VectorXd() : vec(name, v, to_array(name, v).size());
+}
+
+// controllers and trajectories by name (control/factory.hpp: the names and defaults of
+// `eldyn simulate`), and the steady-state offset of PD + gravity under a model error
+void bind_control_factory(py::module_& m) {
+  m.def("controller_names", &control::controller_names, "The names make_controller knows.");
+  m.def("trajectory_names", &control::trajectory_names, "The names make_trajectory knows.");
+  m.def(
+      "make_controller",
+      [](const std::string& name, const PyModel& p, double omega, const py::object& kp,
+         const py::object& kd, const py::object& lambda, const py::object& q,
+         const std::string& factorization) -> std::shared_ptr<control::Controller> {
+        const long n = p.model.n();
+        control::ControllerOptions o;
+        o.omega = omega;
+        o.kp = optional_vector("kp", kp, n), o.kd = optional_vector("kd", kd, n);
+        o.lambda = optional_vector("lambda_", lambda, n), o.q = optional_vector("q", q, n);
+        o.factorization = lagrange::parse_factorization(factorization);
+        return control::make_controller(name, p.model, o);
+      },
+      py::arg("name"), py::arg("model"), py::arg("omega") = 10.0, py::arg("kp") = py::none(),
+      py::arg("kd") = py::none(), py::arg("lambda_") = py::none(), py::arg("q") = py::none(),
+      py::arg("factorization") = "christoffel",
+      "The controller `name` (controller_names()) on `model`; gains left None take their "
+      "defaults from the bandwidth omega (rad/s) and M_ii(q); None for 'none'.");
+  m.def(
+      "make_trajectory",
+      [](const std::string& name, const py::object& q0, const py::object& q_goal, double tf,
+         const py::object& amplitude,
+         const py::object& frequency) -> std::shared_ptr<control::Trajectory> {
+        control::TrajectoryOptions o;
+        o.q0 = optional_vector("q0", q0), o.q_goal = optional_vector("q_goal", q_goal);
+        o.tf = tf;
+        o.amplitude = optional_vector("amplitude", amplitude);
+        o.frequency = optional_vector("frequency", frequency);
+        return control::make_trajectory(name, o);
+      },
+      py::arg("name"), py::arg("q0") = py::none(), py::arg("q_goal") = py::none(),
+      py::arg("tf") = 2.0, py::arg("amplitude") = py::none(), py::arg("frequency") = py::none(),
+      "The trajectory `name` (trajectory_names()): setpoint (q_goal), quintic (q0, q_goal, tf "
+      "s), sine (q0, amplitude, frequency Hz); None for 'none'.");
+  m.def(
+      "pd_gravity_offset",
+      [](const PyModel& plant, const PyModel& controller_model, const py::object& kp,
+         const py::object& q) {
+        const long n = plant.model.n();
+        Eigen::VectorXd offset(n);
+        control::pd_gravity_offset(plant.model, controller_model.model, vec("kp", kp, n),
+                                   vec("q", q, n), offset);
+        return to_numpy(offset);
+      },
+      py::arg("plant"), py::arg("controller_model"), py::arg("kp"), py::arg("q"),
+      "(n,) Kp^-1 (g^ - g)(q): where PD + gravity on a wrong model settles, off the set point.");
+}
+
 }  // namespace
 
 // eldyn.control: the submodule with its controllers, trajectories and gains
@@ -155,6 +219,7 @@ void bind_control(py::module_& parent) {
   bind_controllers(m);
   bind_trajectories(m);
   bind_control_models(m);
+  bind_control_factory(m);
 }
 
 }  // namespace eldyn::python

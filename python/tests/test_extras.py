@@ -84,3 +84,33 @@ def test_identities_hold_on_both_paths_and_the_alternative_c_fails_skew(panda):
         assert len(results) >= 7 and all(r["passes"] for r in results), results
     alt = eldyn.identities.check(panda, q, qd, qdd, path="lagrange", factorization="alternative")
     assert any(r["expected_to_fail"] and not r["passes"] for r in alt)
+
+
+def test_controllers_and_trajectories_by_name_are_the_librarys():
+    """eldyn.control.make_controller / make_trajectory: the names and defaults of
+    `eldyn simulate` (control/factory.hpp), the classes they make, and their messages."""
+    model = eldyn.load(path("models/panda.urdf"))
+    n = model.n
+    assert eldyn.control.controller_names() == ["none", "pd-gravity", "computed-torque",
+                                                "slotine-li"]
+    assert "quintic" in eldyn.control.trajectory_names()
+    q = np.full(n, 0.2)
+    pd = eldyn.control.make_controller("pd-gravity", model, omega=5, q=q)
+    assert isinstance(pd, eldyn.control.PdGravity)
+    kp, kd = eldyn.control.inertia_scaled_gains(model, q, 5)
+    same = eldyn.control.PdGravity(model, kp, kd)
+    x, v = np.full(n, 0.1), np.full(n, -0.3)
+    np.testing.assert_array_equal(pd.torque(x, v, q), same.torque(x, v, q))
+    assert eldyn.control.make_controller("none", model) is None
+    with pytest.raises(eldyn.ArgumentError, match=r"unknown controller 'pid' \(valid: none, "):
+        eldyn.control.make_controller("pid", model)
+    quintic = eldyn.control.make_trajectory("quintic", q0=np.zeros(n), q_goal=q, tf=1.5)
+    assert isinstance(quintic, eldyn.control.Quintic)
+    np.testing.assert_allclose(quintic.evaluate(1.5)[0], q, rtol=0, atol=1e-15)
+    with pytest.raises(eldyn.ArgumentError, match="q_goal: needed by trajectory quintic"):
+        eldyn.control.make_trajectory("quintic", q0=np.zeros(n))
+    # PD + gravity on a model 10 % off settles at Kp^-1 (g^ - g)(q) from the set point
+    wrong = eldyn.control.with_parameter_error(model, 10, 1)
+    offset = eldyn.control.pd_gravity_offset(model, wrong, kp, q)
+    np.testing.assert_allclose(offset, (eldyn.gravity(wrong, q) - eldyn.gravity(model, q)) / kp,
+                               rtol=1e-12, atol=0)
