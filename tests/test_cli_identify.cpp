@@ -108,4 +108,55 @@ TEST_F(IdentifyCli, OutRefusesAnInconsistentFitAndAModelThatIsNotAUrdf) {
       << r.err;
 }
 
+// a log of the two-link arm following q_j(t) = quartics, without qd_ and qdd_ columns (identify
+// derives them), its torques from the exact rates and accelerations
+std::string write_quartic_log(const eldyn::Model& arm, const std::string& name) {
+  const std::string path = scratch_path(name);
+  std::ofstream f(path);
+  f.precision(17);
+  f << "t,q_joint1,q_joint2,tau_joint1,tau_joint2\n";
+  eldyn::Data data(arm);
+  const double c[2][5] = {{0.3, 1.1, -1.6, 0.4, 0.11}, {-0.5, -0.7, 1.9, -0.9, 0.13}};
+  for (int k = 0; k < 600; ++k) {
+    const double t = 0.005 * k;
+    Eigen::Vector2d q, qd, qdd;
+    for (int j = 0; j < 2; ++j) {
+      const double* a = c[j];
+      q[j] = a[0] + t * (a[1] + t * (a[2] + t * (a[3] + t * a[4])));
+      qd[j] = a[1] + t * (2 * a[2] + t * (3 * a[3] + t * 4 * a[4]));
+      qdd[j] = 2 * a[2] + t * (6 * a[3] + t * 12 * a[4]);
+    }
+    eldyn::recursive::inverse_dynamics(arm, data, q, qd, qdd);
+    f << t << "," << q[0] << "," << q[1] << "," << data.tau[0] << "," << data.tau[1] << "\n";
+  }
+  return path;
+}
+
+TEST_F(IdentifyCli, HalfWindowAndDegreeChooseTheFilterOfTheMissingDerivatives) {
+  const std::string file = model("two_link.urdf");
+  const eldyn::Model arm = eldyn::load_urdf(file);
+  ASSERT_EQ(arm.joint_names(), (std::vector<std::string>{"joint1", "joint2"}));
+  const std::string log = write_quartic_log(arm, "quartic.csv");
+  // the training error of the fit with the filter's options
+  auto error = [&](std::vector<std::string> filter) {
+    std::vector<std::string> args{"identify", file, "--data", log, "--json"};
+    args.insert(args.end(), filter.begin(), filter.end());
+    const Outcome r = run(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return r.code == 0 ? nlohmann::json::parse(r.out)["training"]["relative_error"].get<double>()
+                       : 1.0;
+  };
+  // the default cubic misses the quartic's fourth-order term; a narrower window misses less
+  const double cubic = error({}), narrow = error({"--half-window", "3"});
+  EXPECT_GT(cubic, 1e-7);
+  EXPECT_LT(narrow, cubic / 5);
+  // a quartic is exact on a quartic: only rounding is left
+  EXPECT_LT(error({"--degree", "4"}), 1e-9);
+  EXPECT_LT(error({"--degree", "4", "--half-window", "30"}), 1e-9);
+  const Outcome bad = run({"identify", file, "--data", log, "--degree", "1"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(lines(bad.err), 1) << bad.err;
+  EXPECT_NE(bad.err.find("--degree"), std::string::npos) << bad.err;
+}
+
 }  // namespace

@@ -78,6 +78,7 @@ struct IdentifyOptions {
   SelectionOptions selection;
   std::string data, validate, report, out, plot, method = "ols";
   double regularization = 1e-8;
+  identification::Differentiation differentiation;  ///< for the rates/accelerations a log lacks
   bool json = false, unweighted = false;
 };
 
@@ -173,13 +174,13 @@ void run_identify(const IdentifyOptions& o) {
   opt.selection = selection_of(o.selection);
   opt.weighted = !o.unweighted;
   opt.regularization = o.regularization;
-  const identification::Log log = identification::read_log(prior, o.data);
+  const identification::Log log = identification::read_log(prior, o.data, o.differentiation);
   const identification::Result r = identification::identify(prior, log, opt);
   // the validation log: predicted by Y pi (pi need not be physical)
   std::optional<identification::Log> val;
   std::optional<identification::Fit> validation;
   if (!o.validate.empty()) {
-    val = identification::read_log(prior, o.validate);
+    val = identification::read_log(prior, o.validate, o.differentiation);
     validation = identification::evaluate(prior, *val, r.pi);
   }
   if (!o.out.empty()) write_identified_urdf(prior, r, o);
@@ -259,6 +260,15 @@ void add_identify(CLI::App& app, int& status) {
       ->default_val(1e-8)
       ->check(CLI::Range(1e-300, 1.0));
   sub->add_option("--validate", o->validate, "a second log the identified model must predict");
+  sub->add_option("--half-window", o->differentiation.half_window,
+                  "missing rates/accelerations: the local polynomial fits the K samples each side "
+                  "of a sample (wider smooths noisy real logs more)")
+      ->default_val(10)
+      ->check(CLI::Range(1, 100000));
+  sub->add_option("--degree", o->differentiation.degree,
+                  "missing rates/accelerations: the degree of the local polynomial (2 or more)")
+      ->default_val(3)
+      ->check(CLI::Range(2, 12));
   sub->add_option("--out", o->out,
                   "write the identified model as a URDF (the model's file, inertials and "
                   "friction replaced)");

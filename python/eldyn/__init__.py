@@ -169,14 +169,15 @@ def _log(data):
 
 
 def identify(model, data, method="ols", friction="none", rotor=False, validate=None, *,
-             weighted=True, regularization=1e-8):
+             weighted=True, regularization=1e-8, half_window=10, degree=3):
     """Identifies the base parameters beta = K pi of `model`'s structure from a logged run
     (docs/identification.md).
 
     data, validate: a CSV log (path: columns t, q_<joint>, tau_<joint>[, qd_, qdd_], as
     `eldyn simulate --out` writes) or a mapping {"t": (N,), "q": (N, n), "tau": (N, n)[, "qd",
-    "qdd"]}; missing rates and accelerations are derived by the zero-phase filter. validate: a
-    second log the identified parameters must predict.
+    "qdd"]}; missing rates and accelerations are derived by the zero-phase filter (a local
+    polynomial of `degree` over the `half_window` samples each side; widen it for noisy real
+    logs). validate: a second log the identified parameters must predict.
     method: "ols", "wls" (weighted per joint, Gautier) or "physical" (every link physically
     consistent, friction dissipative: the log-Cholesky fit with Ceres; `weighted` chooses its
     cost, `regularization` (0 < r <= 1) the last weight of its pull toward the model's values,
@@ -195,4 +196,4 @@ def identify(model, data, method="ols", friction="none", rotor=False, validate=N
     """
     return _eldyn._identify(model, _log(data), method, friction, bool(rotor),
                             None if validate is None else _log(validate), bool(weighted),
-                            float(regularization))
+                            float(regularization), int(half_window), int(degree))

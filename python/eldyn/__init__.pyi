@@ -158,7 +158,8 @@ def pseudo_inertia_min_eigenvalue(pi: ArrayLike) -> float: ...  # pi (10,), kg m
 LogLike = Union[str, os.PathLike, Dict[str, ArrayLike]]  # a CSV path or {t, q, tau[, qd, qdd]}
 def identify(model: Model, data: LogLike, method: str = ..., friction: str = ...,
              rotor: bool = ..., validate: Optional[LogLike] = ..., *, weighted: bool = ...,
-             regularization: float = ...) -> Dict[str, Any]: ...  # method 'ols' | 'wls' | 'physical'; keys: pi, parameter_names, beta, beta_std, beta_prior, base_parameters, K, condition_number, sigma, physical, inconsistency, solver, model, urdf, training, validation
+             regularization: float = ..., half_window: int = ...,
+             degree: int = ...) -> Dict[str, Any]: ...  # method 'ols' | 'wls' | 'physical'; keys: pi, parameter_names, beta, beta_std, beta_prior, base_parameters, K, condition_number, sigma, physical, inconsistency, solver, model, urdf, training, validation
 
 # kinematics
 def frame_pose(model: Model, q: ArrayLike, frame: FrameRef, data: Optional[Data] = ...) -> NDArray: ...  # (4, 4)

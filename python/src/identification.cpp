@@ -30,7 +30,7 @@ Eigen::MatrixXd log_matrix(const char* name, const py::handle& obj, Eigen::Index
 
 // the log of a mapping {t (N,), q (N, n), tau (N, n)[, qd, qdd]}: the missing derivatives
 // derived as from a file
-id::Log log_of_arrays(const Model& model, const py::object& obj) {
+id::Log log_of_arrays(const Model& model, const py::object& obj, const id::Differentiation& d) {
   for (const char* key : {"t", "q", "tau"})
     if (!obj.contains(key))
       throw ArgumentError(std::string("data: no '") + key +
@@ -51,16 +51,16 @@ id::Log log_of_arrays(const Model& model, const py::object& obj) {
   const bool has_qdd = obj.contains("qdd") && !obj["qdd"].is_none();
   if (has_qd) log.qd = log_matrix("qd", obj["qd"], N, n);
   if (has_qdd) log.qdd = log_matrix("qdd", obj["qdd"], N, n);
-  id::complete(log, has_qd, has_qdd);
+  id::complete(log, has_qd, has_qdd, d);
   return log;
 }
 
 // a log argument: a path (str) to a CSV file, or a mapping of arrays
-id::Log log_of(const Model& model, const py::object& obj) {
-  if (py::isinstance<py::str>(obj)) return id::read_log(model, obj.cast<std::string>());
+id::Log log_of(const Model& model, const py::object& obj, const id::Differentiation& d) {
+  if (py::isinstance<py::str>(obj)) return id::read_log(model, obj.cast<std::string>(), d);
   if (!py::hasattr(obj, "keys"))
     throw py::type_error("a log is a path to a CSV file or a mapping with t, q, tau[, qd, qdd]");
-  return log_of_arrays(model, obj);
+  return log_of_arrays(model, obj, d);
 }
 
 py::dict fit_dict(const id::Fit& f) {
@@ -105,7 +105,7 @@ py::dict result_dict(const PyModel& prior, const id::Result& r, const id::Option
 
 py::dict identify(const PyModel& prior, const py::object& data, const std::string& method,
                   const std::string& friction, bool rotor, const py::object& validate,
-                  bool weighted, double regularization) {
+                  bool weighted, double regularization, int half_window, int degree) {
   id::Options o;
   o.method = id::parse_method(method);
   o.selection = {true, rotor, parse_friction_parameters(friction)};
@@ -113,9 +113,13 @@ py::dict identify(const PyModel& prior, const py::object& data, const std::strin
   if (!(regularization > 0 && regularization <= 1))
     throw ArgumentError("regularization: must be in (0, 1]");
   o.regularization = regularization;
-  const id::Log log = log_of(prior.model, data);
+  if (half_window < 1 || degree < 2)
+    throw ArgumentError("half_window: must be >= 1 and degree >= 2, got " +
+                        std::to_string(half_window) + " and " + std::to_string(degree));
+  const id::Differentiation filter{half_window, degree};
+  const id::Log log = log_of(prior.model, data, filter);
   std::optional<id::Log> val;
-  if (!validate.is_none()) val = log_of(prior.model, validate);
+  if (!validate.is_none()) val = log_of(prior.model, validate, filter);
   id::Result r;
   std::optional<id::Fit> fit;
   {
@@ -133,7 +137,8 @@ py::dict identify(const PyModel& prior, const py::object& data, const std::strin
 void bind_identification(py::module_& m) {
   m.def("_identify", &identify, py::arg("model"), py::arg("data"), py::arg("method"),
         py::arg("friction"), py::arg("rotor"), py::arg("validate"), py::arg("weighted"),
-        py::arg("regularization"), "eldyn.identify's core (python/eldyn/__init__.py).");
+        py::arg("regularization"), py::arg("half_window"), py::arg("degree"),
+        "eldyn.identify's core (python/eldyn/__init__.py).");
 }
 
 }  // namespace eldyn::python

@@ -88,6 +88,13 @@ def test_csv_path_and_validation(panda, tmp_path):
     assert r["training"]["relative_error"] < 1e-4
     assert r["validation"]["relative_error"] < 1e-2
     assert r["validation"]["rms_per_joint"].shape == (panda.n,)
+    # the filter's options reach both logs: a narrower window differentiates the sines better
+    narrow = eldyn.identify(panda, tmp_path / "train.csv", validate=str(tmp_path / "val.csv"),
+                            half_window=4)
+    assert narrow["training"]["relative_error"] < r["training"]["relative_error"] / 5
+    assert narrow["validation"]["relative_error"] < r["validation"]["relative_error"] / 5
+    with pytest.raises(eldyn.ArgumentError, match="degree >= 2"):
+        eldyn.identify(panda, tmp_path / "train.csv", degree=1)
 
 
 def test_bad_logs_are_named(panda):
