@@ -47,4 +47,20 @@ double friction_torque(const Friction& f, double qd, const FrictionRegularizatio
   return f.viscous * qd + coulomb + f.offset;
 }
 
+double friction_torque_derivative(const Friction& f, double qd, const FrictionRegularization& reg) {
+  if (reg.law == CoulombLaw::sign) return friction_torque_derivative(f, qd);
+  // coulomb = K s B(qd): K = coulomb_pos (s > 0) or -coulomb_neg (s < 0), their mean at 0
+  const double s = std::tanh(qd / reg.velocity_scale);
+  const double K =
+      s > 0 ? f.coulomb_pos : (s < 0 ? -f.coulomb_neg : 0.5 * (f.coulomb_pos - f.coulomb_neg));
+  // d/dqd (s B) = s' B + s B',  s' = (1 - s^2) / v_s,  B' = -2 (r - 1) x exp(-x^2) / v_b
+  double B = 1, dB = 0;
+  if (reg.law == CoulombLaw::stribeck) {
+    const double x = qd / reg.stribeck_velocity, e = std::exp(-x * x);
+    B = 1 + (reg.stribeck_ratio - 1) * e;
+    dB = -2 * (reg.stribeck_ratio - 1) * x * e / reg.stribeck_velocity;
+  }
+  return f.viscous + K * ((1 - s * s) / reg.velocity_scale * B + s * dB);
+}
+
 }  // namespace eldyn

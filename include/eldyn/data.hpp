@@ -72,6 +72,12 @@ class ELDYN_API Data {
   /// G: J = J_bodies G.
   Matrix6X J;
 
+  // --- the derivatives of the dynamics (recursive/derivatives.hpp), n x n each ---
+  Eigen::MatrixXd dtau_dq;   ///< dtau/dq of inverse dynamics: inverse_dynamics_derivatives
+  Eigen::MatrixXd dtau_dqd;  ///< dtau/dqd (= 2 C + dtau_f/dqd): inverse_dynamics_derivatives
+  Eigen::MatrixXd dqdd_dq;   ///< dqdd/dq of forward dynamics: forward_dynamics_derivatives
+  Eigen::MatrixXd dqdd_dqd;  ///< dqdd/dqd: forward_dynamics_derivatives (dqdd/dtau = Minv)
+
   // --- textbook path only: kinematics (forward_kinematics, com_jacobians), per body ---
   std::vector<Pose> X_world;                ///< pose of body frame i in the root frame (nb)
   std::vector<Eigen::Vector3d> axis_world;  ///< joint axis z_i in the root frame (nb x 3)

@@ -61,6 +61,7 @@
 #include <eldyn/recursive/christoffel.hpp>
 #include <eldyn/recursive/compute_all.hpp>
 #include <eldyn/recursive/coriolis.hpp>
+#include <eldyn/recursive/derivatives.hpp>
 #include <eldyn/recursive/forward_dynamics.hpp>
 #include <eldyn/recursive/gravity.hpp>
 #include <eldyn/recursive/inverse_dynamics.hpp>

@@ -14,6 +14,12 @@ inline double friction_torque(const Friction& f, double qd) {
   return f.viscous * qd + coulomb + f.offset;
 }
 
+/// dtau_f/dqd of one joint: b (the Coulomb step's derivative is zero away from qd = 0, and
+/// taken as zero at it; the offset is constant).
+inline double friction_torque_derivative(const Friction& f, double /*qd*/) {
+  return f.viscous;
+}
+
 /// tau_f_i = b_i qd_i + coulomb_i(qd_i) + offset_i for every joint. @param[out] tau_f n.
 ELDYN_API void friction_torque(const Model& model, const VectorRef& qd,
                                Eigen::Ref<Eigen::VectorXd> tau_f);
@@ -42,5 +48,11 @@ struct FrictionRegularization {
 
 /// The friction torque of one joint with the Coulomb term written by `reg`.
 ELDYN_API double friction_torque(const Friction& f, double qd, const FrictionRegularization& reg);
+
+/// Its derivative dtau_f/dqd (for the tanh and Stribeck laws smooth except at qd = 0, where the
+/// slopes from either side, coulomb_pos / v_s and -coulomb_neg / v_s, differ when the levels do:
+/// their mean there).
+ELDYN_API double friction_torque_derivative(const Friction& f, double qd,
+                                            const FrictionRegularization& reg);
 
 }  // namespace eldyn

@@ -266,6 +266,20 @@ ELDYN_PACKED Inertia transformed_back(const Inertia& I, const Transform& X) {
   return out;
 }
 
+/// dI/dt = (v x*) I - I (v x) of a rigid-body inertia I moving with v = [w; u], both about the
+/// same fixed origin: an inertia-shaped quantity with m' = 0, h' = w x h + m u and
+/// Ibar' = [w] Ibar - Ibar [w] - [u][h] - [h][u]; column k of the last two is
+/// -u h_k - h u_k + 2 (u . h) e_k.
+ELDYN_PACKED Inertia inertia_rate(const Inertia& I, const Motion& v) {
+  Inertia out;
+  out.h = cross(v.w, I.h) + I.m * v.v;
+  const double uh = 2 * dot(v.v, I.h);
+  for (int k = 0; k < 3; ++k)
+    out.Ibar[k] = cross(v.w, I.Ibar[k]) - mul(I.Ibar, cross(v.w, kUnit[k])) - v.v * I.h[k] -
+                  I.h * v.v[k] + uh * kUnit[k];
+  return out;
+}
+
 // --- articulated-body inertias ---
 
 /// A rigid-body inertia as a 6x6 matrix: columns I [e_k; 0] and I [0; e_k].

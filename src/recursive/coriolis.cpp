@@ -9,20 +9,6 @@ namespace {
 
 using namespace packed;
 
-// dI/dt = (v x*) I - I (v x) of a rigid-body inertia I moving with v = [w; u], both about the
-// same fixed origin: an inertia-shaped quantity with m' = 0, h' = w x h + m u and
-// Ibar' = [w] Ibar - Ibar [w] - [u][h] - [h][u]; column k of the last two is
-// -u h_k - h u_k + 2 (u . h) e_k.
-Inertia inertia_rate(const Inertia& I, const Motion& v) {
-  Inertia out;
-  out.h = cross(v.w, I.h) + I.m * v.v;
-  const double uh = 2 * dot(v.v, I.h);
-  for (int k = 0; k < 3; ++k)
-    out.Ibar[k] = cross(v.w, I.Ibar[k]) - mul(I.Ibar, cross(v.w, kUnit[k])) - v.v * I.h[k] -
-                  I.h * v.v[k] + uh * kUnit[k];
-  return out;
-}
-
 // Root to leaves, in the root frame: S_i = 0X_i S, v_i = v_p + S_i qd_i, Sdot_i = v_i x S_i,
 // and each body's own inertia I_i, its rate and momentum, where the composites start.
 void body_pass(const detail::Tree& t, detail::Workspace& w, const double* qd) {

@@ -60,6 +60,11 @@ void momentum_regressor(const detail::Tree&, detail::Workspace&, const double* q
 void energy_regressor(const detail::Tree&, detail::Workspace&, const double* g0, const double* q,
                       const double* qd, double* y);
 
+// derivatives.cpp: tau, dtau/dq, dtau/dqd and M of inverse dynamics (wrenches included)
+void inverse_dynamics_derivatives(const detail::Tree&, detail::Workspace&, const double* g0,
+                                  const double* q, const double* qd, const double* qdd, Wrenches,
+                                  double* tau, double* dtau_dq, double* dtau_dqd, double* M);
+
 }  // namespace ELDYN_ISA
 
 // Every kernel, once: the table's members and its initializer (table.cpp) are both made from
@@ -68,10 +73,11 @@ void energy_regressor(const detail::Tree&, detail::Workspace&, const double* g0,
 #define ELDYN_KERNEL_LIST(X)                                                                       \
   X(inverse_dynamics)                                                                              \
   X(gravity)                                                                                       \
-  X(coriolis_forces) X(bias_forces) X(mass_matrix) X(generalized_momentum) X(forward_dynamics)     \
-      X(mass_matrix_inverse) X(coriolis_matrix) X(coriolis_transpose_forces) X(christoffel)        \
-          X(jacobians) X(inverse_dynamics_regressor) X(slotine_li_regressor) X(momentum_regressor) \
-              X(energy_regressor)
+  X(coriolis_forces)                                                                               \
+  X(bias_forces) X(mass_matrix) X(generalized_momentum) X(forward_dynamics) X(mass_matrix_inverse) \
+      X(coriolis_matrix) X(coriolis_transpose_forces) X(christoffel) X(jacobians)                  \
+          X(inverse_dynamics_regressor) X(slotine_li_regressor) X(momentum_regressor)              \
+              X(energy_regressor) X(inverse_dynamics_derivatives)
 
 /// One variant's kernels, a member per kernel of the same name.
 struct Table {

@@ -34,6 +34,11 @@ Workspace::Workspace(int n) {
   v_r.resize(s);
   A.resize(s);
   XB0.resize(s);
+  a0.resize(s);
+  psi0.resize(s);
+  alpha0.resize(s);
+  F0.resize(s);
+  wrench_sums.resize(s);
 }
 
 }  // namespace eldyn::detail

@@ -17,6 +17,15 @@ struct RegressorBlock {
   alignas(32) double row[6][12]{};
 };
 
+/// The external wrenches on one body's subtree, for their derivatives in q (derivatives.cpp):
+/// with p_b the point of application and n_b, f_b the moment and force (root frame),
+/// Phi = sum f_b p_b^T by columns, s = sum p_b . f_b, N = sum n_b, f = sum f_b.
+struct WrenchSums {
+  packed::Vec Phi[3]{};
+  packed::Vec N{}, f{};
+  double s = 0;
+};
+
 struct Workspace {
   explicit Workspace(int n);
 
@@ -50,9 +59,14 @@ struct Workspace {
   std::vector<packed::Motion> chr_T;
   std::vector<packed::Force> chr_G, chr_P;
   std::vector<int> chr_chain;
-  std::vector<packed::Motion> v_r;     ///< regressors: reference velocities v_r,i (n)
-  std::vector<RegressorBlock> A;       ///< regressors: A_i in body frame i (n)
-  std::vector<packed::Transform> XB0;  ///< regressors: root -> body frame i (not aligned) (n)
+  std::vector<packed::Motion> v_r;      ///< regressors: reference velocities v_r,i (n)
+  std::vector<RegressorBlock> A;        ///< regressors: A_i in body frame i (n)
+  std::vector<packed::Transform> XB0;   ///< regressors: root -> body frame i (not aligned) (n)
+  std::vector<packed::Motion> a0;       ///< derivatives: body accelerations, root frame (n)
+  std::vector<packed::Motion> psi0;     ///< derivatives: psi_k = S_k x v_parent(k), root frame (n)
+  std::vector<packed::Motion> alpha0;   ///< derivatives: S_k x a_parent - psi_k x v_parent (n)
+  std::vector<packed::Force> F0;        ///< derivatives: subtree forces sum f_i, root frame (n)
+  std::vector<WrenchSums> wrench_sums;  ///< derivatives: the subtree's external wrenches (n)
   /// pointers to the n matrices of Data::christoffel, set before each call (n)
   std::vector<double*> christoffel_k;
 };
