@@ -16,6 +16,12 @@
 //   regressor        eldyn::recursive::inverse_dynamics_regressor(q, qd, qdd) -> data.Y (n x 15 n:
 //                    10 inertial columns per body, then rotor and friction)
 //   slotine_li_regressor  the Slotine-Li regressor at qd_r = qd, qdd_r = qdd -> data.Y
+//   rnea_derivatives eldyn::recursive::inverse_dynamics_derivatives(q, qd, qdd) -> data.dtau_dq,
+//                    dtau_dqd, M, tau
+//   aba_derivatives  eldyn::recursive::forward_dynamics_derivatives(q, qd, tau) -> data.dqdd_dq,
+//                    dqdd_dqd, Minv, qdd
+//   rnea_derivatives_fd, aba_derivatives_fd  the user's alternative: dtau/dq, dtau/dqd (dqdd/...)
+//                    by central differences of eldyn's RNEA (ABA), 4 n calls, h = 1e-6
 //   rk4_step         simulation::Simulator::step from (q, qd): one classic RK4 step of 1 ms of
 //                    the unactuated arm (4 ABA), no friction, no limits, no saturation
 //   rk4_ct_step      the same step with computed-torque control (kp = 100, kd = 20) tracking a
@@ -51,9 +57,41 @@ struct Ctx {
   std::unique_ptr<eldyn::simulation::Simulator> free_fall, controlled;
   std::unique_ptr<eldyn::control::ComputedTorque> controller;
   std::unique_ptr<eldyn::control::Quintic> path;
-  Eigen::VectorXd q, qd;  // the simulation ops' state
+  Eigen::VectorXd q, qd;    // the simulation ops' state
+  Eigen::MatrixXd Dq, Dqd;  // the finite-difference ops' outputs
   Ctx(const bench::RobotSpec& s, eldyn::Model m) : spec(s), model(std::move(m)), data(model) {}
 };
+
+// c.Dq, c.Dqd: the derivatives of RNEA(q, qd, u) (or ABA(q, qd, u)) by central differences,
+// h = 1e-6, as a user without analytical derivatives computes them
+void central_differences(Ctx& c, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                         const Eigen::VectorXd& u, bool forward) {
+  const double h = 1e-6;
+  const Eigen::VectorXd& out = forward ? c.data.qdd : c.data.tau;
+  const auto f = [&](const Eigen::VectorXd& qx, const Eigen::VectorXd& qdx) {
+    if (forward) {
+      eldyn::aba(c.model, c.data, qx, qdx, u);
+    } else {
+      eldyn::rnea(c.model, c.data, qx, qdx, u);
+    }
+  };
+  for (Eigen::Index k = 0; k < q.size(); ++k) {
+    c.q = q;
+    c.qd = qd;
+    c.q[k] += h;
+    f(c.q, qd);
+    c.Dq.col(k) = out;
+    c.q[k] -= 2 * h;
+    f(c.q, qd);
+    c.Dq.col(k) = (c.Dq.col(k) - out) / (2 * h);
+    c.qd[k] += h;
+    f(q, c.qd);
+    c.Dqd.col(k) = out;
+    c.qd[k] -= 2 * h;
+    f(q, c.qd);
+    c.Dqd.col(k) = (c.Dqd.col(k) - out) / (2 * h);
+  }
+}
 
 // Uniform in [a, b) from the top 53 bits: the same numbers on every platform.
 double uniform(std::mt19937_64& rng, double a, double b) {
@@ -144,6 +182,22 @@ int main(int argc, char** argv) {
     ref.values["minv"] = data.Minv;
     check.add(spec.name, "minv", data.Minv, Eigen::MatrixXd(lag.M.inverse()),
               "vs inverse of lagrange M");
+    // The derivatives: dtau/dqd = 2 C, and the analytical against the differences (h = 1e-6)
+    eldyn::recursive::inverse_dynamics_derivatives(model, data, s.q, s.qd, s.qdd);
+    check.add(spec.name, "rnea_derivatives", data.dtau_dqd, Eigen::MatrixXd(2 * lag.C),
+              "dtau/dqd vs 2 lagrange C");
+    ctx->Dq.resize(model.n(), model.n());
+    ctx->Dqd.resize(model.n(), model.n());
+    ctx->q.resize(model.n());
+    ctx->qd.resize(model.n());
+    central_differences(*ctx, s.q, s.qd, s.qdd, false);
+    check.add(spec.name, "rnea_derivatives_fd", ctx->Dq, data.dtau_dq,
+              "central differences vs analytical dtau/dq");
+    eldyn::recursive::forward_dynamics_derivatives(model, data, s.q, s.qd, s.tau);
+    const Eigen::MatrixXd dqdd_dq = data.dqdd_dq;
+    central_differences(*ctx, s.q, s.qd, s.tau, true);
+    check.add(spec.name, "aba_derivatives", dqdd_dq, ctx->Dq,
+              "analytical dqdd/dq vs central differences");
     // Link Jacobians [v; w] at each body origin (root axes) from data.J, and the tip frame's.
     eldyn::Matrix6X J(6, model.n()), Jk(6, model.n());
     double worst = 0, scale = 1e-12;
@@ -232,6 +286,18 @@ int main(int argc, char** argv) {
                      eldyn::recursive::slotine_li_regressor(c->model, c->data, S[i].q, S[i].qd,
                                                             S[i].qd, S[i].qdd);
                    }});
+    ops.push_back({r, "rnea_derivatives", [c, &S](int i) {
+                     eldyn::recursive::inverse_dynamics_derivatives(c->model, c->data, S[i].q,
+                                                                    S[i].qd, S[i].qdd);
+                   }});
+    ops.push_back({r, "aba_derivatives", [c, &S](int i) {
+                     eldyn::recursive::forward_dynamics_derivatives(c->model, c->data, S[i].q,
+                                                                    S[i].qd, S[i].tau);
+                   }});
+    ops.push_back({r, "rnea_derivatives_fd",
+                   [c, &S](int i) { central_differences(*c, S[i].q, S[i].qd, S[i].qdd, false); }});
+    ops.push_back({r, "aba_derivatives_fd",
+                   [c, &S](int i) { central_differences(*c, S[i].q, S[i].qd, S[i].tau, true); }});
     ops.push_back({r, "rk4_step", [c, &S](int i) {
                      c->q = S[i].q;
                      c->qd = S[i].qd;
