@@ -1,8 +1,8 @@
 // The derivatives of the dynamics, recursive path (include/eldyn/recursive/derivatives.hpp):
-// inverse dynamics through the front door and its kernel; forward dynamics from ABA, those
-// derivatives at its qdd and M^-1.
-#include <eldyn/recursive/aba.hpp>
+// inverse dynamics through the front door and its kernel; forward dynamics from M^-1, the
+// bias torques and those derivatives at the qdd they give.
 #include <eldyn/recursive/derivatives.hpp>
+#include <eldyn/recursive/inverse_dynamics.hpp>
 #include <eldyn/recursive/mass_matrix_inverse.hpp>
 
 #include "../front_door.hpp"
@@ -29,13 +29,23 @@ void inverse_dynamics_derivatives(const Model& model, Data& data, const VectorRe
 void forward_dynamics_derivatives(const Model& model, Data& data, const VectorRef& q,
                                   const VectorRef& qd, const VectorRef& tau,
                                   std::span<const ExternalWrench> wrenches) {
-  // qdd = ABA(q, qd, tau), then dtau/dq and dtau/dqd at it, and M^-1
-  forward_dynamics(model, data, q, qd, tau, wrenches);
-  inverse_dynamics_derivatives(model, data, q, qd, data.qdd, wrenches);
+  // M^-1, then qdd = M^-1 (tau - b) with b = RNEA(q, qd, 0) (friction and wrenches included):
+  // cheaper than ABA beside M^-1; then dtau/dq and dtau/dqd at that qdd
   mass_matrix_inverse(model, data, q);
-  // dqdd/dq = -M^-1 dtau/dq, dqdd/dqd = -M^-1 dtau/dqd
-  data.dqdd_dq.noalias() = -data.Minv * data.dtau_dq;
-  data.dqdd_dqd.noalias() = -data.Minv * data.dtau_dqd;
+  data.qdd.setZero();
+  inverse_dynamics(model, data, q, qd, data.qdd, wrenches);
+  data.tmp_n = tau - data.tau;
+  data.qdd.noalias() = data.Minv * data.tmp_n;
+  inverse_dynamics_derivatives(model, data, q, qd, data.qdd, wrenches);
+  // dqdd/dq = -M^-1 dtau/dq, dqdd/dqd = -M^-1 dtau/dqd: coefficient by coefficient for small
+  // n (Eigen's blocked product costs more than the arithmetic below about 16 x 16)
+  if (model.n() <= 16) {
+    data.dqdd_dq.noalias() = -data.Minv.lazyProduct(data.dtau_dq);
+    data.dqdd_dqd.noalias() = -data.Minv.lazyProduct(data.dtau_dqd);
+  } else {
+    data.dqdd_dq.noalias() = -data.Minv * data.dtau_dq;
+    data.dqdd_dqd.noalias() = -data.Minv * data.dtau_dqd;
+  }
 }
 
 }  // namespace eldyn::recursive

@@ -45,8 +45,9 @@ ELDYN_API void inverse_dynamics_derivatives(const Model& model, Data& data, cons
 
 /// data.dqdd_dq, data.dqdd_dqd (n x n), data.Minv (= dqdd/dtau) and data.qdd of forward
 /// dynamics at (q, qd, tau) with the external wrenches; data.dtau_dq, dtau_dqd, M and tau are
-/// those of inverse dynamics at the qdd found. O(n^2) and two n x n products (O(n^3)).
-/// Throws NumericalError when M is singular (as forward_dynamics).
+/// those of inverse dynamics at the qdd found, qdd = M^-1 (tau - RNEA(q, qd, 0)). O(n^2) and
+/// two n x n products (O(n^3)). Throws NumericalError when M is singular (as
+/// mass_matrix_inverse).
 ELDYN_API void forward_dynamics_derivatives(const Model& model, Data& data, const VectorRef& q,
                                             const VectorRef& qd, const VectorRef& tau,
                                             std::span<const ExternalWrench> wrenches = {});
