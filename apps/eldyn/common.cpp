@@ -250,4 +250,14 @@ std::vector<std::string> index_labels(int n) {
   return l;
 }
 
+nlohmann::ordered_json json_list(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.begin(), v.end());
+}
+
+nlohmann::ordered_json json_rows(const Eigen::MatrixXd& m) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) j.push_back(json_list(m.row(i).transpose()));
+  return j;
+}
+
 }  // namespace eldyn::cli

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <eldyn/eldyn.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ void add_info(CLI::App& app, int& status);
 void add_fk(CLI::App& app, int& status);        // frames.cpp
 void add_jacobian(CLI::App& app, int& status);  // frames.cpp
 void add_eval(CLI::App& app, int& status);
+void add_derivatives(CLI::App& app, int& status);  // derivatives.cpp
 void add_check(CLI::App& app, int& status);
 void add_speed(CLI::App& app, int& status);
 void add_simulate(CLI::App& app, int& status);
@@ -111,6 +113,10 @@ class Table {
 
 /// A matrix (or a vector as one column) with joint names as row labels, 10 digits; a header
 /// line of column labels when `column_labels` is not empty.
+/// A vector as a JSON list; a matrix as a JSON list of its rows.
+nlohmann::ordered_json json_list(const Eigen::VectorXd& v);
+nlohmann::ordered_json json_rows(const Eigen::MatrixXd& m);
+
 std::string format_matrix(const Eigen::Ref<const Eigen::MatrixXd>& m,
                           const std::vector<std::string>& row_labels,
                           const std::vector<std::string>& column_labels = {});

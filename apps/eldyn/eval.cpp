@@ -89,18 +89,6 @@ void check_finite(const Result& r) {
   require_finite("potential energy", Eigen::MatrixXd::Constant(1, 1, r.P));
 }
 
-// a vector as a JSON list
-nlohmann::ordered_json to_json(const Eigen::VectorXd& v) {
-  return std::vector<double>(v.begin(), v.end());
-}
-
-// a matrix as a JSON list of rows
-nlohmann::ordered_json rows_json(const Eigen::MatrixXd& m) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) j.push_back(to_json(m.row(i).transpose()));
-  return j;
-}
-
 // christoffel[i][j][k] = c_ijk (eldyn stores it as christoffel[k](i, j))
 nlohmann::ordered_json christoffel_json(const std::vector<Eigen::MatrixXd>& c) {
   const size_t n = c.size();
@@ -121,14 +109,14 @@ nlohmann::ordered_json christoffel_json(const std::vector<Eigen::MatrixXd>& c) {
 std::string json_report(const Result& r, const EvalOptions& o) {
   nlohmann::ordered_json j;
   j["joints"] = r.joints;
-  j["q"] = to_json(r.q), j["qd"] = to_json(r.qd), j["qdd"] = to_json(r.qdd);
-  j["M"] = rows_json(r.M), j["C"] = rows_json(r.C);
+  j["q"] = json_list(r.q), j["qd"] = json_list(r.qd), j["qdd"] = json_list(r.qdd);
+  j["M"] = json_rows(r.M), j["C"] = json_rows(r.C);
   j["factorization"] = lagrange::to_string(o.f);
-  j["g"] = to_json(r.g);
-  j["tau"] = to_json(r.tau), j["Mdot"] = rows_json(r.Mdot);
-  j["p"] = to_json(r.p);
+  j["g"] = json_list(r.g);
+  j["tau"] = json_list(r.tau), j["Mdot"] = json_rows(r.Mdot);
+  j["p"] = json_list(r.p);
   j["kinetic_energy"] = r.K, j["potential_energy"] = r.P;
-  if (o.friction || r.has_friction) j["tau_f"] = to_json(r.tau_f);
+  if (o.friction || r.has_friction) j["tau_f"] = json_list(r.tau_f);
   if (o.christoffel) j["christoffel"] = christoffel_json(r.christoffel);
   // names that are not valid UTF-8 (a file may hold any bytes) are printed with U+FFFD
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
@@ -175,7 +163,8 @@ std::string text_report(const Model& model, const Result& r, const EvalOptions& 
 
 void add_eval(CLI::App& app, int& status) {
   auto o = std::make_shared<EvalOptions>();
-  CLI::App* sub = app.add_subcommand("eval", "evaluate M, C, g, tau, Mdot, p, K and P at one state");
+  CLI::App* sub =
+      app.add_subcommand("eval", "evaluate M, C, g, tau, Mdot, p, K and P at one state");
   add_model_options(*sub, o->model);
   o->q_opt =
       sub->add_option("--q", o->q, "joint positions, rad or m (default 0)")->type_name("V1,V2,...");

@@ -58,6 +58,7 @@ int run(int argc, char** argv) {
   add_fk(app, status);
   add_jacobian(app, status);
   add_eval(app, status);
+  add_derivatives(app, status);
   add_check(app, status);
   add_speed(app, status);
   add_parameters(app, status);
