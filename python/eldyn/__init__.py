@@ -75,6 +75,8 @@ inverse_dynamics_regressor = recursive.inverse_dynamics_regressor
 slotine_li_regressor = recursive.slotine_li_regressor
 momentum_regressor = recursive.momentum_regressor
 energy_regressor = recursive.energy_regressor
+rnea_derivatives = recursive.inverse_dynamics_derivatives
+aba_derivatives = recursive.forward_dynamics_derivatives
 
 _LOAD_KEYS = ("root", "tips", "locked_joints", "gravity", "allow_nonphysical_inertia",
               "ignore_friction", "include_rotor_inertia", "include_friction")

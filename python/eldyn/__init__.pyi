@@ -144,6 +144,10 @@ def slotine_li_regressor(model: Model, q: ArrayLike, qd: ArrayLike, qd_r: ArrayL
                          data: Optional[Data] = ...) -> NDArray: ...  # (n, P)
 def momentum_regressor(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, P) Y_p @ pi = M qd
 def energy_regressor(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (P,) y_E @ pi = K + P
+def rnea_derivatives(model: Model, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike,
+                      wrenches: Optional[Sequence[ExternalWrench]] = ..., data: Optional[Data] = ...) -> Tuple[NDArray, NDArray, NDArray]: ...  # (dtau_dq, dtau_dqd, M), (n, n) each
+def aba_derivatives(model: Model, q: ArrayLike, qd: ArrayLike, tau: ArrayLike,
+                      wrenches: Optional[Sequence[ExternalWrench]] = ..., data: Optional[Data] = ...) -> Tuple[NDArray, NDArray, NDArray]: ...  # (dqdd_dq, dqdd_dqd, Minv), (n, n) each
 
 # the dynamic parameters pi, P = 15 nb: [10 nb inertial | nb rotor | 4 nb friction]
 def num_parameters(model: Model) -> int: ...  # P

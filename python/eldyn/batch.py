@@ -30,6 +30,21 @@ mass_matrix_dot = _core.mass_matrix_dot
 inverse_dynamics_regressor = _core.inverse_dynamics_regressor
 slotine_li_regressor = _core.slotine_li_regressor
 
+
+def rnea_derivatives(model, Q, QD, QDD, threads=None, out=None):
+    """(dtau_dq, dtau_dqd), each (N, n, n): the derivatives of inverse dynamics of each state
+    (recursive.inverse_dynamics_derivatives); out: an (N, 2, n, n) buffer, filled in place."""
+    both = _core.rnea_derivatives(model, Q, QD, QDD, threads=threads, out=out)
+    return both[:, 0], both[:, 1]
+
+
+def aba_derivatives(model, Q, QD, TAU, threads=None, out=None):
+    """(dqdd_dq, dqdd_dqd), each (N, n, n): the derivatives of forward dynamics of each state
+    (recursive.forward_dynamics_derivatives); out: an (N, 2, n, n) buffer, filled in place."""
+    both = _core.aba_derivatives(model, Q, QD, TAU, threads=threads, out=out)
+    return both[:, 0], both[:, 1]
+
+
 #: every batch function of (N, n) inputs and a result shaped in terms of n (what eldyn.dask
 #: wraps): name -> (input names, result shape after N); the regressors, (N, n, P), are not here
 FUNCTIONS = {

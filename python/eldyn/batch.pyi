@@ -19,3 +19,5 @@ def coriolis_matrix(model: Model, Q: ArrayLike, QD: ArrayLike, threads: Optional
 def mass_matrix_dot(model: Model, Q: ArrayLike, QD: ArrayLike, threads: Optional[int] = ..., out: Optional[NDArray] = ...) -> NDArray: ...  # (N, n, n)
 def inverse_dynamics_regressor(model: Model, Q: ArrayLike, QD: ArrayLike, QDD: ArrayLike, threads: Optional[int] = ..., out: Optional[NDArray] = ...) -> NDArray: ...  # (N, n, P)
 def slotine_li_regressor(model: Model, Q: ArrayLike, QD: ArrayLike, QD_R: ArrayLike, QDD_R: ArrayLike, threads: Optional[int] = ..., out: Optional[NDArray] = ...) -> NDArray: ...  # (N, n, P)
+def rnea_derivatives(model: Model, Q: ArrayLike, QD: ArrayLike, QDD: ArrayLike, threads: Optional[int] = ..., out: Optional[NDArray] = ...) -> Tuple[NDArray, NDArray]: ...  # (dtau_dq, dtau_dqd), (N, n, n) each; out (N, 2, n, n)
+def aba_derivatives(model: Model, Q: ArrayLike, QD: ArrayLike, TAU: ArrayLike, threads: Optional[int] = ..., out: Optional[NDArray] = ...) -> Tuple[NDArray, NDArray]: ...  # (dqdd_dq, dqdd_dqd), (N, n, n) each; out (N, 2, n, n)

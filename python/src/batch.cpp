@@ -356,6 +356,47 @@ void bind_batch_dynamics(py::module_& m) {
       "(N, n, n) M(q)^-1 of each state.");
 }
 
+// f(model, Q, QD, X) -> (N, 2, n, n): the two derivatives of each state (eldyn/batch.py splits)
+template <typename Compute>
+void def_derivatives(py::module_& m, const char* name, const char* x, Compute compute,
+                     const char* doc) {
+  m.def(
+      name,
+      [compute, x](PyModel& p, const py::object& Q, const py::object& QD, const py::object& X,
+                   const py::object& threads, const py::object& out) {
+        const long n = p.model.n();
+        return run_batch<3>(p, {"Q", "QD", x}, {Q, QD, X}, {2, n, n}, threads, out,
+                            [compute, n](const Model& mo, Data& d, const Rows3& r, double* out) {
+                              compute(mo, d, CVec(r[0], n), CVec(r[1], n), CVec(r[2], n), out,
+                                      out + n * n);
+                            });
+      },
+      py::arg("model"), py::arg("Q"), py::arg("QD"), py::arg(x), kThreads, kOut, doc);
+}
+
+// the derivatives of inverse and forward dynamics of each state
+void bind_batch_derivatives(py::module_& m) {
+  namespace rec = recursive;
+  def_derivatives(
+      m, "rnea_derivatives", "QDD",
+      [](const Model& mo, Data& d, const CVec& q, const CVec& qd, const CVec& a, double* dq,
+         double* dqd) {
+        rec::inverse_dynamics_derivatives(mo, d, q, qd, a);
+        put_matrix(d.dtau_dq, dq);
+        put_matrix(d.dtau_dqd, dqd);
+      },
+      "(N, 2, n, n) [dtau/dq, dtau/dqd] of each state: Q, QD, QDD (N, n).");
+  def_derivatives(
+      m, "aba_derivatives", "TAU",
+      [](const Model& mo, Data& d, const CVec& q, const CVec& qd, const CVec& t, double* dq,
+         double* dqd) {
+        rec::forward_dynamics_derivatives(mo, d, q, qd, t);
+        put_matrix(d.dqdd_dq, dq);
+        put_matrix(d.dqdd_dqd, dqd);
+      },
+      "(N, 2, n, n) [dqdd/dq, dqdd/dqd] of each state: Q, QD, TAU (N, n).");
+}
+
 // the joint axes, the Christoffel symbols and the velocity terms of each state
 void bind_batch_coriolis(py::module_& m) {
   namespace rec = recursive;
@@ -436,6 +477,7 @@ void bind_batch(py::module_& parent) {
   bind_batch_dynamics(m);
   bind_batch_coriolis(m);
   bind_batch_regressors(m);
+  bind_batch_derivatives(m);
 }
 
 }  // namespace eldyn::python

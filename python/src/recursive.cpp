@@ -136,6 +136,32 @@ void bind_recursive_regressors(py::module_& m) {
       "y_E(q, qd) (P,): y_E @ pi = K + P, the total energy, J (friction columns 0). O(n).");
 }
 
+// the derivatives of the dynamics (recursive/derivatives.hpp): tuples of three (n, n) arrays
+void bind_recursive_derivatives(py::module_& m) {
+  namespace rec = recursive;
+  def_dynamics(
+      m, "inverse_dynamics_derivatives", "qdd",
+      [](const Model& mo, Data& d, VRef q, VRef qd, VRef a, std::span<const ExternalWrench> w) {
+        rec::inverse_dynamics_derivatives(mo, d, q, qd, a, w);
+      },
+      [](const Data& d) {
+        return py::make_tuple(to_numpy_matrix(d.dtau_dq), to_numpy_matrix(d.dtau_dqd), M(d));
+      },
+      "(dtau_dq, dtau_dqd, M), each (n, n): the derivatives of inverse dynamics at (q, qd, qdd) "
+      "with the wrenches; dtau_dqd = 2 C + diag(b) for the Christoffel C and viscous b. O(n^2).");
+  def_dynamics(
+      m, "forward_dynamics_derivatives", "tau",
+      [](const Model& mo, Data& d, VRef q, VRef qd, VRef t, std::span<const ExternalWrench> w) {
+        rec::forward_dynamics_derivatives(mo, d, q, qd, t, w);
+      },
+      [](const Data& d) {
+        return py::make_tuple(to_numpy_matrix(d.dqdd_dq), to_numpy_matrix(d.dqdd_dqd),
+                              to_numpy_matrix(d.Minv));
+      },
+      "(dqdd_dq, dqdd_dqd, Minv), each (n, n): the derivatives of forward dynamics at "
+      "(q, qd, tau) with the wrenches; dqdd/dtau = Minv. NumericalError when M(q) is singular.");
+}
+
 }  // namespace
 
 // eldyn.recursive: the submodule and its functions
@@ -147,6 +173,7 @@ void bind_recursive(py::module_& parent) {
   bind_recursive_coriolis(m);
   bind_recursive_jacobians(m);
   bind_recursive_regressors(m);
+  bind_recursive_derivatives(m);
 }
 
 }  // namespace eldyn::python
