@@ -35,13 +35,15 @@ void body_pass(const detail::Tree& t, detail::Workspace& w, const double* g0, co
     // psi = S x v_p,  alpha = S x a_p - psi x v_p
     const Motion psi = w.psi0[i] = cross(S, vp);
     w.alpha0[i] = cross(S, ap) - cross(psi, vp);
-    // v = v_p + S qd,  a = a_p + S qdd + v x S qd
+    // v = v_p + S qd,  a = a_p + S qdd + v x S qd (qdd null: zero)
     const Motion v = w.v0[i] = vp + S * qd[i];
-    const Motion a = w.a0[i] = ap + S * qdd[i] + cross(v, S) * qd[i];
+    Motion a = ap + cross(v, S) * qd[i];
+    if (qdd) a += S * qdd[i];
+    w.a0[i] = a;
     // IC = I, ICdot = dI/dt, hC = I v, F = I a + v x* I v
     const Inertia I = transformed_back(t.I[i], full(w.X0[i]));
     const Force h = I * v;
-    w.IC[i] = I;
+    w.I0[i] = w.IC[i] = I;
     w.ICdot[i] = inertia_rate(I, v);
     w.hC[i] = h;
     w.F0[i] = I * a + cross(v, h);
@@ -143,6 +145,46 @@ void backward_pass(const detail::Tree& t, detail::Workspace& w, double* tau, dou
   }
 }
 
+// The part of dtau/dq that qdd adds, d(M qdd)/dq: the terms above with v = 0 and no gravity,
+// a_i = a_p + S_i qdd_i, alpha_k = S_k x a_p(k), f_i = I_i a_i; IC holds the composites.
+void add_acceleration_terms(const detail::Tree& t, detail::Workspace& w, const double* qdd,
+                            double* dq) {
+  const std::size_t n = static_cast<std::size_t>(t.n);
+  for (int i = 0; i < t.n; ++i) {
+    const int p = t.parent[i];
+    const Motion ap = p < 0 ? Motion{} : w.a0[p];
+    w.alpha0[i] = cross(w.S0[i], ap);
+    w.a0[i] = ap + w.S0[i] * qdd[i];
+    w.F0[i] = w.I0[i] * w.a0[i];
+  }
+  for (int j = t.n - 1; j >= 0; --j) {
+    const Motion& Sj = w.S0[j];
+    const Force u = w.IC[j] * Sj;
+    const Force G = cross(Sj, w.F0[j]) - w.IC[j] * w.alpha0[j];
+    const std::size_t J = static_cast<std::size_t>(j);
+    // k an ancestor of j (or j): -u . alpha_k;  k a strict ancestor: S_k . G
+    for (int k = j; k >= 0; k = t.parent[k])
+      dq[J + static_cast<std::size_t>(k) * n] -= dot(w.alpha0[k], u);
+    for (int k = t.parent[j]; k >= 0; k = t.parent[k])
+      dq[static_cast<std::size_t>(k) + J * n] += dot(w.S0[k], G);
+    if (t.parent[j] >= 0) w.F0[t.parent[j]] += w.F0[j];
+  }
+}
+
+// C = -A B for n x n column-major A, B, column by column (the loop over rows vectorized)
+void minus_product(std::size_t n, const double* __restrict A, const double* __restrict B,
+                   double* __restrict C) {
+  for (std::size_t j = 0; j < n; ++j) {
+    double* c = C + j * n;
+    for (std::size_t i = 0; i < n; ++i) c[i] = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double b = B[k + j * n];
+      const double* a = A + k * n;
+      for (std::size_t i = 0; i < n; ++i) c[i] -= a[i] * b;
+    }
+  }
+}
+
 }  // namespace
 
 void inverse_dynamics_derivatives(const detail::Tree& t, detail::Workspace& w, const double* g0,
@@ -164,10 +206,31 @@ void inverse_dynamics_derivatives(const detail::Tree& t, detail::Workspace& w, c
   // the joint terms: rotor inertia qdd_i (M_ii), friction tau_f(qd_i) (dtau_f/dqd: viscous)
   if (!t.has_joint_terms) return;
   for (std::size_t i = 0; i < n; ++i) {
-    tau[i] += t.rotor_inertia[i] * qdd[i] + friction_torque(t.friction[i], qd[i]);
+    tau[i] += (qdd ? t.rotor_inertia[i] * qdd[i] : 0.0) + friction_torque(t.friction[i], qd[i]);
     M[i * n + i] += t.rotor_inertia[i];
     dtau_dqd[i * n + i] += t.friction[i].viscous;
   }
+}
+
+void forward_dynamics_derivatives(const detail::Tree& t, detail::Workspace& w, const double* g0,
+                                  const double* q, const double* qd, const double* tau,
+                                  Wrenches wrenches, const double* Minv, double* qdd,
+                                  double* tau_out, double* dtau_dq, double* dtau_dqd, double* M,
+                                  double* dqdd_dq, double* dqdd_dqd) {
+  const std::size_t n = static_cast<std::size_t>(t.n);
+  // the bias b = tau(q, qd, 0) and the derivatives at qdd = 0 (dtau/dqd does not depend on qdd)
+  inverse_dynamics_derivatives(t, w, g0, q, qd, nullptr, wrenches, tau_out, dtau_dq, dtau_dqd, M);
+  // qdd = M^-1 (tau - b)
+  for (std::size_t i = 0; i < n; ++i) qdd[i] = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double r = tau[k] - tau_out[k];
+    for (std::size_t i = 0; i < n; ++i) qdd[i] += Minv[i + k * n] * r;
+  }
+  // dtau/dq at qdd, tau itself; dqdd/dq = -M^-1 dtau/dq, dqdd/dqd = -M^-1 dtau/dqd
+  add_acceleration_terms(t, w, qdd, dtau_dq);
+  for (std::size_t i = 0; i < n; ++i) tau_out[i] = tau[i];
+  minus_product(n, Minv, dtau_dq, dqdd_dq);
+  minus_product(n, Minv, dtau_dqd, dqdd_dqd);
 }
 
 }  // namespace ELDYN_ISA

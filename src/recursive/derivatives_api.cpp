@@ -1,6 +1,5 @@
 // The derivatives of the dynamics, recursive path (include/eldyn/recursive/derivatives.hpp):
-// inverse dynamics through the front door and its kernel; forward dynamics from M^-1, the
-// bias torques and those derivatives at the qdd they give.
+// through the front door to the kernels (derivatives.cpp); forward dynamics after M^-1.
 #include <eldyn/recursive/derivatives.hpp>
 #include <eldyn/recursive/inverse_dynamics.hpp>
 #include <eldyn/recursive/mass_matrix_inverse.hpp>
@@ -26,26 +25,42 @@ void inverse_dynamics_derivatives(const Model& model, Data& data, const VectorRe
       detail::Q{q}, detail::Qd{qd}, detail::Qdd{qdd}, detail::Wrenches{wrenches});
 }
 
-void forward_dynamics_derivatives(const Model& model, Data& data, const VectorRef& q,
-                                  const VectorRef& qd, const VectorRef& tau,
-                                  std::span<const ExternalWrench> wrenches) {
-  // M^-1, then qdd = M^-1 (tau - b) with b = RNEA(q, qd, 0) (friction and wrenches included):
-  // cheaper than ABA beside M^-1; then dtau/dq and dtau/dqd at that qdd
+namespace {
+
+// coupled joints: the derivatives in the coordinates from M^-1, the bias torques and the
+// derivatives of inverse dynamics (each reduced by the front door) and two products
+void forward_on_mimic(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
+                      const VectorRef& tau, std::span<const ExternalWrench> wrenches) {
+  // qdd = M^-1 (tau - RNEA(q, qd, 0))
   mass_matrix_inverse(model, data, q);
   data.qdd.setZero();
   inverse_dynamics(model, data, q, qd, data.qdd, wrenches);
   data.tmp_n = tau - data.tau;
   data.qdd.noalias() = data.Minv * data.tmp_n;
+  // dtau/dq, dtau/dqd at qdd; dqdd/dq = -M^-1 dtau/dq, dqdd/dqd = -M^-1 dtau/dqd
   inverse_dynamics_derivatives(model, data, q, qd, data.qdd, wrenches);
-  // dqdd/dq = -M^-1 dtau/dq, dqdd/dqd = -M^-1 dtau/dqd: coefficient by coefficient for small
-  // n (Eigen's blocked product costs more than the arithmetic below about 16 x 16)
-  if (model.n() <= 16) {
-    data.dqdd_dq.noalias() = -data.Minv.lazyProduct(data.dtau_dq);
-    data.dqdd_dqd.noalias() = -data.Minv.lazyProduct(data.dtau_dqd);
-  } else {
-    data.dqdd_dq.noalias() = -data.Minv * data.dtau_dq;
-    data.dqdd_dqd.noalias() = -data.Minv * data.dtau_dqd;
-  }
+  data.dqdd_dq.noalias() = -data.Minv * data.dtau_dq;
+  data.dqdd_dqd.noalias() = -data.Minv * data.dtau_dqd;
+}
+
+}  // namespace
+
+void forward_dynamics_derivatives(const Model& model, Data& data, const VectorRef& q,
+                                  const VectorRef& qd, const VectorRef& tau,
+                                  std::span<const ExternalWrench> wrenches) {
+  // M^-1, then the kernel: the derivatives at qdd = 0, qdd = M^-1 (tau - b), the part qdd adds
+  // and the two products; coupled joints: forward_on_mimic
+  detail::run_or(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, const auto& qd, const auto& tau, auto f) {
+        mass_matrix_inverse(m, d, q);
+        kernels::active().forward_dynamics_derivatives(
+            m.tree(), detail::workspace(d), m.gravity().data(), q.data(), qd.data(), tau.data(), f,
+            d.Minv.data(), d.qdd.data(), d.tau.data(), d.dtau_dq.data(), d.dtau_dqd.data(),
+            d.M.data(), d.dqdd_dq.data(), d.dqdd_dqd.data());
+      },
+      forward_on_mimic, detail::Q{q}, detail::Qd{qd}, detail::Checked{"tau", tau},
+      detail::Wrenches{wrenches});
 }
 
 }  // namespace eldyn::recursive

@@ -64,20 +64,27 @@ void energy_regressor(const detail::Tree&, detail::Workspace&, const double* g0,
 void inverse_dynamics_derivatives(const detail::Tree&, detail::Workspace&, const double* g0,
                                   const double* q, const double* qd, const double* qdd, Wrenches,
                                   double* tau, double* dtau_dq, double* dtau_dqd, double* M);
+// ... and of forward dynamics, given M^-1: qdd, tau (= the input), dtau/dq, dtau/dqd and M at
+// that qdd, dqdd/dq, dqdd/dqd
+void forward_dynamics_derivatives(const detail::Tree&, detail::Workspace&, const double* g0,
+                                  const double* q, const double* qd, const double* tau, Wrenches,
+                                  const double* Minv, double* qdd, double* tau_out, double* dtau_dq,
+                                  double* dtau_dqd, double* M, double* dqdd_dq, double* dqdd_dqd);
 
 }  // namespace ELDYN_ISA
 
 // Every kernel, once: the table's members and its initializer (table.cpp) are both made from
 // this list, so an entry cannot name another kernel than its member (a new kernel: its
 // declaration above and its name here).
-#define ELDYN_KERNEL_LIST(X)                                                                       \
-  X(inverse_dynamics)                                                                              \
-  X(gravity)                                                                                       \
-  X(coriolis_forces)                                                                               \
-  X(bias_forces) X(mass_matrix) X(generalized_momentum) X(forward_dynamics) X(mass_matrix_inverse) \
-      X(coriolis_matrix) X(coriolis_transpose_forces) X(christoffel) X(jacobians)                  \
-          X(inverse_dynamics_regressor) X(slotine_li_regressor) X(momentum_regressor)              \
-              X(energy_regressor) X(inverse_dynamics_derivatives)
+#define ELDYN_KERNEL_LIST(X)                                                          \
+  X(inverse_dynamics)                                                                 \
+  X(gravity)                                                                          \
+  X(coriolis_forces)                                                                  \
+  X(bias_forces)                                                                      \
+  X(mass_matrix) X(generalized_momentum) X(forward_dynamics) X(mass_matrix_inverse)   \
+      X(coriolis_matrix) X(coriolis_transpose_forces) X(christoffel) X(jacobians)     \
+          X(inverse_dynamics_regressor) X(slotine_li_regressor) X(momentum_regressor) \
+              X(energy_regressor) X(inverse_dynamics_derivatives) X(forward_dynamics_derivatives)
 
 /// One variant's kernels, a member per kernel of the same name.
 struct Table {

@@ -38,6 +38,7 @@ Workspace::Workspace(int n) {
   psi0.resize(s);
   alpha0.resize(s);
   F0.resize(s);
+  I0.resize(s);
   wrench_sums.resize(s);
 }
 

@@ -66,6 +66,7 @@ struct Workspace {
   std::vector<packed::Motion> psi0;     ///< derivatives: psi_k = S_k x v_parent(k), root frame (n)
   std::vector<packed::Motion> alpha0;   ///< derivatives: S_k x a_parent - psi_k x v_parent (n)
   std::vector<packed::Force> F0;        ///< derivatives: subtree forces sum f_i, root frame (n)
+  std::vector<packed::Inertia> I0;      ///< derivatives: each body's own inertia, root frame (n)
   std::vector<WrenchSums> wrench_sums;  ///< derivatives: the subtree's external wrenches (n)
   /// pointers to the n matrices of Data::christoffel, set before each call (n)
   std::vector<double*> christoffel_k;
