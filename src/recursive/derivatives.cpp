@@ -171,16 +171,27 @@ void add_acceleration_terms(const detail::Tree& t, detail::Workspace& w, const d
   }
 }
 
-// C = -A B for n x n column-major A, B, column by column (the loop over rows vectorized)
+// C = -A B for n x n column-major A, B: four rows of a column of C at a time held in a
+// register across the sum over k (the rows past the last multiple of four one by one)
 void minus_product(std::size_t n, const double* __restrict A, const double* __restrict B,
                    double* __restrict C) {
+  const std::size_t n4 = n - n % 4;
   for (std::size_t j = 0; j < n; ++j) {
+    const double* b = B + j * n;
     double* c = C + j * n;
-    for (std::size_t i = 0; i < n; ++i) c[i] = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double b = B[k + j * n];
-      const double* a = A + k * n;
-      for (std::size_t i = 0; i < n; ++i) c[i] -= a[i] * b;
+    for (std::size_t i = 0; i < n4; i += 4) {
+      Vec acc{};
+      for (std::size_t k = 0; k < n; ++k) {
+        Vec a;
+        __builtin_memcpy(&a, A + k * n + i, sizeof a);
+        acc -= a * b[k];
+      }
+      __builtin_memcpy(c + i, &acc, sizeof acc);
+    }
+    for (std::size_t i = n4; i < n; ++i) {
+      double acc = 0;
+      for (std::size_t k = 0; k < n; ++k) acc -= A[k * n + i] * b[k];
+      c[i] = acc;
     }
   }
 }
