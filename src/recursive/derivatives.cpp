@@ -171,24 +171,34 @@ void add_acceleration_terms(const detail::Tree& t, detail::Workspace& w, const d
   }
 }
 
-// C = -A B for n x n column-major A, B: four rows of a column of C at a time held in a
-// register across the sum over k (the rows past the last multiple of four one by one)
+// rows [i, i + 4 kChunks) of column j of C = -A B: kChunks independent sums of four rows, so
+// that the multiply-adds overlap instead of waiting on one another
+template <int kChunks>
+ELDYN_PACKED void minus_product_rows(std::size_t n, const double* __restrict A,
+                                     const double* __restrict b, double* __restrict c,
+                                     std::size_t i) {
+  Vec acc[kChunks]{};
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* a = A + k * n + i;
+    for (int r = 0; r < kChunks; ++r) {
+      Vec x;
+      __builtin_memcpy(&x, a + 4 * r, sizeof x);
+      acc[r] -= x * b[k];
+    }
+  }
+  __builtin_memcpy(c + i, acc, sizeof acc);
+}
+
+// C = -A B for n x n column-major A, B: sixteen rows at a time, then four, then one
 void minus_product(std::size_t n, const double* __restrict A, const double* __restrict B,
                    double* __restrict C) {
-  const std::size_t n4 = n - n % 4;
   for (std::size_t j = 0; j < n; ++j) {
     const double* b = B + j * n;
     double* c = C + j * n;
-    for (std::size_t i = 0; i < n4; i += 4) {
-      Vec acc{};
-      for (std::size_t k = 0; k < n; ++k) {
-        Vec a;
-        __builtin_memcpy(&a, A + k * n + i, sizeof a);
-        acc -= a * b[k];
-      }
-      __builtin_memcpy(c + i, &acc, sizeof acc);
-    }
-    for (std::size_t i = n4; i < n; ++i) {
+    std::size_t i = 0;
+    for (; i + 16 <= n; i += 16) minus_product_rows<4>(n, A, b, c, i);
+    for (; i + 4 <= n; i += 4) minus_product_rows<1>(n, A, b, c, i);
+    for (; i < n; ++i) {
       double acc = 0;
       for (std::size_t k = 0; k < n; ++k) acc -= A[k * n + i] * b[k];
       c[i] = acc;
