@@ -140,6 +140,18 @@ TEST(Derivatives, AgreeWithDifferencesOnRandomTrees) {
   eldyn::testing::for_each_state(robots, 2, expect_all);
 }
 
+TEST(Derivatives, AgreeWithDifferencesOnLongTrees) {
+  // more than 32 joints: the products -M^-1 dtau run over several groups of rows
+  eldyn::testing::RandomRobotOptions options;
+  options.min_joints = 33;
+  options.max_joints = 40;
+  auto robots = eldyn::testing::random_robots(7751, 2, options);
+  eldyn::testing::for_each_state(robots, 1,
+                                 [](TestRobot& robot, const State& x, const std::string& at) {
+                                   expect_forward_dynamics_derivatives(robot.model, x, {}, at);
+                                 });
+}
+
 TEST(Derivatives, AgreeWithDifferencesOnTheBundledModels) {
   auto robots = eldyn::testing::bundled_robots(7801);
   ASSERT_GE(robots.size(), 7u);
