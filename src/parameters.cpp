@@ -115,7 +115,11 @@ void inertial_parameters(const RigidInertia& I, double* p) {
 
 RigidInertia rigid_inertia(const double* p) {
   RigidInertia I;
-  if (p[0] == 0) return I;
+  // massless: no centre of mass; what inertia there is (a published table's) about the origin
+  if (p[0] == 0) {
+    I.inertia << p[4], p[5], p[6], p[5], p[7], p[8], p[6], p[8], p[9];
+    return I;
+  }
   I.mass = p[0];
   I.com = Eigen::Vector3d(p[1], p[2], p[3]) / p[0];
   Eigen::Matrix3d Ibar;
@@ -167,7 +171,14 @@ Model Model::with_parameters(const VectorRef& pi) const {
   for (int i = 0; i < num_bodies(); ++i) {
     Body& b = bodies[static_cast<size_t>(i)];
     const double* p = pi.data() + inertial_index(i);
-    const std::string why = inertial_consistency_problem(p);
+    // a link the model itself accepted inconsistent (allow_nonphysical_inertia: the PUMA 560's
+    // published table) may stay so; a massless link cannot have a first moment
+    std::string why = inertial_consistency_problem(p);
+    double own[kInertialParameters];
+    inertial_parameters(b.inertia, own);
+    const bool accepted = !inertial_consistency_problem(own).empty();
+    if (accepted && p[0] != 0 && std::isfinite(p[0])) why.clear();
+    if (accepted && p[0] == 0 && p[1] == 0 && p[2] == 0 && p[3] == 0) why.clear();
     if (!why.empty()) refuse(*this, "link", b.name, why);
     b.inertia = rigid_inertia(p);
     set_joint_terms(*this, pi, i, b);

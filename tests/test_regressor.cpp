@@ -192,4 +192,29 @@ TEST(Parameters, WithParametersRefusesAnInconsistentLink) {
   EXPECT_THROW(eldyn::parse_friction_parameters("stiction"), eldyn::ArgumentError);
 }
 
+TEST(Parameters, WithParametersKeepsWhatTheModelAcceptedInconsistent) {
+  // the PUMA 560's published table (allow_nonphysical_inertia): link 1 massless with an inertia
+  const eldyn::Model puma = eldyn::load_model(std::string(ELDYN_MODELS_DIR) + "/puma560.yaml");
+  const Eigen::VectorXd pi = eldyn::parameters(puma);
+  const eldyn::Model same = puma.with_parameters(pi);
+  EXPECT_TRUE(agree("puma560", "pi round trip", eldyn::parameters(same), pi, pi.norm(), kExact));
+  eldyn::Data a(puma), b(same);
+  const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(6, -1, 1), qd = q.reverse();
+  eldyn::rnea(puma, a, q, qd, q);
+  eldyn::rnea(same, b, q, qd, q);
+  EXPECT_TRUE(agree("puma560", "tau", b.tau, a.tau, a.tau.norm(), kExact));
+  // the massless link still cannot get a first moment; a consistent link stays held to it
+  Eigen::VectorXd bad = pi;
+  bad[eldyn::inertial_index(0) + 1] = 0.1;
+  EXPECT_THROW((void)puma.with_parameters(bad), eldyn::ArgumentError);
+  int consistent = -1;
+  for (int i = 0; i < puma.num_bodies() && consistent < 0; ++i)
+    if (eldyn::inertial_consistency_problem(pi.data() + eldyn::inertial_index(i)).empty())
+      consistent = i;
+  ASSERT_GE(consistent, 0);
+  bad = pi;
+  bad[eldyn::inertial_index(consistent) + 4] = -1;
+  EXPECT_THROW((void)puma.with_parameters(bad), eldyn::ArgumentError);
+}
+
 }  // namespace

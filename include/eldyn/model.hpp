@@ -238,7 +238,9 @@ class ELDYN_API Model {
   /// everything else kept. Throws ArgumentError naming the link or joint when a value is not
   /// finite, a link's parameters are physically inconsistent (inertial_consistency_problem), a
   /// rotor inertia or a viscous friction is negative, or a Coulomb level has the wrong sign
-  /// (fcp >= 0 >= fcn). Like with_bodies, the copy has its own structure.
+  /// (fcp >= 0 >= fcn). A link this model already holds inconsistent (a published table loaded
+  /// with allow_nonphysical_inertia) may be given inconsistent values too, except a massless
+  /// link with a first moment. Like with_bodies, the copy has its own structure.
   Model with_parameters(const VectorRef& pi) const;
 
  private:

@@ -77,8 +77,8 @@ inline Eigen::VectorXd parameters(const Model& model) {
 
 /// The 10 inertial parameters of a body's mass properties (in its frame).
 ELDYN_API void inertial_parameters(const RigidInertia& inertia, double* pi10);
-/// The mass properties with these 10 inertial parameters; m = 0 gives the massless body (h and
-/// Ibar ignored). Checks nothing.
+/// The mass properties with these 10 inertial parameters; m = 0 gives a massless body with the
+/// inertia Ibar (h ignored: it must be 0). Checks nothing.
 ELDYN_API RigidInertia rigid_inertia(const double* pi10);
 
 /// Why these 10 inertial parameters are not those of a rigid body, or "" when they are: m < 0,
