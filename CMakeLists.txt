@@ -100,6 +100,14 @@ if(ELDYN_BUILD_APPS)
   install(TARGETS eldyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
+# --- the examples (examples/): programs built on the library as a user builds them ---
+include(CMakeDependentOption)
+cmake_dependent_option(ELDYN_BUILD_EXAMPLES "Build the C++ examples in examples/ (eldyn_ilqr)" ON
+                       "ELDYN_BUILD_APPS" OFF)
+if(ELDYN_BUILD_EXAMPLES)
+  add_subdirectory(examples/ilqr)
+endif()
+
 # --- install: library, headers, CMake package, bundled models ---
 install(TARGETS eldyn EXPORT eldynTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -15,10 +15,15 @@ target_compile_options(eldyn_tests PRIVATE -Wall -Wextra -Wno-missing-field-init
 target_compile_definitions(eldyn_tests PRIVATE
   ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   ELDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  ELDYN_CLI="$<$<TARGET_EXISTS:eldyn_cli>:$<TARGET_FILE:eldyn_cli>>")
-# the CLI tests run the built tool; yaml-cpp reads check values in test_dh.cpp
+  ELDYN_CLI="$<$<TARGET_EXISTS:eldyn_cli>:$<TARGET_FILE:eldyn_cli>>"
+  ELDYN_ILQR="$<$<TARGET_EXISTS:eldyn_ilqr>:$<TARGET_FILE:eldyn_ilqr>>")
+# the CLI tests run the built tool, test_example_ilqr.cpp the iLQR example; yaml-cpp reads check
+# values in test_dh.cpp
 if(TARGET eldyn_cli)
   add_dependencies(eldyn_tests eldyn_cli)
+endif()
+if(TARGET eldyn_ilqr)
+  add_dependencies(eldyn_tests eldyn_ilqr)
 endif()
 target_link_libraries(eldyn_tests PRIVATE yaml-cpp)
 gtest_discover_tests(eldyn_tests DISCOVERY_TIMEOUT 60)
