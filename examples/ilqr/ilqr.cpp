@@ -13,15 +13,18 @@
 // comparison, from central differences of eldyn::aba (h = 1e-6, 6 n calls per step). iLQR:
 // backward pass on the Q-function's expansion with Levenberg-Marquardt regularisation of Q_uu,
 // forward pass with feedback and a line search on the feed-forward step, from gravity
-// compensation. Every buffer is made before the first iteration.
+// compensation. Every buffer is made before the first iteration: the iterations allocate nothing.
 #include <CLI/CLI.hpp>
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <eldyn/eldyn.hpp>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -442,8 +445,9 @@ std::string json_report(const Problem& p, const Options& o, const std::vector<Ru
 
 void add_options(CLI::App& app, Options& o) {
   app.add_option("model", o.model, "the robot (default models/panda.urdf)");
-  app.add_option("--start", o.start, "start configuration, rad (m)")->delimiter(',');
-  app.add_option("--goal", o.goal, "goal configuration, reached at rest")->delimiter(',');
+  app.add_option("--start", o.start, "start configuration, rad (comma-separated)")->delimiter(',');
+  app.add_option("--goal", o.goal, "goal configuration, reached at rest (comma-separated)")
+      ->delimiter(',');
   app.add_option("--horizon", o.horizon, "duration T of the motion, s")->check(CLI::PositiveNumber);
   app.add_option("--steps", o.steps, "time steps N (dt = T / N)")->check(CLI::Range(1, 100000));
   app.add_option("--iterations", o.iterations, "at most this many iterations")

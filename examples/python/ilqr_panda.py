@@ -2,7 +2,8 @@
 """iLQR on the Panda: from a start to a goal configuration, at rest, in 1 s with minimal torque.
 
 State x = (q, qd), control u = tau, N steps of dt by semi-implicit Euler (qd+ = qd + dt qdd,
-q+ = q + dt qd+), cost sum_k 1/2 u_k' R u_k + 1/2 (x_N - x_goal)' Q_f (x_N - x_goal). The
+q+ = q + dt qd+), cost sum_k 1/2 (r |u_k|^2 + w |qd_k|^2) + 1/2 (x_N - x_goal)' Q_f (x_N - x_goal)
+(w small: without it the minimal-torque motion lets the arm fall and whip through the goal). The
 Jacobians of the steps come from eldyn's analytical derivatives of forward dynamics
 (eldyn.batch.aba_derivatives and eldyn.batch.minv, one call each per iteration over the N states
 of the trajectory), or from central differences of eldyn.batch.aba (h = 1e-6, one call on the
@@ -30,14 +31,14 @@ class Problem:
     """The model, the horizon, the weights and the start and goal states."""
 
     def __init__(self, model, start, goal, horizon=1.0, steps=100, r=1e-3, qf_position=1e6,
-                 qf_velocity=1e5, w_position=0.0, w_velocity=3e-2, threads=1):
+                 qf_velocity=1e5, w_velocity=3e-2, h=1e-6, threads=1):
         n = model.n
-        self.model, self.n, self.N, self.dt, self.threads = model, n, steps, horizon / steps, threads
+        self.model, self.n, self.N, self.dt = model, n, steps, horizon / steps
+        self.r, self.h, self.threads = r, h, threads
         self.x0 = np.concatenate([start, np.zeros(n)])
         self.xg = np.concatenate([goal, np.zeros(n)])
-        self.r = r
         self.qf = np.concatenate([np.full(n, qf_position), np.full(n, qf_velocity)])
-        self.w = np.concatenate([np.full(n, w_position), np.full(n, w_velocity)])
+        self.w = np.concatenate([np.zeros(n), np.full(n, w_velocity)])  # running: on qd only
 
 
 def step(p, x, u):
@@ -48,7 +49,7 @@ def step(p, x, u):
 
 
 def cost(p, X, U):
-    """sum_k 1/2 r |u_k|^2 + 1/2 (x_N - x_goal)' Q_f (x_N - x_goal)."""
+    """sum_k 1/2 (r |u_k|^2 + w |qd_k|^2) + 1/2 (x_N - x_goal)' Q_f (x_N - x_goal)."""
     E = X - p.xg
     return 0.5 * (p.r * np.sum(U * U) + np.sum(E[:-1] ** 2 * p.w) + E[-1] @ (p.qf * E[-1]))
 
@@ -89,10 +90,10 @@ def analytical(p, X, U):
     return DQ, DQD, eldyn.batch.minv(p.model, Q, threads=p.threads)
 
 
-def differences(p, X, U, h=1e-6):
+def differences(p, X, U):
     """The same by central differences of eldyn.batch.aba: the 6 n perturbed states of each of the
     N states (q, qd, tau +- h e_j) in one call."""
-    n, N = p.n, p.N
+    n, N, h = p.n, p.N, p.h
     base = np.concatenate([X[:-1], U], axis=1)                # (N, 3n): q, qd, tau
     delta = np.concatenate([h * np.eye(3 * n), -h * np.eye(3 * n)])   # (6n, 3n)
     Z = (base[:, None, :] + delta[None]).reshape(-1, 3 * n)
@@ -273,6 +274,11 @@ def parse(argv):
     ap.add_argument("--iterations", type=int, default=100, help="at most this many iterations")
     ap.add_argument("--tolerance", type=float, default=1e-6,
                     help="stop when the relative cost decrease is below")
+    ap.add_argument("--r", type=float, default=1e-3, help="control weight R = r I")
+    ap.add_argument("--qf-position", type=float, default=1e6, help="terminal weight on q - q_goal")
+    ap.add_argument("--qf-velocity", type=float, default=1e5, help="terminal weight on qd")
+    ap.add_argument("--w-velocity", type=float, default=3e-2, help="running weight on qd")
+    ap.add_argument("--h", type=float, default=1e-6, help="step of the central differences")
     ap.add_argument("--derivatives", choices=["analytical", "differences", "both"], default="both")
     ap.add_argument("--repeat", type=int, default=1, help="times: the fastest of this many runs")
     ap.add_argument("--threads", type=int, default=1,
@@ -298,14 +304,16 @@ def main(argv=None):
     model = eldyn.load(a.model)
     if len(a.start) != model.n or len(a.goal) != model.n:
         sys.exit("--start and --goal need %d values each" % model.n)
-    p = Problem(model, a.start, a.goal, a.horizon, a.steps, threads=a.threads or None)
+    p = Problem(model, a.start, a.goal, a.horizon, a.steps, a.r, a.qf_position, a.qf_velocity,
+                a.w_velocity, a.h, a.threads or None)
     kinds = ["analytical", "differences"] if a.derivatives == "both" else [a.derivatives]
     log = None if a.json else print
     if log:
         print("%s: %d joints, %d steps of %g s" % (model.name, model.n, p.N, p.dt))
     runs = []
     for kind in kinds:
-        log and print("\n%s derivatives" % kind)
+        if log:
+            print("\n%s derivatives" % kind)
         runs.append(fastest(p, kind, a, log))
     if a.json:
         print(report(p, runs))
