@@ -1,4 +1,4 @@
-// The iLQR example (examples/ilqr/ilqr.cpp, docs/examples_ilqr.md) run as a user runs it, on a
+// The iLQR example (examples/ilqr/ilqr.cpp, docs/derivatives.md) run as a user runs it, on a
 // short horizon: it converges with the analytical derivatives and with central differences of
 // ABA to the same cost, its cost never rises, it reaches the goal at rest, and the trajectory it
 // prints is the Euler rollout of eldyn::aba under the torques it prints, from the cost of

@@ -1,5 +1,5 @@
 # eldyn_ilqr: iLQR trajectory optimisation on eldyn's derivatives of forward dynamics
-# (docs/examples_ilqr.md), linked against the library as a user links it (its public API only).
+# (docs/derivatives.md), linked against the library as a user links it (its public API only).
 add_executable(eldyn_ilqr ilqr.cpp)
 target_link_libraries(eldyn_ilqr PRIVATE eldyn CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(eldyn_ilqr PRIVATE -Wall -Wextra)

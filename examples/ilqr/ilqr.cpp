@@ -1,5 +1,5 @@
 // eldyn_ilqr: iLQR trajectory optimisation on eldyn's derivatives of forward dynamics
-// (docs/examples_ilqr.md). Moves a fixed-base arm (the Panda by default) from a start to a goal
+// (docs/derivatives.md). Moves a fixed-base arm (the Panda by default) from a start to a goal
 // configuration, at rest, in a given time with minimal torque:
 //
 //   state x = (q, qd), control u = tau, N steps of dt = T / N by semi-implicit Euler

@@ -7,7 +7,7 @@ q+ = q + dt qd+), cost sum_k 1/2 (r |u_k|^2 + w |qd_k|^2) + 1/2 (x_N - x_goal)' 
 Jacobians of the steps come from eldyn's analytical derivatives of forward dynamics
 (eldyn.batch.aba_derivatives and eldyn.batch.minv, one call each per iteration over the N states
 of the trajectory), or from central differences of eldyn.batch.aba (h = 1e-6, one call on the
-6 n N perturbed states). The same algorithm as examples/ilqr/ilqr.cpp (docs/examples_ilqr.md).
+6 n N perturbed states). The same algorithm as examples/ilqr/ilqr.cpp (docs/derivatives.md).
 """
 import argparse
 import json

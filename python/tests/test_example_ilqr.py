@@ -1,4 +1,4 @@
-"""The iLQR example examples/python/ilqr_panda.py (docs/examples_ilqr.md), on a short horizon:
+"""The iLQR example examples/python/ilqr_panda.py (docs/derivatives.md), on a short horizon:
 its step Jacobians are those of its Euler step, it converges with the analytical derivatives
 (eldyn.batch.aba_derivatives) and with central differences of eldyn.batch.aba to the same
 optimum, its cost never rises, it reaches the goal at rest from the cost of gravity
