@@ -160,7 +160,7 @@ std::string script(const Figure& f) {
   std::string s = preamble(f) + motion_panels(f, l) + effort_panels(f, l);
   // 5: the controller's Lyapunov function
   if (f.columns.lyapunov)
-    s += panel(0, 0, 1, l.h3, "Lyapunov function V of the controller (its model)",
+    s += panel(0, 0, 1, l.h3, "Lyapunov function V of the closed loop (docs/simulate.md)",
                std::string("V (J)") + (f.lyapunov_log ? ", log scale" : "")) +
          (f.lyapunov_log ? "set logscale y\nset format y '%.0e'\n" : "") +
          plot({curve(col(f.columns.lyapunov_column()), "lc rgb '#9467bd' lw 1.5", "V")});
