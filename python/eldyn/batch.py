@@ -45,8 +45,9 @@ def aba_derivatives(model, Q, QD, TAU, threads=None, out=None):
     return both[:, 0], both[:, 1]
 
 
-#: every batch function of (N, n) inputs and a result shaped in terms of n (what eldyn.dask
-#: wraps): name -> (input names, result shape after N); the regressors, (N, n, P), are not here
+#: every batch function of (N, n) inputs and one result shaped in terms of n and P = 15 nb (what
+#: eldyn.dask wraps): name -> (input names, result shape after N); the derivatives, a pair of
+#: results, are not here
 FUNCTIONS = {
     "rnea": (("Q", "QD", "QDD"), ("n",)),
     "aba": (("Q", "QD", "TAU"), ("n",)),
@@ -59,4 +60,6 @@ FUNCTIONS = {
     "bias_forces": (("Q", "QD"), ("n",)),
     "coriolis_matrix": (("Q", "QD"), ("n", "n")),
     "mass_matrix_dot": (("Q", "QD"), ("n", "n")),
+    "inverse_dynamics_regressor": (("Q", "QD", "QDD"), ("n", "P")),
+    "slotine_li_regressor": (("Q", "QD", "QD_R", "QDD_R"), ("n", "P")),
 }

@@ -42,7 +42,8 @@ def _apply(name, model, args, threads, client, chunk):
     xs = [_as_states(x, n, chunk, a) for x, a in zip(args, inputs)]
     if len(xs) > 1:
         xs = _da.core.unify_chunks(*[v for x in xs for v in (x, "ij")])[1]
-    shape = tuple(n if t == "n" else t for t in tail)
+    sizes = {"n": n, "P": 15 * model.num_bodies}
+    shape = tuple(sizes.get(t, t) for t in tail)
     # the model as one task of the graph, its result shared by every chunk: it travels to each
     # worker once, not with every task
     token = _hashlib.sha1(repr(model._state()).encode()).hexdigest()

@@ -9,7 +9,9 @@ from conftest import path
 SINGLE = {"rnea": eldyn.rnea, "aba": eldyn.aba, "crba": eldyn.crba, "gravity": eldyn.gravity,
           "minv": eldyn.minv, "jacobians": eldyn.jacobians, "christoffel": eldyn.christoffel,
           "coriolis_forces": eldyn.coriolis_forces, "bias_forces": eldyn.bias_forces,
-          "coriolis_matrix": eldyn.coriolis_matrix, "mass_matrix_dot": eldyn.mass_matrix_dot}
+          "coriolis_matrix": eldyn.coriolis_matrix, "mass_matrix_dot": eldyn.mass_matrix_dot,
+          "inverse_dynamics_regressor": eldyn.inverse_dynamics_regressor,
+          "slotine_li_regressor": eldyn.slotine_li_regressor}
 
 
 @pytest.fixture(scope="module", params=["models/panda.urdf", "bench/models/tree20.urdf"])
@@ -19,7 +21,7 @@ def model(request):
 
 def inputs(model, N, seed=3):
     rng = np.random.default_rng(seed)
-    return [rng.uniform(-1, 1, (N, model.n)) for _ in range(3)]
+    return [rng.uniform(-1, 1, (N, model.n)) for _ in range(4)]
 
 
 @pytest.mark.parametrize("name", sorted(eldyn.batch.FUNCTIONS))
@@ -43,7 +45,7 @@ def test_thread_pool_gives_the_bits_of_one_thread(model, name):
 
 
 def test_array_likes_and_empty_batches(model):
-    Q, QD, QDD = inputs(model, 4)
+    Q, QD, QDD, _ = inputs(model, 4)
     want = eldyn.batch.rnea(model, Q, QD, QDD)
     assert np.array_equal(eldyn.batch.rnea(model, Q.tolist(), np.asfortranarray(QD), QDD), want)
     assert eldyn.batch.rnea(model, Q[:0], QD[:0], QDD[:0]).shape == (0, model.n)
@@ -53,7 +55,7 @@ def test_array_likes_and_empty_batches(model):
 
 def test_batch_errors(model):
     n = model.n
-    Q, QD, QDD = inputs(model, 10)
+    Q, QD, QDD, _ = inputs(model, 10)
     with pytest.raises(eldyn.ArgumentError, match=r"^Q: expected shape \(N, %d\), got \(10, %d\)$" % (n, n - 1)):
         eldyn.batch.rnea(model, Q[:, 1:], QD, QDD)
     with pytest.raises(eldyn.ArgumentError, match=r"^QD: expected shape \(10, %d\), got \(9, %d\)$" % (n, n)):
@@ -75,7 +77,7 @@ def test_default_threads():
 
 def _child_batch(path_, conn):
     model = eldyn.load(path_)
-    Q, QD, QDD = inputs(model, 500)
+    Q, QD, QDD, _ = inputs(model, 500)
     conn.send(eldyn.batch.rnea(model, Q, QD, QDD, threads=2))
 
 
@@ -85,7 +87,7 @@ def test_batch_in_a_forked_child():
     import multiprocessing
     f = path("models/panda.urdf")
     model = eldyn.load(f)
-    Q, QD, QDD = inputs(model, 500)
+    Q, QD, QDD, _ = inputs(model, 500)
     want = eldyn.batch.rnea(model, Q, QD, QDD, threads=2)
     ctx = multiprocessing.get_context("fork")
     parent, child = ctx.Pipe()
@@ -97,7 +99,7 @@ def test_batch_in_a_forked_child():
 
 
 def test_out_arrays_are_filled_in_place(model):
-    Q, QD, QDD = inputs(model, 300)
+    Q, QD, QDD, _ = inputs(model, 300)
     want = eldyn.batch.rnea(model, Q, QD, QDD)
     out = np.full((300, model.n), np.nan)
     got = eldyn.batch.rnea(model, Q, QD, QDD, out=out, threads=2)

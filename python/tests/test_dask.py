@@ -33,6 +33,12 @@ def test_dask_equals_batch_on_two_worker_processes(client):
     assert np.array_equal(M.compute(), eldyn.batch.crba(model, Q))
     c = eldyn.dask.christoffel(model, Q[:50], chunk=20, client=client)
     assert np.array_equal(c, eldyn.batch.christoffel(model, Q[:50]))
+    # the regressors: (N, n, P), P = 15 nb
+    Y = eldyn.dask.slotine_li_regressor(model, Q[:60], QD[:60], QDD[:60], Q[:60], chunk=25,
+                                        client=client)
+    assert Y.shape == (60, 7, 105)
+    assert np.array_equal(Y, eldyn.batch.slotine_li_regressor(model, Q[:60], QD[:60], QDD[:60],
+                                                              Q[:60]))
     # both workers worked, and each rebuilt the model in its own process
     pids = set(client.run(lambda: __import__("os").getpid()).values())
     assert len(pids) == 2
