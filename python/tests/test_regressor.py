@@ -159,14 +159,20 @@ def test_with_parameters_round_trip(model):
 
 
 def test_a_model_loaded_with_nonphysical_inertia():
-    """The regressors hold for any parameters; with_parameters refuses the model's own."""
+    """The regressors hold for any parameters; with_parameters takes the model's own back (its
+    inconsistent links were accepted when it was loaded), but no first moment on a massless link."""
     puma = eldyn.load(path("models/puma560.yaml"), allow_nonphysical_inertia=True)
     pi = eldyn.parameters(puma)
     for q, qd, qdd, _, _ in random_states(puma.n):
         assert_rel(eldyn.inverse_dynamics_regressor(puma, q, qd, qdd) @ pi,
                    eldyn.rnea(puma, q, qd, qdd), "Y pi (puma560)")
+    same = puma.with_parameters(pi)
+    assert_rel(eldyn.parameters(same), pi, "pi round trip (puma560)")
+    bad = pi.copy()
+    bad[1] = 0.1  # link 1 is massless in the published table
+    assert pi[0] == 0
     with pytest.raises(eldyn.ArgumentError, match="^model 'puma560': with_parameters: link '"):
-        puma.with_parameters(pi)
+        puma.with_parameters(bad)
 
 
 def test_with_parameters_refuses_inconsistent_links(panda):
