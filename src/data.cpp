@@ -78,6 +78,7 @@ Data::Data(const Model& model)
       llt(n),
       J6(Matrix6X::Zero(6, n)),
       tmp_n(Eigen::VectorXd::Zero(n)),
+      J6_derivatives(4, Matrix6X::Zero(6, n)),
       // the structure kept alive: the coupling with mimic joints, the tree without
       structure_(model.coupling_ ? std::shared_ptr<const void>(model.coupling_)
                                  : std::shared_ptr<const void>(model.tree_)),
@@ -152,6 +153,7 @@ Data::Data(const Data& o)
       llt(o.llt),
       J6(o.J6),
       tmp_n(o.tmp_n),
+      J6_derivatives(o.J6_derivatives),
       Y(o.Y),
       Y_p(o.Y_p),
       y_E(o.y_E),

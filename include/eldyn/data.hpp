@@ -92,6 +92,8 @@ class ELDYN_API Data {
   Eigen::LLT<Eigen::MatrixXd> llt;  ///< Cholesky factor of M: lagrange::forward_dynamics
   Matrix6X J6;                      ///< scratch: one geometric Jacobian (6 x n)
   Eigen::VectorXd tmp_n;            ///< scratch (n)
+  /// scratch: the Jacobians of lagrange::inverse_dynamics_derivatives (4 x 6 x n)
+  std::vector<Matrix6X> J6_derivatives;
 
   // --- the regressors of both paths (parameters.hpp, recursive/regressor.hpp): P = 15 nb
   //     columns, one per parameter; empty until the first call that fills them ---

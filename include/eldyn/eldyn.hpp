@@ -13,7 +13,8 @@
 //                compute_all, and the recursive-only coriolis_forces, bias_forces,
 //                coriolis_transpose_forces, mass_matrix_inverse, jacobians, point_jacobian;
 //   lagrange::   inverse_dynamics, mass_matrix, forward_dynamics, gravity, coriolis_matrix,
-//                mass_matrix_dot, christoffel, generalized_momentum, compute_all, and the
+//                mass_matrix_dot, christoffel, generalized_momentum, compute_all,
+//                inverse_dynamics_derivatives, forward_dynamics_derivatives, and the
 //                textbook-only mass_matrix_derivatives, kinetic_energy, potential_energy,
 //                generalized_forces, and the other factorization of C,
 //                alternative_coriolis_matrix (factorization.hpp);
@@ -46,6 +47,7 @@
 #include <eldyn/lagrange/christoffel.hpp>
 #include <eldyn/lagrange/compute_all.hpp>
 #include <eldyn/lagrange/coriolis.hpp>
+#include <eldyn/lagrange/derivatives.hpp>
 #include <eldyn/lagrange/dynamics.hpp>
 #include <eldyn/lagrange/energy.hpp>
 #include <eldyn/lagrange/factorization.hpp>

@@ -21,6 +21,16 @@ void assemble_generalized_forces(const Model& model, Data& data,
   }
 }
 
+void inverse_dynamics_terms(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
+                            const VectorRef& qdd, std::span<const ExternalWrench> wrenches) {
+  // tau = M qdd + C qd + g + tau_f - sum J^T F
+  all_terms(model, data, q, qd);
+  assemble_generalized_forces(model, data, wrenches, data.tmp_n);
+  data.tau.noalias() = data.M * qdd;
+  data.tau.noalias() += data.C * qd;
+  data.tau += data.g + data.tau_f - data.tmp_n;
+}
+
 }  // namespace detail
 
 using eldyn::detail::Q, eldyn::detail::Qd, eldyn::detail::Qdd, eldyn::detail::VectorOut,
@@ -45,11 +55,7 @@ void inverse_dynamics(const Model& model, Data& data, const VectorRef& q, const 
                      detail::tau_f, detail::tau>(
       model, data,
       [](const Model& m, Data& d, const auto& q, const auto& qd, const auto& qdd, auto w) {
-        detail::all_terms(m, d, q, qd);
-        detail::assemble_generalized_forces(m, d, w, d.tmp_n);
-        d.tau.noalias() = d.M * qdd;
-        d.tau.noalias() += d.C * qd;
-        d.tau += d.g + d.tau_f - d.tmp_n;
+        detail::inverse_dynamics_terms(m, d, q, qd, qdd, w);
       },
       Q{q}, Qd{qd}, Qdd{qdd}, Wrenches{wrenches});
 }

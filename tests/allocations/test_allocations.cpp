@@ -280,6 +280,18 @@ std::vector<Op> textbook_ops(Bench& b) {
          lagrange::forward_dynamics(m, d, x.q, x.qd, b.tau, {&b.w, 1});
        }},
       {"lagrange::compute_all", [&] { lagrange::compute_all(m, d, x.q, x.qd); }},
+      {"lagrange::inverse_dynamics_derivatives",
+       [&] { lagrange::inverse_dynamics_derivatives(m, d, x.q, x.qd, x.qdd); }},
+      {"lagrange::inverse_dynamics_derivatives with a wrench",
+       [&] {
+         lagrange::inverse_dynamics_derivatives(m, d, x.q, x.qd, x.qdd, {&b.w, 1});
+       }},
+      {"lagrange::forward_dynamics_derivatives",
+       [&] { lagrange::forward_dynamics_derivatives(m, d, x.q, x.qd, b.tau); }},
+      {"lagrange::forward_dynamics_derivatives with a wrench",
+       [&] {
+         lagrange::forward_dynamics_derivatives(m, d, x.q, x.qd, b.tau, {&b.w, 1});
+       }},
   };
 }
 

@@ -12,6 +12,7 @@
 #include <eldyn/lagrange/christoffel.hpp>
 #include <eldyn/lagrange/compute_all.hpp>
 #include <eldyn/lagrange/coriolis.hpp>
+#include <eldyn/lagrange/derivatives.hpp>
 #include <eldyn/lagrange/energy.hpp>
 #include <eldyn/lagrange/factorization.hpp>
 #include <eldyn/lagrange/forward_dynamics.hpp>
