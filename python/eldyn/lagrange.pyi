@@ -1,5 +1,5 @@
 # eldyn.lagrange: the textbook Euler-Lagrange path. Shapes in comments; n = model.n, P = 15 nb.
-from typing import Dict, Optional, Sequence
+from typing import Dict, Optional, Sequence, Tuple
 
 from . import ArrayLike, Data, ExternalWrench, Model, NDArray
 
@@ -27,3 +27,7 @@ def slotine_li_regressor(model: Model, q: ArrayLike, qd: ArrayLike, qd_r: ArrayL
                          data: Optional[Data] = ...) -> NDArray: ...  # (n, P)
 def momentum_regressor(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, P) Y_p @ pi = M qd
 def energy_regressor(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (P,) y_E @ pi = K + P
+def inverse_dynamics_derivatives(model: Model, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike,
+                                 wrenches: Optional[Sequence[ExternalWrench]] = ..., data: Optional[Data] = ...) -> Tuple[NDArray, NDArray, NDArray]: ...  # (dtau_dq, dtau_dqd, M), (n, n) each
+def forward_dynamics_derivatives(model: Model, q: ArrayLike, qd: ArrayLike, tau: ArrayLike,
+                                 wrenches: Optional[Sequence[ExternalWrench]] = ..., data: Optional[Data] = ...) -> Tuple[NDArray, NDArray, NDArray]: ...  # (dqdd_dq, dqdd_dqd, Minv), (n, n) each

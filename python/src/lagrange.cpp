@@ -138,6 +138,35 @@ void bind_lagrange_regressors(py::module_& m) {
       "y_E(q, qd) (P,): y_E @ pi = K + P, J (friction columns 0).");
 }
 
+// the derivatives of the dynamics from the Lagrangian (lagrange/derivatives.hpp): tuples of
+// three (n, n) arrays, as eldyn.recursive's
+void bind_lagrange_derivatives(py::module_& m) {
+  namespace lag = lagrange;
+  def_dynamics(
+      m, "inverse_dynamics_derivatives", "qdd",
+      [](const Model& mo, Data& d, VRef q, VRef qd, VRef a, std::span<const ExternalWrench> w) {
+        lag::inverse_dynamics_derivatives(mo, d, q, qd, a, w);
+      },
+      [](const Data& d) {
+        return py::make_tuple(to_numpy_matrix(d.dtau_dq), to_numpy_matrix(d.dtau_dqd), M(d));
+      },
+      "(dtau_dq, dtau_dqd, M), each (n, n): the derivatives of inverse dynamics at (q, qd, qdd) "
+      "with the wrenches, from the Lagrangian: dtau/dq_k = dM/dq_k qdd + d(C qd)/dq_k + the "
+      "Hessian of P - (dJ/dq_k)^T F, dtau_dqd = 2 C + diag(b). O(n^3).");
+  def_dynamics(
+      m, "forward_dynamics_derivatives", "tau",
+      [](const Model& mo, Data& d, VRef q, VRef qd, VRef t, std::span<const ExternalWrench> w) {
+        lag::forward_dynamics_derivatives(mo, d, q, qd, t, w);
+      },
+      [](const Data& d) {
+        return py::make_tuple(to_numpy_matrix(d.dqdd_dq), to_numpy_matrix(d.dqdd_dqd),
+                              to_numpy_matrix(d.Minv));
+      },
+      "(dqdd_dq, dqdd_dqd, Minv), each (n, n): the derivatives of forward dynamics at "
+      "(q, qd, tau) with the wrenches, -M^-1 dtau at the qdd found; dqdd/dtau = Minv. "
+      "NumericalError when M(q) is not positive definite.");
+}
+
 }  // namespace
 
 // eldyn.lagrange: the submodule and its functions
@@ -149,6 +178,7 @@ void bind_lagrange(py::module_& parent) {
   bind_lagrange_coriolis(m);
   bind_lagrange_dynamics(m);
   bind_lagrange_regressors(m);
+  bind_lagrange_derivatives(m);
 }
 
 }  // namespace eldyn::python
