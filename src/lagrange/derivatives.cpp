@@ -54,12 +54,25 @@ void inverse_dynamics_derivatives(const Model& model, Data& data, const VectorRe
 void forward_dynamics_derivatives(const Model& model, Data& data, const VectorRef& q,
                                   const VectorRef& qd, const VectorRef& tau,
                                   std::span<const ExternalWrench> wrenches) {
-  // qdd by Cholesky of M (coupled joints: of G^T M_b G), and M^-1 from the same factor
-  forward_dynamics(model, data, q, qd, tau, wrenches);
+  // qdd and M's Cholesky factor, then tau and its derivatives at that qdd; coupled joints:
+  // lagrange::forward_dynamics's mimic form (of G^T M_b G), then the reduced derivatives
+  eldyn::detail::run_or(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, const auto& qd, const auto& tau, auto w) {
+        detail::forward_dynamics_terms(m, d, q, qd, tau, w);
+        d.tau.noalias() = d.M * d.qdd;
+        d.tau.noalias() += d.C * qd;
+        d.tau += d.g + d.tau_f - d.tmp_n;
+        detail::assemble_inverse_dynamics_derivatives(m, d, qd, d.qdd, w);
+      },
+      [](const Model& m, Data& d, const auto& q, const auto& qd, const auto& tau, auto w) {
+        forward_dynamics(m, d, q, qd, tau, w);
+        inverse_dynamics_derivatives(m, d, q, qd, d.qdd, w);
+      },
+      Q{q}, Qd{qd}, eldyn::detail::Checked{"tau", tau}, Wrenches{wrenches});
+  // M^-1, M dqdd/dq = -dtau/dq and M dqdd/dqd = -dtau/dqd, by M's Cholesky factor
   data.Minv.setIdentity();
   data.llt.solveInPlace(data.Minv);
-  // dtau/dq and dtau/dqd at that qdd, then M dqdd/dq = -dtau/dq, M dqdd/dqd = -dtau/dqd
-  inverse_dynamics_derivatives(model, data, q, qd, data.qdd, wrenches);
   data.dqdd_dq = -data.dtau_dq;
   data.llt.solveInPlace(data.dqdd_dq);
   data.dqdd_dqd = -data.dtau_dqd;

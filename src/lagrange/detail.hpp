@@ -45,6 +45,10 @@ void add_coriolis_and_gravity_derivatives(const Model& model, Data& data, const 
 void assemble_inverse_dynamics_derivatives(const Model& model, Data& data, const VectorRef& qd,
                                            const VectorRef& qdd,
                                            std::span<const ExternalWrench> wrenches);
+/// all_terms and data.qdd = M^-1 (tau + sum J^T F - C qd - g - tau_f), data.llt M's Cholesky
+/// factor; NumericalError when M is not positive definite (checks nothing else).
+void forward_dynamics_terms(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
+                            const VectorRef& tau, std::span<const ExternalWrench> wrenches);
 /// forward_kinematics + com_jacobians (checks nothing).
 void kinematics(const Model& model, Data& data, const VectorRef& q);
 /// kinematics, data.M and data.dM (checks nothing).

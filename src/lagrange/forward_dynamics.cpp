@@ -6,6 +6,22 @@
 #include "detail.hpp"
 
 namespace eldyn::lagrange {
+namespace detail {
+
+void forward_dynamics_terms(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
+                            const VectorRef& tau, std::span<const ExternalWrench> wrenches) {
+  // qdd = M^-1 (tau + sum J^T F - C qd - g - tau_f), M's Cholesky factor kept
+  all_terms(model, data, q, qd);
+  assemble_generalized_forces(model, data, wrenches, data.tmp_n);
+  data.qdd = tau + data.tmp_n - data.g - data.tau_f;
+  data.qdd.noalias() -= data.C * qd;
+  data.llt.compute(data.M);
+  if (data.llt.info() != Eigen::Success)
+    throw NumericalError("forward dynamics: M(q) is not positive definite at this q");
+  data.llt.solveInPlace(data.qdd);
+}
+
+}  // namespace detail
 
 using eldyn::detail::Checked, eldyn::detail::Q, eldyn::detail::Qd, eldyn::detail::Wrenches;
 
@@ -15,14 +31,7 @@ void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const 
   eldyn::detail::run_or(
       model, data,
       [](const Model& m, Data& d, const auto& q, const auto& qd, const auto& tau, auto w) {
-        detail::all_terms(m, d, q, qd);
-        detail::assemble_generalized_forces(m, d, w, d.tmp_n);
-        d.qdd = tau + d.tmp_n - d.g - d.tau_f;
-        d.qdd.noalias() -= d.C * qd;
-        d.llt.compute(d.M);
-        if (d.llt.info() != Eigen::Success)
-          throw NumericalError("forward dynamics: M(q) is not positive definite at this q");
-        d.llt.solveInPlace(d.qdd);
+        detail::forward_dynamics_terms(m, d, q, qd, tau, w);
       },
       mimic::lagrange::forward_dynamics, Q{q}, Qd{qd}, Checked{"tau", tau}, Wrenches{wrenches});
 }
