@@ -23,22 +23,18 @@
 #include <optional>
 #include <string>
 
+#include "identities_detail.hpp"
+
 namespace eldyn::identities {
 namespace {
 
+using detail::kNaN, detail::max_abs, detail::relative, detail::StateRef;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using lagrange::Factorization;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kTiny = std::numeric_limits<double>::min();
-
-// The caller's state, read without assuming the alignment of its buffers.
-struct StateRef {
-  VectorRef q, qd, qdd;
-  explicit StateRef(const State& s) : q(s.q), qd(s.qd), qdd(s.qdd) {}
-};
 
 // The quantities at one state on one path, copied out of the Data the measures reuse.
 struct Quantities {
@@ -82,17 +78,6 @@ Quantities evaluate(const Model& model, Data& data, const StateRef& s, Path path
     x.tau = x.M * s.qdd + x.C * s.qd + x.g + x.tau_f;
   }
   return x;
-}
-
-// err / scale, 0 when err = 0 (scale floored so that a zero scale cannot divide)
-double relative(double err, double scale) {
-  if (err == 0) return 0;
-  return err / std::max(scale, std::numeric_limits<double>::min());
-}
-
-// max |entry|, 0 for an empty matrix
-double max_abs(const MatrixXd& m) {
-  return m.size() ? m.cwiseAbs().maxCoeff() : 0.0;
 }
 
 // max |entry|, NaN unless every entry is finite
@@ -324,6 +309,9 @@ PathScales path_scales(const Model& model, Data& data, const State& state,
   k.g = finite_max_abs(x.g) + model.gravity().norm() * k.mass * k.reach;
   const double qd1 = s.qd.lpNorm<1>();
   k.tau = k.M * s.qdd.lpNorm<1>() + k.christoffel * qd1 * qd1 + k.g + finite_max_abs(x.tau_f);
+  // the sizes of the terms of dtau/dq and dtau/dqd
+  k.dtau_dq = k.christoffel * (s.qdd.lpNorm<1>() + qd1 * qd1) + k.g;
+  k.dtau_dqd = k.christoffel * qd1 + max_abs(detail::viscous_friction_matrix(model));
   // the extreme eigenvalues of M
   if (x.M.size() && x.M.allFinite()) {
     const VectorXd lambda =
@@ -433,12 +421,6 @@ double path_tolerance_at(const Model& m, Data& d, const State& s, Path) {
   return path_tolerance(Q, m.n(), path_scales(m, d, s, recursive_quantities(m, d, s)));
 }
 
-// "32 (n + 4) eps"
-std::string tolerance_words() {
-  return std::to_string(static_cast<int>(path_tolerance_factor)) + " (n + " +
-         std::to_string(path_tolerance_offset) + ") eps";
-}
-
 // The property "recursive = textbook: <what>" of quantity Q.
 template <PathQuantity Q>
 Property path_property(const std::string& what, const std::string& measure) {
@@ -450,7 +432,7 @@ Property path_property(const std::string& what, const std::string& measure) {
           path_error_measure<Q>,
           false,
           path_tolerance_at<Q>,
-          tolerance_words() + (solve ? " S_M / lambda_min(M)" : ""),
+          detail::tolerance_words() + (solve ? " S_M / lambda_min(M)" : ""),
           Q};
 }
 
@@ -486,10 +468,13 @@ const std::vector<Property>& properties() {
        "|dE/dt - qd^T (tau - tau_f)| / sum|qd_i| (|M qdd| + |C qd| + |g|)_i", 1e-7, false,
        power_balance_error},
   };
-  // then the path comparisons, one per quantity
+  // then the derivatives' identities, the path comparisons one per quantity, and the
+  // derivatives' path comparisons
   static const std::vector<Property> all = [] {
     std::vector<Property> v = p;
+    for (Property& q : detail::derivative_properties()) v.push_back(std::move(q));
     for (Property& q : path_properties()) v.push_back(std::move(q));
+    for (Property& q : detail::derivative_path_properties()) v.push_back(std::move(q));
     return v;
   }();
   return all;

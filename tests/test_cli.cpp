@@ -146,9 +146,10 @@ TEST_F(Cli, CheckPassesOnBundledModels) {
     const Outcome r = run({"check", model(m), "--samples", "10", "--seed", "7"});
     EXPECT_EQ(r.code, 0) << m << "\n" << r.out << r.err;
     EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << m << "\n" << r.out;
-    // header, 7 identities and 7 path comparisons, blank, the 5 lines of the path legend, summary
-    EXPECT_EQ(lines(r.out.substr(r.out.find("property"))), 1 + 14 + 1 + 5 + 1) << r.out;
-    EXPECT_NE(r.out.find("all 14 checks passed\n"), std::string::npos) << r.out;
+    // header, 7 identities, 3 of the derivatives, 7 path comparisons and 2 of the derivatives,
+    // blank, the 6 lines of the path legend, summary
+    EXPECT_EQ(lines(r.out.substr(r.out.find("property"))), 1 + 19 + 1 + 6 + 1) << r.out;
+    EXPECT_NE(r.out.find("all 19 checks passed\n"), std::string::npos) << r.out;
     // the textbook path passes the same checks
     const Outcome l = run({"check", model(m), "--samples", "5", "--method", "lagrange"});
     EXPECT_EQ(l.code, 0) << m << "\n" << l.out << l.err;
@@ -205,6 +206,44 @@ TEST_F(Cli, CheckComparesEachQuantityOfThePathsWithItsOwnTolerance) {
         "  qdd, a solve with M, at sample "})
     EXPECT_NE(r.out.find(text), std::string::npos) << text << "\n" << r.out;
   EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << r.out;
+}
+
+// the line of `out` that starts with `row`, empty if none
+std::string line_of(const std::string& out, const std::string& row) {
+  const size_t at = out.find("\n" + row);
+  if (at == std::string::npos) return "";
+  return out.substr(at + 1, out.find('\n', at + 1) - at - 1);
+}
+
+TEST_F(Cli, CheckHasTheRowsOfTheDerivativesOnBothPaths) {
+  const std::vector<std::string> rows{"dtau/dqd = 2C + diag(b)", "dtau/dq against tau (5-point FD)",
+                                      "dqdd/dq against qdd (5-point FD)",
+                                      "recursive = textbook: dtau/dq, dtau/dqd",
+                                      "recursive = textbook: dqdd/dq, dqdd/dqd (at the rnea tau)"};
+  for (const char* method : {"recursive", "lagrange"}) {
+    const Outcome r = run({"check", model("ur5.urdf"), "--samples", "5", "--method", method});
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    for (const std::string& row : rows) {
+      const std::string line = line_of(r.out, row);
+      EXPECT_NE(line.find("  PASS  "), std::string::npos) << row << "\n" << r.out;
+    }
+    // the rounding bounds and the fixed tolerance of the differences
+    EXPECT_NE(line_of(r.out, rows[0]).find("<= 7.11e-14  PASS"), std::string::npos) << r.out;
+    EXPECT_NE(line_of(r.out, rows[1]).find("<= 1e-07  PASS"), std::string::npos) << r.out;
+    EXPECT_NE(line_of(r.out, rows[4]).find("; tol = 32 (n + 4) eps S_M / lambda_min(M)"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(
+        r.out.find("\n  S_dq = S_c (|qdd|_1 + |qd|_1^2) + S_g, S_dqd = S_c |qd|_1 + max b "
+                   "(b: the viscous friction): the sizes of the terms of dtau/dq, dtau/dqd\n"),
+        std::string::npos)
+        << r.out;
+  }
+  // the C' of the alternative factorization has none of them
+  const Outcome a =
+      run({"check", model("ur5.urdf"), "--samples", "2", "--factorization", "alternative"});
+  for (const std::string& row : rows) EXPECT_EQ(a.out.find(row), std::string::npos) << a.out;
+  EXPECT_EQ(a.out.find("S_dq"), std::string::npos) << a.out;
 }
 
 TEST_F(Cli, CheckPassesOnALargeAndAnIllConditionedChain) {

@@ -343,7 +343,7 @@ TEST_F(FactorizationCli, CheckChristoffelIsTheDefaultAndPasses) {
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("method recursive, factorization christoffel"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("all 14 checks passed\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("all 19 checks passed\n"), std::string::npos) << r.out;
 }
 
 TEST_F(FactorizationCli, EvalAlternativePrintsCPrimeAndTheSameTau) {

@@ -119,8 +119,9 @@ TEST(PathComparison, PassesOnA50JointChain) {
   expect_check_passes(random_chain(50, 50), 1, 3);
 }
 
-// the textbook path: ~1 s per state (the sanitizer job leaves it out: 400 s there, and no code
-// that the 50-joint chain does not run)
+// the textbook path: ~2 s per evaluation, three per state (the path comparisons, those of the
+// derivatives of inverse and of forward dynamics; the sanitizer job leaves it out: 400 s per
+// evaluation there, and no code that the 50-joint chain does not run)
 TEST(PathComparison, PassesOnA200JointChain) {
   expect_check_passes(random_chain(200, 200), 2, 1);
 }
@@ -163,8 +164,11 @@ TEST(PathComparison, PassesOnAnIllConditionedModel) {
 std::vector<std::string> failing(const std::array<Measurement, path_quantity_count>& m) {
   std::vector<std::string> out;
   const auto& props = eldyn::identities::properties();
+  size_t first = 0;  // the first path comparison; the others follow it in PathQuantity order
+  while (!props[first].compares) ++first;
   for (int q = 0; q < path_quantity_count; ++q) {
-    const Property& p = props[props.size() - path_quantity_count + static_cast<size_t>(q)];
+    const Property& p = props[first + static_cast<size_t>(q)];
+    EXPECT_EQ(p.compares, static_cast<PathQuantity>(q)) << p.name;
     if (!eldyn::identities::passes(p, m[static_cast<size_t>(q)]))
       out.push_back(eldyn::identities::to_string(static_cast<PathQuantity>(q)));
   }
@@ -246,6 +250,9 @@ TEST(PathComparison, ScalesOfAPendulumAreTheDocumentedFormulas) {
   EXPECT_NEAR(k.g, g + 9.81 * m * r, 1e-13);                  // S_g = max|g| + |g0| m rho
   EXPECT_NEAR(k.tau, k.M * 2 + k.M * 0.25 + k.g + 0, 1e-13);  // S_M |qdd|_1 + S_c |qd|_1^2 + S_g
   EXPECT_NEAR(k.lambda_min, M, 1e-15);
+  EXPECT_NEAR(k.dtau_dq, k.christoffel * (2 + 0.25) + k.g,
+              1e-13);                                   // S_c (|qdd|_1 + |qd|_1^2) + S_g
+  EXPECT_NEAR(k.dtau_dqd, k.christoffel * 0.5, 1e-15);  // S_c |qd|_1 + max b, b = 0
   // the tolerances: 32 (n + 4) eps, and for qdd times S_M / lambda_min
   const double base = 32 * 5 * std::numeric_limits<double>::epsilon();
   const auto d = eldyn::identities::paths_difference(model, data, x);
@@ -261,7 +268,8 @@ TEST(PathComparison, OnePropertyAtATimeGivesWhatTheListGives) {
   const auto& props = eldyn::identities::properties();
   const std::vector<Measurement> all =
       eldyn::identities::measure(props, model, data, x, Path::recursive);
-  ASSERT_EQ(props.size(), 7u + path_quantity_count);
+  // 7 identities, 3 of the derivatives, the path comparisons and 2 of the derivatives
+  ASSERT_EQ(props.size(), 7u + 3u + path_quantity_count + 2u);
   for (size_t i = 0; i < props.size(); ++i) {
     const Property& p = props[i];
     const Measurement one = eldyn::identities::measure(p, model, data, x, Path::recursive);
@@ -270,7 +278,8 @@ TEST(PathComparison, OnePropertyAtATimeGivesWhatTheListGives) {
     // the plain function pointers give the same numbers
     EXPECT_EQ(p.error(model, data, x, Path::recursive), one.error) << p.name;
     if (p.tolerance_at) {
-      EXPECT_TRUE(p.compares.has_value()) << p.name;
+      // the path comparisons, and the derivatives' rows with a rounding bound
+      EXPECT_TRUE(p.compares.has_value() || p.name.find("dq") != std::string::npos) << p.name;
       EXPECT_TRUE(std::isnan(p.tolerance)) << p.name;
       EXPECT_EQ(p.tolerance_at(model, data, x, Path::recursive), one.tolerance) << p.name;
       EXPECT_FALSE(eldyn::identities::passes(p, one.error)) << p.name << ": needs its tolerance";

@@ -87,6 +87,10 @@ std::string path_legend(const Model& model, const std::vector<Property>& props,
   for (size_t p = 0; p < props.size(); ++p)
     if (props[p].compares == identities::PathQuantity::qdd) qdd = static_cast<int>(p);
   if (qdd < 0) return "";
+  // the derivatives' rows (the Christoffel factorization's) and their scales
+  const bool derivatives = std::any_of(props.begin(), props.end(), [](const Property& p) {
+    return p.measure.find("S_dq") != std::string::npos;
+  });
   const double eps = std::numeric_limits<double>::epsilon();
   const double tol =
       identities::path_tolerance_factor * (model.n() + identities::path_tolerance_offset) * eps;
@@ -98,6 +102,9 @@ std::string path_legend(const Model& model, const std::vector<Property>& props,
      << "): the rounding error bound, relative to the size of the terms summed\n"
      << "  S_M = max|M| + m rho^2, S_c = S_M + max|c_ijk|, S_g = max|g| + |g0| m rho, "
         "S_tau = S_M |qdd|_1 + S_c |qd|_1^2 + S_g + max|tau_f|\n"
+     << (derivatives ? "  S_dq = S_c (|qdd|_1 + |qd|_1^2) + S_g, S_dqd = S_c |qd|_1 + max b (b: "
+                       "the viscous friction): the sizes of the terms of dtau/dq, dtau/dqd\n"
+                     : "")
      << "  (m = " << fmt(at_qdd.mass, 4)
      << " kg, the moving mass; rho = the farthest body origin or centre of mass from the root "
         "origin at the state)\n"
@@ -150,7 +157,8 @@ std::string report(const Model& model, const CheckOptions& o, const std::vector<
      << lagrange::to_string(o.f) << (o.no_friction ? ", friction dropped (--no-friction)" : "")
      << "\n"
      << "tolerances are relative; FD = 4th-order 5-point central difference, step 1e-4/max(1, "
-        "max|qd|) for M along qd, 1e-3/max(1, max|qd|, max|qdd|) for E along q(t)\n\n"
+        "max|qd|) for M along qd, 1e-3/max(1, max|qd|, max|qdd|) for E along q(t), 1e-3 for tau "
+        "and qdd along each q_k\n\n"
      << t.str("") << "\n"
      << path_legend(model, props, worst, at_qdd) << expected
      << (failed ? std::to_string(failed) + " of " + std::to_string(checks) + " checks FAILED"

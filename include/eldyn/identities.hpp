@@ -3,8 +3,10 @@
 // suite asserts, from this one implementation.
 //
 //   M symmetric, M positive definite, N = Mdot - 2C skew-symmetric, Mdot = C + C^T = dM/dt,
-//   C(q, 0) = 0, c_ijk = c_jik, dE/dt = qd^T (tau - tau_f), and recursive path = textbook path
-//   for each of tau, M, C, Mdot, g, c_ijk and ABA's qdd on its own.
+//   C(q, 0) = 0, c_ijk = c_jik, dE/dt = qd^T (tau - tau_f), the derivatives of the dynamics
+//   (dtau/dqd = 2C + diag(b), dtau/dq and dqdd/dq against differences), and recursive path =
+//   textbook path for each of tau, M, C, Mdot, g, c_ijk, ABA's qdd and the derivatives on its
+//   own.
 //
 // Every measure computes what it needs at the state on the chosen path (Path::recursive: rnea,
 // crba, recursive::compute_all; Path::lagrange: the lagrange:: functions), writing into `data`,
@@ -119,12 +121,15 @@ struct Measurement {
   double tolerance = 0;
 };
 
-/// Every property of the Christoffel factorization, in the order `eldyn check` prints them.
+/// Every property of the Christoffel factorization, in the order `eldyn check` prints them: the
+/// seven identities, the three of the derivatives, the seven path comparisons (compares set)
+/// and the two of the derivatives.
 ELDYN_API const std::vector<Property>& properties();
 
 /// Every property of factorization f, in the order `eldyn check --factorization` prints them:
 /// christoffel, properties(); alternative, the same properties of C' (Mdot = dM/dt without
-/// C' + C'^T), N' skew-symmetric expected to fail, and C' qd = C qd, qd^T N' qd = 0. The measures
+/// C' + C'^T), N' skew-symmetric expected to fail, and C' qd = C qd, qd^T N' qd = 0, then the
+/// seven path comparisons (the derivatives' rows are the Christoffel list's only). The measures
 /// of the alternative list need Path::lagrange.
 ELDYN_API const std::vector<Property>& properties(lagrange::Factorization f);
 
@@ -233,6 +238,8 @@ struct PathScales {
   double g = 0;                           ///< S_g = max|g| + |g0| m rho
   double tau = 0;                         ///< S_tau = S_M |qdd|_1 + S_c |qd|_1^2 + S_g + max|tau_f|
   double lambda_min = 0, lambda_max = 0;  ///< the extreme eigenvalues of M
+  double dtau_dq = 0;                     ///< S_dq = S_c (|qdd|_1 + |qd|_1^2) + S_g
+  double dtau_dqd = 0;                    ///< S_dqd = S_c |qd|_1 + max b (b: viscous friction)
 };
 
 /// The scales at s of the quantities x (one path's, at s); computes forward_kinematics.
@@ -270,6 +277,39 @@ ELDYN_API std::array<Measurement, path_quantity_count> paths_difference(const Mo
 /// One quantity of it.
 ELDYN_API Measurement paths_difference(const Model& model, Data& data, const State& s,
                                        PathQuantity q);
+
+// --- the derivatives of the dynamics (recursive/derivatives.hpp, lagrange/derivatives.hpp) ---
+
+/// The step of the finite differences of tau and qdd along each q_k, rad or m.
+inline constexpr double derivative_step = 1e-3;
+
+/// dtau/dqd = 2C + dtau_f/dqd: max|dtau/dqd - 2C - B| / S_dqd, dtau/dqd from `path`'s
+/// inverse_dynamics_derivatives, C its Christoffel C, B = G^T diag(b) G the viscous friction,
+/// S_dqd from that path's scales (PathScales). Its tolerance: 32 (n + 4) eps.
+ELDYN_API double velocity_derivative_error(const Model& model, Data& data, const State& s,
+                                           Path path);
+
+/// dtau/dq against tau: max|FD - dtau/dq| / (max|dtau/dq| + S_tau), FD = five_point of `path`'s
+/// inverse dynamics along each q_k with step derivative_step, S_tau from that path's scales.
+ELDYN_API double inverse_dynamics_derivative_error(const Model& model, Data& data, const State& s,
+                                                   Path path);
+
+/// dqdd/dq against qdd at tau = `path`'s inverse dynamics at s (qdd = s.qdd):
+/// max|FD - dqdd/dq| / (max|dqdd/dq| + S_qdd), S_qdd = (S_M max|qdd| + S_tau) / lambda_min(M),
+/// FD of `path`'s forward dynamics as above; NaN where M is not positive definite.
+ELDYN_API double forward_dynamics_derivative_error(const Model& model, Data& data, const State& s,
+                                                   Path path);
+
+/// recursive = textbook for dtau/dq and dtau/dqd at s: the larger of max|d dtau/dq| / S_dq and
+/// max|d dtau/dqd| / S_dqd (the recursive path's scales), with its tolerance 32 (n + 4) eps.
+ELDYN_API Measurement inverse_derivatives_paths_difference(const Model& model, Data& data,
+                                                           const State& s);
+
+/// recursive = textbook for dqdd/dq and dqdd/dqd at (s.q, s.qd) and the rnea tau of s: the
+/// larger of max|d dqdd/dq| / (max|dqdd/dq| + S_dq / S_M) and the same of qd with S_dqd, with
+/// its tolerance 32 (n + 4) eps S_M / lambda_min(M) (the solve with M, as for qdd).
+ELDYN_API Measurement forward_derivatives_paths_difference(const Model& model, Data& data,
+                                                           const State& s);
 
 /// Steps of the finite differences: of M along qd (mass_matrix_dot_error) and of E along t
 /// (power_balance_error), before the division by the size of the velocities.

@@ -46,7 +46,9 @@ void bind_identities(py::module_& parent) {
         "Every identity of `eldyn check` at the state q, qd, qdd (n,) on `path` ('recursive' or "
         "'lagrange'): a list of dicts name, measure, error, tolerance, lower_bound, "
         "expected_to_fail, passes. M symmetric and positive definite, Mdot - 2C skew, Mdot = C + "
-        "C^T = dM/dt, C(q, 0) = 0, c_ijk = c_jik, the power balance, recursive = textbook path.");
+        "C^T = dM/dt, C(q, 0) = 0, c_ijk = c_jik, the power balance, dtau/dqd = 2C + diag(b), "
+        "dtau/dq and dqdd/dq against differences, recursive = textbook path (and its "
+        "derivatives).");
 }
 
 }  // namespace eldyn::python

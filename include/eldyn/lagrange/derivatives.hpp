@@ -15,8 +15,8 @@
 // dg/dq the Hessian of the potential energy P = -sum_i m_i g0^T p_c,i, and the second
 // derivatives of M those of the centre-of-mass Jacobians J_v,i, J_w,i (dz_j/dq_k = z_k x z_j,
 // dp/dq_k = z_k x (p - o_k) for a revolute joint k, applied twice), contracted with qd as they
-// are needed: no n^4 tensor is formed. O(n^3) from the Jacobians, with the textbook path's own
-// M, dM/dq, c_ijk and C (O(n^3) more, n^3 doubles each for dM and c_ijk).
+// are needed: no n^4 tensor is formed. O(n^3) beyond inverse dynamics, whose M, dM/dq, c_ijk
+// and C they use (O(n^4), docs/theory.md Sec. 14; n^3 doubles each for dM and c_ijk).
 //
 // The forward dynamics qdd = M^-1 (tau + sum J^T F - C qd - g - tau_f) differentiate through
 // M qdd = tau - ...: dqdd/dq = -M^-1 dtau/dq and dqdd/dqd = -M^-1 dtau/dqd at the qdd found,
