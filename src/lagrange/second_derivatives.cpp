@@ -56,17 +56,29 @@ struct BodyMotion {
   const Matrix3X& Jv;
   const Matrix3X& Jw;
   const Matrix6X& Jdot;
-  Matrix6X& du;                        ///< du/dq_l, column l
-  Eigen::Vector3d v, w, Iw, r_v, r_w;  ///< u = [v; w], I w, r
+  Matrix6X& du;                                                 ///< du/dq_l, column l
+  Eigen::Vector3d v = {}, w = {}, Iw = {}, r_v = {}, r_w = {};  ///< u = [v; w], I w, r
 };
 
 // The same differentiated by q_k, and what A_lk and B_lk take from it
 struct Variation {
-  const Matrix6X& dJ;                            ///< dJ/dq_k
-  const Matrix6X& dJdot;                         ///< dJdot/dq_k
-  Eigen::Vector3d a, dv, dw;                     ///< a_k, du/dq_k
-  Eigen::Vector3d dh_v, dh_w, dr_v, dr_w, dI_w;  ///< dh/dq_k, dr/dq_k, dI/dq_k w
+  const Matrix6X& dJ;                                                     ///< dJ/dq_k
+  const Matrix6X& dJdot;                                                  ///< dJdot/dq_k
+  Eigen::Vector3d a, dv = {}, dw = {};                                    ///< a_k, du/dq_k
+  Eigen::Vector3d dh_v = {}, dh_w = {}, dr_v = {}, dr_w = {}, dI_w = {};  ///< dh, dr, dI w by q_k
 };
+
+// u, I w, r and du/dq_l of body i (b's Jacobians set)
+void move(const Model& model, int i, const VectorRef& qd, BodyMotion& b) {
+  b.v = b.Jv * qd;
+  b.w = b.Jw * qd;
+  b.Iw = b.I * b.w;
+  b.r_v = b.m * (b.Jdot.topRows<3>() * qd);
+  b.r_w = b.I * (b.Jdot.bottomRows<3>() * qd) + b.w.cross(b.Iw);
+  b.du.setZero();
+  for (int l = i; l >= 0; l = model.parent(l))
+    b.du.col(l) << b.Jdot.col(l).head<3>(), b.Jdot.col(l).tail<3>() + b.Jw.col(l).cross(b.w);
+}
 
 // the derivatives of h and r by q_k (x.dJ, x.dJdot, x.a set)
 void vary(const BodyMotion& b, const VectorRef& qd, int k, Variation& x) {
@@ -114,28 +126,13 @@ void add_coriolis_and_gravity_derivatives(const Model& model, Data& data, const 
     const Eigen::Vector3d& p = data.com_world[s];
     // u, h, r and du/dq_l of body i
     eldyn::detail::point_jacobian_dot(model, data, i, p, qd, Jdot);
-    BodyMotion b{model.body(i).inertia.mass,
-                 data.I_world[s],
-                 data.Jv[s],
-                 data.Jw[s],
-                 Jdot,
-                 du,
-                 data.Jv[s] * qd,
-                 data.Jw[s] * qd,
-                 {},
-                 {},
-                 {}};
-    b.Iw = b.I * b.w;
-    b.r_v = b.m * (Jdot.topRows<3>() * qd);
-    b.r_w = b.I * (Jdot.bottomRows<3>() * qd) + b.w.cross(b.Iw);
-    du.setZero();
-    for (int l = i; l >= 0; l = model.parent(l))
-      du.col(l) << Jdot.col(l).head<3>(), Jdot.col(l).tail<3>() + b.Jw.col(l).cross(b.w);
+    BodyMotion b{model.body(i).inertia.mass, data.I_world[s], data.Jv[s], data.Jw[s], Jdot, du};
+    move(model, i, qd, b);
     // column k of every joint k that supports body i, row l of every such joint l
     for (int k = i; k >= 0; k = model.parent(k)) {
       eldyn::detail::point_jacobian_derivative(model, data, i, p, k, data.J6);
       point_jacobian_dot_derivative(model, i, k, b.Jv, b.Jw, Jdot, dJdot);
-      Variation x{data.J6, dJdot, b.Jw.col(k), {}, {}, {}, {}, {}, {}, {}};
+      Variation x{data.J6, dJdot, b.Jw.col(k)};
       vary(b, qd, k, x);
       for (int l = i; l >= 0; l = model.parent(l)) out(l, k) += entry(b, x, model.gravity(), l);
     }
