@@ -326,6 +326,18 @@ std::vector<Op> recursive_ops(Bench& b) {
       {"recursive::point_jacobian",
        [&, p] { recursive::point_jacobian(m, d, x.q, b.last, p, b.J); }},
       {"recursive::compute_all", [&] { recursive::compute_all(m, d, x.q, x.qd); }},
+      {"recursive::inverse_dynamics_derivatives",
+       [&] { recursive::inverse_dynamics_derivatives(m, d, x.q, x.qd, x.qdd); }},
+      {"recursive::inverse_dynamics_derivatives with a wrench",
+       [&] {
+         recursive::inverse_dynamics_derivatives(m, d, x.q, x.qd, x.qdd, {&b.w, 1});
+       }},
+      {"recursive::forward_dynamics_derivatives",
+       [&] { recursive::forward_dynamics_derivatives(m, d, x.q, x.qd, b.tau); }},
+      {"recursive::forward_dynamics_derivatives with a wrench",
+       [&] {
+         recursive::forward_dynamics_derivatives(m, d, x.q, x.qd, b.tau, {&b.w, 1});
+       }},
   };
 }
 
