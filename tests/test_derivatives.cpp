@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "differences.hpp"
 #include "expect.hpp"
 
 namespace {
@@ -24,42 +25,8 @@ using eldyn::testing::TestRobot;
 
 constexpr double kDifference = 1e-7;  // fourth-order differences: ~1e-11 here, 1e-7 asked
 
-// The n x n matrix of d f / d x_k by the fourth-order central difference
-//   (-f(x + 2h) + 8 f(x + h) - 8 f(x - h) + f(x - 2h)) / (12 h)
-// with h_k below a quarter of |qd_k| when `rates` (the Coulomb step at qd_k = 0 is not crossed).
-Eigen::MatrixXd differences(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,
-                            const Eigen::VectorXd& x, const Eigen::VectorXd* rates) {
-  const Eigen::Index n = x.size();
-  Eigen::MatrixXd D(n, n);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    double h = 1e-3;
-    if (rates) h = std::min(h, 0.2 * std::abs((*rates)[k]) + 1e-12);
-    auto at = [&](double s) {
-      Eigen::VectorXd y = x;
-      y[k] += s * h;
-      return f(y);
-    };
-    D.col(k) = (-at(2) + 8 * at(1) - 8 * at(-1) + at(-2)) / (12 * h);
-  }
-  return D;
-}
-
-// one to three wrenches on random bodies at random points
-std::vector<eldyn::ExternalWrench> random_wrenches(const eldyn::Model& model,
-                                                   std::mt19937_64& rng) {
-  std::uniform_int_distribution<int> count(1, 3), body(0, model.num_bodies() - 1);
-  std::uniform_real_distribution<double> u(-1, 1);
-  std::vector<eldyn::ExternalWrench> out(static_cast<size_t>(count(rng)));
-  for (eldyn::ExternalWrench& e : out) {
-    e.body = body(rng);
-    for (int a = 0; a < 3; ++a) {
-      e.point[a] = 0.3 * u(rng);
-      e.force[a] = 5 * u(rng);
-      e.moment[a] = 2 * u(rng);
-    }
-  }
-  return out;
-}
+using eldyn::testing::differences;
+using eldyn::testing::random_wrenches;
 
 void expect_inverse_dynamics_derivatives(const eldyn::Model& model, const State& x,
                                          const std::vector<eldyn::ExternalWrench>& wrenches,

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "differences.hpp"
 #include "expect.hpp"
 
 namespace {
@@ -26,40 +27,8 @@ using eldyn::testing::TestRobot;
 constexpr double kPaths = 1e-10;      // the two paths: the same maths, rounded differently
 constexpr double kDifference = 1e-7;  // fourth-order differences: ~1e-11 here
 
-// The n x n matrix of d f / d q_k by the fourth-order central difference
-//   (-f(q + 2h) + 8 f(q + h) - 8 f(q - h) + f(q - 2h)) / (12 h),  h = 1e-3.
-Eigen::MatrixXd differences(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,
-                            const Eigen::VectorXd& q) {
-  const Eigen::Index n = q.size();
-  const double h = 1e-3;
-  Eigen::MatrixXd D(n, n);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    auto at = [&](double s) {
-      Eigen::VectorXd y = q;
-      y[k] += s * h;
-      return f(y);
-    };
-    D.col(k) = (-at(2) + 8 * at(1) - 8 * at(-1) + at(-2)) / (12 * h);
-  }
-  return D;
-}
-
-// one to three wrenches on random bodies at random points
-std::vector<eldyn::ExternalWrench> random_wrenches(const eldyn::Model& model,
-                                                   std::mt19937_64& rng) {
-  std::uniform_int_distribution<int> count(1, 3), body(0, model.num_bodies() - 1);
-  std::uniform_real_distribution<double> u(-1, 1);
-  std::vector<eldyn::ExternalWrench> out(static_cast<size_t>(count(rng)));
-  for (eldyn::ExternalWrench& e : out) {
-    e.body = body(rng);
-    for (int a = 0; a < 3; ++a) {
-      e.point[a] = 0.3 * u(rng);
-      e.force[a] = 5 * u(rng);
-      e.moment[a] = 2 * u(rng);
-    }
-  }
-  return out;
-}
+using eldyn::testing::differences;
+using eldyn::testing::random_wrenches;
 
 // the textbook dtau/dq, dtau/dqd, M, tau against the recursive path's
 void expect_inverse_derivatives_agree(const eldyn::Model& model, const State& x,
