@@ -157,6 +157,35 @@ void point_jacobian_dot(const Model& model, const Data& data, int body,
   }
 }
 
+void frame_jacobian_dot(const Model& model, Data& data, int frame, const VectorRef& qd,
+                        Eigen::Ref<Matrix6X> Jdot, ReferenceFrame rf) {
+  const Frame& f = model.frames()[static_cast<size_t>(frame)];
+  if (f.body < 0) {  // a frame on the fixed root does not move
+    Jdot.setZero();
+    return;
+  }
+  const Pose X = data.X_world[static_cast<size_t>(f.body)] * f.pose;
+  const Eigen::Vector3d o = X.translation();
+  point_jacobian_dot(model, data, f.body, o, qd, Jdot);
+  if (rf == ReferenceFrame::local_world_aligned) return;
+  // the origin's Jacobian J (root axes), its velocity odot = J_v qd and w = J_w qd
+  Matrix6X& J = data.J6;
+  point_jacobian(model, data, f.body, o, J);
+  const Eigen::Vector3d odot = J.topRows<3>() * qd, w = J.bottomRows<3>() * qd;
+  const Eigen::Matrix3d Rt = X.linear().transpose();
+  for (int j = 0; j < model.n(); ++j) {
+    if (rf == ReferenceFrame::world) {
+      // v_0 = v_o - w_j x o:  d/dt = vdot_o - wdot_j x o - w_j x odot
+      Jdot.col(j).head<3>() -= Jdot.col(j).tail<3>().cross(o) + J.col(j).tail<3>().cross(odot);
+    } else {
+      // R^T x:  d/dt = R^T (xdot - w x x)
+      const Eigen::Vector3d v = Rt * (Jdot.col(j).head<3>() - w.cross(J.col(j).head<3>()));
+      const Eigen::Vector3d a = Rt * (Jdot.col(j).tail<3>() - w.cross(J.col(j).tail<3>()));
+      Jdot.col(j) << v, a;
+    }
+  }
+}
+
 }  // namespace detail
 
 // --- the public queries: one description each for the front door (front_door.hpp) ---
@@ -241,6 +270,19 @@ void point_jacobian_dot(const Model& model, Data& data, const VectorRef& q, cons
         detail::point_jacobian_dot(m, d, body, p, qd, Jdot);
       },
       Q{q}, Qd{qd}, BodyIndex{body}, p_world, JacobianOut{"Jdot", Jdot});
+}
+
+void frame_jacobian_dot(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
+                        int frame, Eigen::Ref<Matrix6X> Jdot, ReferenceFrame rf) {
+  // the origin's Jdot, in rf
+  detail::run<Kinematics>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, const auto& qd, int frame,
+         Eigen::Ref<Matrix6X> Jdot, ReferenceFrame rf) {
+        detail::forward_kinematics(m, d, q);
+        detail::frame_jacobian_dot(m, d, frame, qd, Jdot, rf);
+      },
+      Q{q}, Qd{qd}, FrameIndex{frame}, JacobianOut{"Jdot", Jdot}, rf);
 }
 
 }  // namespace eldyn

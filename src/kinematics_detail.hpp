@@ -27,5 +27,8 @@ void point_jacobian_derivative(const Model& model, const Data& data, int body,
 void point_jacobian_dot(const Model& model, const Data& data, int body,
                         const Eigen::Vector3d& p_world, const VectorRef& qd,
                         Eigen::Ref<Matrix6X> Jdot);
+/// dJ/dt of a frame's Jacobian in rf along qd (uses data.J6). @pre forward_kinematics.
+void frame_jacobian_dot(const Model& model, Data& data, int frame, const VectorRef& qd,
+                        Eigen::Ref<Matrix6X> Jdot, ReferenceFrame rf);
 
 }  // namespace eldyn::detail

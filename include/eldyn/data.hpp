@@ -78,6 +78,22 @@ class ELDYN_API Data {
   Eigen::MatrixXd dqdd_dq;   ///< dqdd/dq of forward dynamics: forward_dynamics_derivatives
   Eigen::MatrixXd dqdd_dqd;  ///< dqdd/dqd: forward_dynamics_derivatives (dqdd/dtau = Minv)
 
+  // --- the task space of one frame (task_space.hpp), m = 6 or 3 task rows; sized by the call
+  //     (a later call with the same m allocates nothing) ---
+  Eigen::MatrixXd Lambda;        ///< Lambda = (J M^-1 J^T + lambda^2 1)^-1 (m x m)
+  Eigen::MatrixXd Lambda_inv;    ///< J M^-1 J^T, without damping (m x m)
+  Eigen::MatrixXd mu;            ///< task Coriolis matrix (Jbar^T C - Lambda Jdot) Jbar (m x m)
+  Eigen::VectorXd mu_qd;         ///< task Coriolis force (Jbar^T C - Lambda Jdot) qd (m)
+  Eigen::VectorXd task_gravity;  ///< Jbar^T g (m)
+  Eigen::MatrixXd Jbar;          ///< dynamically consistent inverse M^-1 J^T Lambda (n x m)
+  Eigen::MatrixXd N;             ///< null-space projector 1 - Jbar J; of torques: N^T (n x n)
+  Eigen::MatrixXd task_J;        ///< the task's rows of the frame Jacobian (m x n)
+  Eigen::MatrixXd task_Jdot;     ///< their time derivative (m x n)
+  /// smallest singular value of J M^-1/2, the square root of J M^-1 J^T's smallest eigenvalue
+  /// (0 at a singularity of the task)
+  double smallest_singular_value = 0;
+  Eigen::MatrixXd task_nm, task_mn;  ///< scratch (n x m, m x n)
+
   // --- textbook path only: kinematics (forward_kinematics, com_jacobians), per body ---
   std::vector<Pose> X_world;                ///< pose of body frame i in the root frame (nb)
   std::vector<Eigen::Vector3d> axis_world;  ///< joint axis z_i in the root frame (nb x 3)

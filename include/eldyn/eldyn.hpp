@@ -73,5 +73,6 @@
 #include <eldyn/recursive/momentum.hpp>
 #include <eldyn/recursive/regressor.hpp>
 #include <eldyn/simulation/simulator.hpp>
+#include <eldyn/task_space.hpp>
 #include <eldyn/types.hpp>
 #include <eldyn/wrench.hpp>

@@ -68,4 +68,11 @@ ELDYN_API void point_jacobian_dot(const Model& model, Data& data, const VectorRe
                                   const VectorRef& qd, int body, const Eigen::Vector3d& p_world,
                                   Eigen::Ref<Matrix6X> Jdot);
 
+/// Time derivative dJ/dt at (q, qd) of frame_jacobian's J in the reference frame rf (computes
+/// forward_kinematics): the term of the frame's acceleration xdd = J qdd + Jdot qd. O(n^2).
+/// @param[out] Jdot 6 x n.
+ELDYN_API void frame_jacobian_dot(const Model& model, Data& data, const VectorRef& q,
+                                  const VectorRef& qd, int frame, Eigen::Ref<Matrix6X> Jdot,
+                                  ReferenceFrame rf = ReferenceFrame::local_world_aligned);
+
 }  // namespace eldyn

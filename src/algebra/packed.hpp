@@ -62,6 +62,13 @@ struct ArticulatedInertia {
   Force col[6]{};
 };
 
+/// A symmetric 6x6 map from spatial forces to spatial motions (an inverse inertia: the
+/// acceleration a body gets from a force on it) by its six columns: column k is the motion for
+/// the unit force e_k (k < 3: moment, k >= 3: force).
+struct InverseInertia {
+  Motion col[6]{};
+};
+
 // one layout for every instruction set (the Model and the Workspace store these)
 static_assert(sizeof(Transform) == 7 * 32 && sizeof(BackTransform) == 4 * 32);
 static_assert(sizeof(Inertia) == 5 * 32 && sizeof(ArticulatedInertia) == 12 * 32);
@@ -340,6 +347,38 @@ ELDYN_PACKED ArticulatedInertia transformed_back(const ArticulatedInertia& IA, c
 #pragma GCC unroll 6
   for (int k = 0; k < 6; ++k) M.col[k].n += cross(r, M.col[k].f);
   return M;
+}
+
+// --- inverse inertias ---
+
+/// The unit force e_k: a moment about axis k (k < 3) or a force along axis k - 3.
+ELDYN_PACKED Force unit_force(int k) {
+  return k < 3 ? Force{kUnit[k], Vec{}} : Force{Vec{}, kUnit[k - 3]};
+}
+/// Omega f = sum_k column k times f_k.
+ELDYN_PACKED Motion operator*(const InverseInertia& Om, const Force& f) {
+  Motion m = Om.col[0] * f.n[0];
+  m += Om.col[1] * f.n[1];
+  m += Om.col[2] * f.n[2];
+  m += Om.col[3] * f.f[0];
+  m += Om.col[4] * f.f[1];
+  m += Om.col[5] * f.f[2];
+  return m;
+}
+/// X Omega X^T for X = BXA: an inverse inertia in A expressed in B (column k: X Omega AX*B e_k).
+ELDYN_PACKED InverseInertia transformed(const InverseInertia& Om, const Transform& X) {
+  InverseInertia out;
+#pragma GCC unroll 6
+  for (int k = 0; k < 6; ++k) out.col[k] = apply(X, Om * apply_transpose(X, unit_force(k)));
+  return out;
+}
+/// X^-1 Omega X^-T for X = BXA: an inverse inertia in B expressed in A (column k:
+/// AXB Omega BX*A e_k).
+ELDYN_PACKED InverseInertia transformed_back(const InverseInertia& Om, const Transform& X) {
+  InverseInertia out;
+#pragma GCC unroll 6
+  for (int k = 0; k < 6; ++k) out.col[k] = apply_inverse(X, Om * apply(X, unit_force(k)));
+  return out;
 }
 
 }  // namespace ELDYN_ISA

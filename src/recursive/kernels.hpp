@@ -71,20 +71,27 @@ void forward_dynamics_derivatives(const detail::Tree&, detail::Workspace&, const
                                   const double* Minv, double* qdd, double* tau_out, double* dtau_dq,
                                   double* dtau_dqd, double* M, double* dqdd_dq, double* dqdd_dqd);
 
+// task_space.cpp: J M^-1 J^T (6 x 6, rows [v; w], root axes) of the point `offset` (body frame)
+// of a body; pose: the body's rotation in the root frame (3 x 3) and the point (3)
+void task_space_inertia_inverse(const detail::Tree&, detail::Workspace&, const double* q, int body,
+                                const double* offset, double* Lambda_inv, double* pose);
+
 }  // namespace ELDYN_ISA
 
 // Every kernel, once: the table's members and its initializer (table.cpp) are both made from
 // this list, so an entry cannot name another kernel than its member (a new kernel: its
 // declaration above and its name here).
-#define ELDYN_KERNEL_LIST(X)                                                          \
-  X(inverse_dynamics)                                                                 \
-  X(gravity)                                                                          \
-  X(coriolis_forces)                                                                  \
-  X(bias_forces)                                                                      \
-  X(mass_matrix) X(generalized_momentum) X(forward_dynamics) X(mass_matrix_inverse)   \
-      X(coriolis_matrix) X(coriolis_transpose_forces) X(christoffel) X(jacobians)     \
-          X(inverse_dynamics_regressor) X(slotine_li_regressor) X(momentum_regressor) \
-              X(energy_regressor) X(inverse_dynamics_derivatives) X(forward_dynamics_derivatives)
+#define ELDYN_KERNEL_LIST(X)                                                                 \
+  X(inverse_dynamics)                                                                        \
+  X(gravity)                                                                                 \
+  X(coriolis_forces)                                                                         \
+  X(bias_forces)                                                                             \
+  X(mass_matrix)                                                                             \
+  X(generalized_momentum) X(forward_dynamics) X(mass_matrix_inverse) X(coriolis_matrix)      \
+      X(coriolis_transpose_forces) X(christoffel) X(jacobians) X(inverse_dynamics_regressor) \
+          X(slotine_li_regressor) X(momentum_regressor) X(energy_regressor)                  \
+              X(inverse_dynamics_derivatives) X(forward_dynamics_derivatives)                \
+                  X(task_space_inertia_inverse)
 
 /// One variant's kernels, a member per kernel of the same name.
 struct Table {

@@ -30,6 +30,7 @@ Workspace::Workspace(int n) {
   chr_G.resize(s);
   chr_P.resize(s);
   chr_chain.resize(s);
+  path.resize(s);
   christoffel_k.resize(s);
   v_r.resize(s);
   A.resize(s);

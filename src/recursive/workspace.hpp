@@ -68,6 +68,7 @@ struct Workspace {
   std::vector<packed::Force> F0;        ///< derivatives: subtree forces sum f_i, root frame (n)
   std::vector<packed::Inertia> I0;      ///< derivatives: each body's own inertia, root frame (n)
   std::vector<WrenchSums> wrench_sums;  ///< derivatives: the subtree's external wrenches (n)
+  std::vector<int> path;                ///< task space: the bodies from the root to one body (n)
   /// pointers to the n matrices of Data::christoffel, set before each call (n)
   std::vector<double*> christoffel_k;
 };
