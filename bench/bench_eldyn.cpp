@@ -22,6 +22,9 @@
 //                    dqdd_dqd, Minv, qdd
 //   rnea_derivatives_fd, aba_derivatives_fd  the user's alternative: dtau/dq, dtau/dqd (dqdd/...)
 //                    by central differences of eldyn's RNEA (ABA), 4 n calls, h = 1e-6
+//   task_space_inertia   eldyn::task_space_inertia(q, first tip frame, 6 rows) -> data.Lambda
+//   task_space_dynamics  eldyn::task_space_dynamics(q, qd, the same task) -> Lambda, mu, Jbar,
+//                    N, Jbar^T g, ...
 //   rk4_step         simulation::Simulator::step from (q, qd): one classic RK4 step of 1 ms of
 //                    the unactuated arm (4 ABA), no friction, no limits, no saturation
 //   rk4_ct_step      the same step with computed-torque control (kp = 100, kd = 20) tracking a
@@ -59,6 +62,7 @@ struct Ctx {
   std::unique_ptr<eldyn::control::Quintic> path;
   Eigen::VectorXd q, qd;    // the simulation ops' state
   Eigen::MatrixXd Dq, Dqd;  // the finite-difference ops' outputs
+  eldyn::TaskFrame task;    // the task-space ops' task: the first tip frame, 6 rows
   Ctx(const bench::RobotSpec& s, eldyn::Model m) : spec(s), model(std::move(m)), data(model) {}
 };
 
@@ -198,6 +202,15 @@ int main(int argc, char** argv) {
     central_differences(*ctx, s.q, s.qd, s.tau, true);
     check.add(spec.name, "aba_derivatives", dqdd_dq, ctx->Dq,
               "analytical dqdd/dq vs central differences");
+    // The task space of the first tip frame: Lambda against (J M^-1 J^T)^-1 formed explicitly
+    ctx->task.frame = eldyn::tip_frames(model)[0];
+    eldyn::task_space_inertia(model, data, s.q, ctx->task);
+    {
+      eldyn::Matrix6X Jt(6, model.n());
+      eldyn::frame_jacobian(model, data, s.q, ctx->task.frame, Jt);
+      const Eigen::MatrixXd Lambda = (Jt * lag.M.inverse() * Jt.transpose()).inverse();
+      check.add(spec.name, "task_space_inertia", data.Lambda, Lambda, "vs (J M^-1 J^T)^-1");
+    }
     // Link Jacobians [v; w] at each body origin (root axes) from data.J, and the tip frame's.
     eldyn::Matrix6X J(6, model.n()), Jk(6, model.n());
     double worst = 0, scale = 1e-12;
@@ -298,6 +311,12 @@ int main(int argc, char** argv) {
                    [c, &S](int i) { central_differences(*c, S[i].q, S[i].qd, S[i].qdd, false); }});
     ops.push_back({r, "aba_derivatives_fd",
                    [c, &S](int i) { central_differences(*c, S[i].q, S[i].qd, S[i].tau, true); }});
+    ops.push_back({r, "task_space_inertia", [c, &S](int i) {
+                     eldyn::task_space_inertia(c->model, c->data, S[i].q, c->task);
+                   }});
+    ops.push_back({r, "task_space_dynamics", [c, &S](int i) {
+                     eldyn::task_space_dynamics(c->model, c->data, S[i].q, S[i].qd, c->task);
+                   }});
     ops.push_back({r, "rk4_step", [c, &S](int i) {
                      c->q = S[i].q;
                      c->qd = S[i].qd;

@@ -372,14 +372,5 @@ ELDYN_PACKED InverseInertia transformed(const InverseInertia& Om, const Transfor
   for (int k = 0; k < 6; ++k) out.col[k] = apply(X, Om * apply_transpose(X, unit_force(k)));
   return out;
 }
-/// X^-1 Omega X^-T for X = BXA: an inverse inertia in B expressed in A (column k:
-/// AXB Omega BX*A e_k).
-ELDYN_PACKED InverseInertia transformed_back(const InverseInertia& Om, const Transform& X) {
-  InverseInertia out;
-#pragma GCC unroll 6
-  for (int k = 0; k < 6; ++k) out.col[k] = apply_inverse(X, Om * apply(X, unit_force(k)));
-  return out;
-}
-
 }  // namespace ELDYN_ISA
 }  // namespace eldyn::packed

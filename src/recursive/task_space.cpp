@@ -4,8 +4,10 @@
 //   Omega_i = P_i^T (Xup_i Omega_p Xup_i^T) P_i + S_i S_i^T / d_i,   P_i = 1 - U_i S_i^T / d_i,
 // Omega of the root 0 (it does not move); a force f on body i reaches the parent as
 // Xup_i^T P_i f, and the parent's acceleration comes back as P_i^T Xup_i a_p (Wensing,
-// Featherstone & Orin, ICRA 2012, the single-body case). Lambda^-1 is Omega of the body moved
-// to the point with the root's axes. O(n) and no division but d_i. A kernel (kernels.hpp).
+// Featherstone & Orin, ICRA 2012, the single-body case). Written in the root frame, where the
+// transform between a parent and its child is the identity: S_i and U_i are moved there, and
+// each joint costs a rank-two update. Lambda^-1 is Omega of the body moved to the point. O(n),
+// no division but d_i. A kernel (kernels.hpp).
 #include "../algebra/joint.hpp"
 #include "transforms.hpp"
 
@@ -38,16 +40,15 @@ double component(const Motion& m, int k) {
 }
 
 // Omega <- P^T Omega P + S S^T / d = Omega - (w S^T + S w^T) / d + (sigma / d^2 + 1 / d) S S^T,
-// w = Omega U, sigma = U^T Omega U, S = e_s
-void through_joint(InverseInertia& Om, JointType type, const Force& U, double d_inv) {
+// w = Omega U, sigma = U^T Omega U, with S and U of the joint in Omega's coordinates
+void through_joint(InverseInertia& Om, const Motion& S, const Force& U, double d_inv) {
   const Motion w = Om * U;
-  const double sigma = dot(w, U);
-  Motion S;
-  joint::add_S_times(type, 1.0, S);
-  const int s = type == JointType::revolute ? 2 : 5;
+  const double c = (dot(w, U) * d_inv + 1) * d_inv;
 #pragma GCC unroll 6
-  for (int k = 0; k < 6; ++k) Om.col[k] += S * (-d_inv * component(w, k));
-  Om.col[s] += w * -d_inv + S * (sigma * d_inv * d_inv + d_inv);
+  for (int k = 0; k < 6; ++k) {
+    const double Sk = component(S, k), wk = component(w, k);
+    Om.col[k] += S * (c * Sk - d_inv * wk) - w * (d_inv * Sk);
+  }
 }
 
 }  // namespace
@@ -59,18 +60,16 @@ void task_space_inertia_inverse(const detail::Tree& t, detail::Workspace& w, con
   // the path root ... body
   int len = 0;
   for (int i = body; i >= 0; i = t.parent[i]) w.path[len++] = i;
-  // Omega along it, and iX_0 with it
+  // Omega along it in the root frame, where no transform lies between parent and child:
+  // S_i and U_i moved there by iX_0
   InverseInertia Om;
   BackTransform X0;
   for (int k = len - 1; k >= 0; --k) {
     const int i = w.path[k];
-    if (k == len - 1) {
-      X0 = back(w.Xup[i]);
-    } else {
-      X0 = compose(w.Xup[i], X0);
-      Om = transformed(Om, w.Xup[i]);
-    }
-    through_joint(Om, t.type[i], joint::I_S(t.type[i], w.IA[i]), w.d_inv[i]);
+    X0 = k == len - 1 ? back(w.Xup[i]) : compose(w.Xup[i], X0);
+    const Motion S = joint::S_transformed_back(t.type[i], X0);
+    const Force U = apply_transpose(X0, joint::I_S(t.type[i], w.IA[i]));
+    through_joint(Om, S, U, w.d_inv[i]);
   }
   // the point p = r + E^T E_align offset (root frame); the body's axes E^T E_align
   const Transform& Xa = t.X_align[body];
@@ -80,9 +79,11 @@ void task_space_inertia_inverse(const detail::Tree& t, detail::Workspace& w, con
     for (int r = 0; r < 3; ++r) pose[r + 3 * c] = axis[r];
     pose[9 + c] = p[c];
   }
-  // to the point, root axes: X = iX_point, its origin at r - p
-  X0.r -= p;
-  const InverseInertia L = transformed_back(Om, full(X0));
+  // from the root origin to p, root axes: X = plx(1, p)
+  Transform Xp;
+  for (int k = 0; k < 3; ++k) Xp.col[k] = Xp.row[k] = kUnit[k];
+  Xp.r = p;
+  const InverseInertia L = transformed(Om, Xp);
   // rows and columns [v; w]: motion and force indices 3, 4, 5, 0, 1, 2
   constexpr int order[6] = {3, 4, 5, 0, 1, 2};
   for (int c = 0; c < 6; ++c)

@@ -1,7 +1,6 @@
 // The task space of one frame (include/eldyn/task_space.hpp): Lambda^-1 = J M^-1 J^T by the
 // kernel's O(n) recursion (task_space.cpp), or from M^-1 and J on a model with mimic joints;
 // the rest of the operational-space model from M^-1, C, g, J and Jdot of the front door.
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -80,19 +79,64 @@ void inverse_by_minv(const Model& model, Data& data, const VectorRef& q, const T
   L.noalias() = data.J6 * data.task_nm;
 }
 
-// data.Lambda = (Lambda^-1 + lambda^2 1)^-1 by Cholesky, from data.Lambda_inv
+// A^-1 of a symmetric positive-definite m x m A (column-major) by A = L D L^T (L unit lower),
+// A^-1 = L^-T D^-1 L^-1: m divisions and no square root, written out for a fixed m (Eigen
+// solves a 6 x 6 through its blocked products); false when a pivot D_j is not above `floor`
+template <int m>
+bool spd_inverse(const double* A, double floor, double* out) {
+  double L[m][m] = {}, Li[m][m] = {}, D[m], D_inv[m];  // L[i][j], i > j
+  for (int j = 0; j < m; ++j) {
+    // D_j = A_jj - sum_k L_jk^2 D_k;  L_ij = (A_ij - sum_k L_ik L_jk D_k) / D_j
+    double d = A[j + m * j];
+    for (int k = 0; k < j; ++k) d -= L[j][k] * L[j][k] * D[k];
+    if (!(d > floor)) return false;
+    D[j] = d;
+    D_inv[j] = 1 / d;
+    for (int i = j + 1; i < m; ++i) {
+      double x = A[i + m * j];
+      for (int k = 0; k < j; ++k) x -= L[i][k] * L[j][k] * D[k];
+      L[i][j] = x * D_inv[j];
+    }
+  }
+  // L^-1, unit lower: Li_ij = -sum_{j<=k<i} L_ik Li_kj
+  for (int j = 0; j < m; ++j) {
+    Li[j][j] = 1;
+    for (int i = j + 1; i < m; ++i) {
+      double x = 0;
+      for (int k = j; k < i; ++k) x -= L[i][k] * Li[k][j];
+      Li[i][j] = x;
+    }
+  }
+  // A^-1_ij = sum_{k >= max(i, j)} Li_ki D_k^-1 Li_kj
+  for (int j = 0; j < m; ++j)
+    for (int i = j; i < m; ++i) {
+      double x = 0;
+      for (int k = i; k < m; ++k) x += Li[k][i] * D_inv[k] * Li[k][j];
+      out[i + m * j] = out[j + m * i] = x;
+    }
+  return true;
+}
+
+// data.Lambda = (Lambda^-1 + lambda^2 1)^-1 at a fixed size m
+template <int m>
 void invert(const Model& model, const TaskFrame& task, Data& data) {
-  Small A = data.Lambda_inv;
+  using Fixed = Eigen::Matrix<double, m, m>;
+  Fixed A = data.Lambda_inv, Lambda;
   A.diagonal().array() += task.damping * task.damping;
-  const Eigen::LLT<Small> llt(A);
   // numerically singular: a pivot below 1e-14 of the largest diagonal entry
-  const double floor = 1e-14 * A.diagonal().maxCoeff();
-  if (llt.info() != Eigen::Success || !(llt.matrixLLT().diagonal().array().square() > floor).all())
+  if (!spd_inverse<m>(A.data(), 1e-14 * A.diagonal().maxCoeff(), Lambda.data()))
     throw NumericalError("task space of frame '" + task_frame(model, task).name +
                          "': J M^-1 J^T is singular at this q (the task loses rank): give a "
                          "damping > 0");
-  data.Lambda.setIdentity(A.rows(), A.rows());
-  llt.solveInPlace(data.Lambda);
+  data.Lambda = Lambda;
+}
+
+void invert(const Model& model, const TaskFrame& task, Data& data) {
+  if (task.rows == TaskRows::all) {
+    invert<6>(model, task, data);
+  } else {
+    invert<3>(model, task, data);
+  }
 }
 
 // data.Lambda_inv = the task's block of the 6 x 6 L, and Lambda
