@@ -155,6 +155,29 @@ void add_no_friction_option(CLI::App& sub, bool& no_friction) {
                "drop the model's joint friction (viscous, Coulomb, offset): tau_f = 0");
 }
 
+/// How many frame names an unknown-frame error lists before "...".
+constexpr size_t kFramesListed = 8;
+
+// "the model's 12 frames are a, b, c, ...; its tips: x, y": the frames that exist, a few of them
+namespace {
+std::string some_frames(const Model& model) {
+  const auto& frames = model.frames();
+  std::string list = "the model's " + std::to_string(frames.size()) + " frames are ";
+  for (size_t f = 0; f < frames.size() && f < kFramesListed; ++f)
+    list += (f ? ", " : "") + frames[f].name;
+  if (frames.size() > kFramesListed) list += ", ...";
+  std::string tips;
+  for (int f : tip_frames(model)) tips += (tips.empty() ? "" : ", ") + frames[size_t(f)].name;
+  return list + (tips.empty() ? "" : "; its tips: " + tips);
+}
+}  // namespace
+
+int frame_named(const Model& model, const std::string& path, const std::string& name) {
+  for (size_t f = 0; f < model.frames().size(); ++f)
+    if (model.frames()[f].name == name) return static_cast<int>(f);
+  throw std::invalid_argument(path + ": --frame: no frame '" + name + "'; " + some_frames(model));
+}
+
 Model without_friction(const Model& model) {
   std::vector<Body> bodies = model.bodies();
   for (Body& b : bodies) b.friction = Friction{};

@@ -34,6 +34,7 @@ void add_codegen(CLI::App& app, int& status);     // codegen.cpp, likewise
 void add_parameters(CLI::App& app, int& status);  // identify.cpp
 void add_identify(CLI::App& app, int& status);    // identify.cpp
 void add_excite(CLI::App& app, int& status);      // excite.cpp
+void add_task(CLI::App& app, int& status);        // task.cpp
 
 // A result that cannot be printed (NaN, Inf) is an eldyn::NumericalError: exit code 1, never a
 // printed NaN.
@@ -68,6 +69,10 @@ void add_no_friction_option(CLI::App& sub, bool& no_friction);
 
 /// The model with every joint's friction removed, tau_f = 0 (Model::with_bodies).
 Model without_friction(const Model& model);
+
+/// The index of the frame `name`; else an error naming the model file, the frame and some frames
+/// that exist (a few names and the tips).
+int frame_named(const Model& model, const std::string& path, const std::string& name);
 
 /// True when some joint of the model has friction (tau_f is not always 0).
 bool has_friction(const Model& model);

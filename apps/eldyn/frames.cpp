@@ -25,34 +25,13 @@ struct FrameOptions {
   bool json = false;
 };
 
-/// How many frame names an unknown-frame error lists before "...".
-constexpr size_t kFramesListed = 8;
-
-// "the model's 12 frames are a, b, c, ...; its tips: x, y": the frames that exist, a few of them
-std::string some_frames(const Model& model) {
-  const auto& frames = model.frames();
-  std::string list = "the model's " + std::to_string(frames.size()) + " frames are ";
-  for (size_t f = 0; f < frames.size() && f < kFramesListed; ++f)
-    list += (f ? ", " : "") + frames[f].name;
-  if (frames.size() > kFramesListed) list += ", ...";
-  std::string tips;
-  for (int f : tip_frames(model)) tips += (tips.empty() ? "" : ", ") + frames[size_t(f)].name;
-  return list + (tips.empty() ? "" : "; its tips: " + tips);
-}
-
 // the index of each frame asked for, or the tip frames when none is; an unknown name is an
 // error naming the model file, the frame and some frames that exist
 std::vector<int> chosen_frames(const Model& model, const FrameOptions& o) {
   if (o.frames.empty()) return tip_frames(model);
   std::vector<int> out;
   for (const std::string& name : o.frames) {
-    int index = -1;
-    for (size_t f = 0; f < model.frames().size(); ++f)
-      if (model.frames()[f].name == name) index = static_cast<int>(f);
-    if (index < 0)
-      throw std::invalid_argument(o.model.path + ": --frame: no frame '" + name + "'; " +
-                                  some_frames(model));
-    out.push_back(index);
+    out.push_back(frame_named(model, o.model.path, name));
   }
   return out;
 }

@@ -64,6 +64,7 @@ int run(int argc, char** argv) {
   add_parameters(app, status);
   add_identify(app, status);
   add_excite(app, status);
+  add_task(app, status);
   add_simulate(app, status);
 #ifdef ELDYN_HAVE_SYMBOLIC
   add_derive(app, status);

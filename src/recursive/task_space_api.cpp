@@ -8,6 +8,7 @@
 #include <eldyn/recursive/gravity.hpp>
 #include <eldyn/recursive/mass_matrix_inverse.hpp>
 #include <eldyn/task_space.hpp>
+#include <sstream>
 #include <string>
 
 #include "../front_door.hpp"
@@ -25,6 +26,14 @@ int first_row(TaskRows rows) {
   return rows == TaskRows::orientation ? 3 : 0;
 }
 
+// x with up to 10 digits
+std::string number(double x) {
+  std::ostringstream os;
+  os.precision(10);
+  os << x;
+  return os.str();
+}
+
 const Frame& task_frame(const Model& model, const TaskFrame& task) {
   return model.frames()[static_cast<size_t>(task.frame)];
 }
@@ -33,7 +42,7 @@ const Frame& task_frame(const Model& model, const TaskFrame& task) {
 void check_task(const Model& model, const TaskFrame& task) {
   check_index("frame", task.frame, static_cast<long>(model.frames().size()));
   if (!(std::isfinite(task.damping) && task.damping >= 0))
-    throw ArgumentError("damping: must be finite and >= 0, got " + std::to_string(task.damping));
+    throw ArgumentError("damping: must be finite and >= 0, got " + number(task.damping));
   if (task_frame(model, task).body < 0)
     throw ArgumentError("frame '" + task_frame(model, task).name +
                         "': it is on the fixed root and does not move: no task space");
