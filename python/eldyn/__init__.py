@@ -28,7 +28,7 @@ from ._eldyn import (ArgumentError, Body, Data, ExternalWrench, Frame, Friction,
                      kernel_variants, lagrange, mjcf_supported, model_format, num_parameters,
                      parameter_names, parameters, point_jacobian, point_jacobian_derivative,
                      point_jacobian_dot, pseudo_inertia_min_eigenvalue, recursive,
-                     selected_parameters, simulate, ModelBuilder)
+                     selected_parameters, simulate, task_space, task_space_inertia, ModelBuilder)
 from ._eldyn import batch as _batch_core
 from ._eldyn import identities
 

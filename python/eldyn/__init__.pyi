@@ -174,7 +174,13 @@ def com_jacobians(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> Tup
 def frame_jacobian(model: Model, q: ArrayLike, frame: FrameRef, reference: str = ...,
                    data: Optional[Data] = ...) -> NDArray: ...  # (6, n)
 def frame_jacobian_dot(model: Model, q: ArrayLike, qd: ArrayLike, frame: FrameRef,
-                       data: Optional[Data] = ...) -> NDArray: ...  # (6, n)
+                       reference: str = ..., data: Optional[Data] = ...) -> NDArray: ...  # (6, n)
+def task_space(model: Model, q: ArrayLike, qd: ArrayLike, frame: FrameRef, rows: str = ...,
+               reference: str = ..., damping: float = ...,
+               data: Optional[Data] = ...) -> Dict[str, Any]: ...  # Lambda (m, m), mu, gravity, Jbar, N, ...
+def task_space_inertia(model: Model, q: ArrayLike, frame: FrameRef, rows: str = ...,
+                       reference: str = ..., damping: float = ...,
+                       data: Optional[Data] = ...) -> NDArray: ...  # (m, m)
 def point_jacobian(model: Model, q: ArrayLike, body: BodyRef, point: ArrayLike,
                    data: Optional[Data] = ...) -> NDArray: ...  # (6, n)
 def point_jacobian_derivative(model: Model, q: ArrayLike, body: BodyRef, point: ArrayLike, k: int,

@@ -29,6 +29,7 @@ coriolis_matrix = _core.coriolis_matrix
 mass_matrix_dot = _core.mass_matrix_dot
 inverse_dynamics_regressor = _core.inverse_dynamics_regressor
 slotine_li_regressor = _core.slotine_li_regressor
+task_space_inertia = _core.task_space_inertia
 
 
 def rnea_derivatives(model, Q, QD, QDD, threads=None, out=None):

@@ -466,6 +466,28 @@ void bind_batch_regressors(py::module_& m) {
       "QDD_R (N, n).");
 }
 
+// Lambda of one frame's task at each state
+void bind_batch_task_space(py::module_& m) {
+  m.def(
+      "task_space_inertia",
+      [](PyModel& p, const py::object& Q, const py::object& frame, const std::string& rows,
+         const std::string& reference, double damping, const py::object& threads,
+         const py::object& out) {
+        const TaskFrame task{frame_arg(p.model, frame), task_rows_from_string(rows),
+                             reference_arg(reference), damping};
+        const long m = task_dimension(task.rows);
+        return run_batch<1>(
+            p, {"Q"}, {Q}, {m, m}, threads, out,
+            [task, n = p.model.n()](const Model& mo, Data& d, const Rows1& r, double* out) {
+              task_space_inertia(mo, d, CVec(r[0], n), task);
+              put_matrix(d.Lambda, out);
+            });
+      },
+      py::arg("model"), py::arg("Q"), py::arg("frame"), py::arg("rows") = "all",
+      py::arg("reference") = "local_world_aligned", py::arg("damping") = 0.0, kThreads, kOut,
+      "(N, m, m) Lambda of a frame's task (eldyn.task_space_inertia) at each state: Q (N, n).");
+}
+
 }  // namespace
 
 // eldyn.batch: the submodule and its functions
@@ -478,6 +500,7 @@ void bind_batch(py::module_& parent) {
   bind_batch_coriolis(m);
   bind_batch_regressors(m);
   bind_batch_derivatives(m);
+  bind_batch_task_space(m);
 }
 
 }  // namespace eldyn::python

@@ -88,4 +88,21 @@ std::vector<ExternalWrench> wrenches(const py::object& obj) {
   return obj.cast<std::vector<ExternalWrench>>();
 }
 
+// the index of a frame given by index or name
+int frame_arg(const Model& m, const py::handle& frame) {
+  if (py::isinstance<py::str>(frame)) return m.frame_index(frame.cast<std::string>());
+  const int f = frame.cast<int>();
+  check_index("frame", f, static_cast<long>(m.frames().size()));
+  return f;
+}
+
+// 'local_world_aligned', 'local' or 'world' (the library has the enum and no parser)
+ReferenceFrame reference_arg(const std::string& name) {
+  if (name == "local_world_aligned") return ReferenceFrame::local_world_aligned;
+  if (name == "local") return ReferenceFrame::local;
+  if (name == "world") return ReferenceFrame::world;
+  throw ArgumentError("reference: expected 'local_world_aligned', 'local' or 'world', got '" +
+                      name + "'");
+}
+
 }  // namespace eldyn::python

@@ -104,18 +104,24 @@ std::vector<ExternalWrench> wrenches(const py::object& obj);
 
 // the parts of the module, one per translation unit; each takes the module eldyn._eldyn and
 // adds its functions there or in its submodule
-void bind_model(py::module_& m);       // model.cpp: exceptions, records, Model, Data
-void bind_io(py::module_& m);          // io.cpp: loading, formats, what this build supports
-void bind_kinematics(py::module_& m);  // kinematics.cpp: poses, Jacobians, friction torque
-void bind_parameters(py::module_& m);  // parameters.cpp: pi, its names and selections
+/// The index of a frame given by index or name.
+int frame_arg(const Model& m, const py::handle& frame);
+/// 'local_world_aligned', 'local' or 'world' (the library has the enum and no parser).
+ReferenceFrame reference_arg(const std::string& name);
+
+void bind_model(py::module_& m);           // model.cpp: exceptions, records, Model, Data
+void bind_io(py::module_& m);              // io.cpp: loading, formats, what this build supports
+void bind_kinematics(py::module_& m);      // kinematics.cpp: poses, Jacobians, friction torque
+void bind_task_space(py::module_& m);      // task_space.cpp: eldyn.task_space, task_space_inertia
+void bind_parameters(py::module_& m);      // parameters.cpp: pi, its names and selections
 void bind_identification(py::module_& m);  // identification.cpp: eldyn.identify's core
-void bind_recursive(py::module_& m);   // recursive.cpp: eldyn.recursive
-void bind_lagrange(py::module_& m);    // lagrange.cpp: eldyn.lagrange
-void bind_batch(py::module_& m);       // batch.cpp: eldyn.batch (thread pool)
-void bind_control(py::module_& m);     // control.cpp: eldyn.control
-void bind_simulation(py::module_& m);  // simulation.cpp: eldyn.simulate
-void bind_builder(py::module_& m);     // builder.cpp: eldyn.ModelBuilder
-void bind_identities(py::module_& m);  // identities.cpp: eldyn.identities
-void bind_symbolic(py::module_& m);    // symbolic.cpp: eldyn.symbolic, eldyn.has_symbolic
+void bind_recursive(py::module_& m);       // recursive.cpp: eldyn.recursive
+void bind_lagrange(py::module_& m);        // lagrange.cpp: eldyn.lagrange
+void bind_batch(py::module_& m);           // batch.cpp: eldyn.batch (thread pool)
+void bind_control(py::module_& m);         // control.cpp: eldyn.control
+void bind_simulation(py::module_& m);      // simulation.cpp: eldyn.simulate
+void bind_builder(py::module_& m);         // builder.cpp: eldyn.ModelBuilder
+void bind_identities(py::module_& m);      // identities.cpp: eldyn.identities
+void bind_symbolic(py::module_& m);        // symbolic.cpp: eldyn.symbolic, eldyn.has_symbolic
 
 }  // namespace eldyn::python

@@ -9,14 +9,6 @@ namespace {
 
 const auto kData = py::arg("data") = py::none();
 
-// the index of a frame given by index or name
-int frame_arg(const Model& m, const py::handle& frame) {
-  if (py::isinstance<py::str>(frame)) return m.frame_index(frame.cast<std::string>());
-  const int f = frame.cast<int>();
-  check_index("frame", f, static_cast<long>(m.frames().size()));
-  return f;
-}
-
 // the index of a body given by index or link name (the library looks frames and joints up by
 // name, bodies not)
 int body_arg(const Model& m, const py::handle& body) {
@@ -29,32 +21,6 @@ int body_arg(const Model& m, const py::handle& body) {
   const int b = body.cast<int>();
   check_index("body", b, m.num_bodies());
   return b;
-}
-
-// 'local_world_aligned', 'local' or 'world' (the library has the enum and no parser)
-ReferenceFrame reference_arg(const std::string& name) {
-  if (name == "local_world_aligned") return ReferenceFrame::local_world_aligned;
-  if (name == "local") return ReferenceFrame::local;
-  if (name == "world") return ReferenceFrame::world;
-  throw ArgumentError("reference: expected 'local_world_aligned', 'local' or 'world', got '" +
-                      name + "'");
-}
-
-// The (6, n) time derivative of the local-world-aligned Jacobian of frame f: the point Jacobian
-// derivative of its origin on its body; zero for a frame on the root (q and qd still checked).
-// Library logic written here: the library has point_jacobian_dot but no frame_jacobian_dot.
-Matrix6X frame_jacobian_dot(const Model& model, Data& d, const VectorRef& q, const VectorRef& qd,
-                            int f) {
-  Matrix6X J = Matrix6X::Zero(6, model.n());
-  const int body = model.frames()[static_cast<size_t>(f)].body;
-  if (body >= 0) {
-    const Eigen::Vector3d o = frame_pose(model, d, q, f).translation();
-    point_jacobian_dot(model, d, q, qd, body, o, J);
-  } else {
-    check_vector("q", q, model.n());
-    check_vector("qd", qd, model.n());
-  }
-  return J;
 }
 
 // the poses at q: one frame, every frame, every body, every centre of mass
@@ -154,14 +120,16 @@ void bind_frame_jacobians(py::module_& m) {
   m.def(
       "frame_jacobian_dot",
       [](PyModel& p, const py::object& q, const py::object& qd, const py::object& frame,
-         const py::object& data) {
+         const std::string& reference, const py::object& data) {
         const VectorArg qa("q", q, p.model.n()), qda("qd", qd, p.model.n());
-        Data& d = workspace(p, data);
-        const int f = frame_arg(p.model, frame);
-        return to_numpy_matrix(frame_jacobian_dot(p.model, d, qa.map, qda.map, f));
+        Matrix6X Jdot(6, p.model.n());
+        frame_jacobian_dot(p.model, workspace(p, data), qa.map, qda.map, frame_arg(p.model, frame),
+                           Jdot, reference_arg(reference));
+        return to_numpy_matrix(Jdot);
       },
-      py::arg("model"), py::arg("q"), py::arg("qd"), py::arg("frame"), kData,
-      "(6, n) time derivative of frame_jacobian (local_world_aligned) at q, qd (n,).");
+      py::arg("model"), py::arg("q"), py::arg("qd"), py::arg("frame"),
+      py::arg("reference") = "local_world_aligned", kData,
+      "(6, n) time derivative of frame_jacobian in `reference` at q, qd (n,).");
 }
 
 // the Jacobians of points fixed to bodies (textbook path), dJ/dq_k and dJ/dt

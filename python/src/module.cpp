@@ -8,6 +8,7 @@ PYBIND11_MODULE(_eldyn, m) {
   ep::bind_model(m);
   ep::bind_io(m);
   ep::bind_kinematics(m);
+  ep::bind_task_space(m);
   ep::bind_parameters(m);
   ep::bind_identification(m);
   ep::bind_recursive(m);
