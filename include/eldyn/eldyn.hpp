@@ -31,6 +31,7 @@
 #include <eldyn/control/controller.hpp>
 #include <eldyn/control/factory.hpp>
 #include <eldyn/control/model_error.hpp>
+#include <eldyn/control/momentum_observer.hpp>
 #include <eldyn/control/pd_gravity.hpp>
 #include <eldyn/control/slotine_li.hpp>
 #include <eldyn/control/trajectory.hpp>
