@@ -25,6 +25,9 @@
 //   task_space_inertia   eldyn::task_space_inertia(q, first tip frame, 6 rows) -> data.Lambda
 //   task_space_dynamics  eldyn::task_space_dynamics(q, qd, the same task) -> Lambda, mu, Jbar,
 //                    N, Jbar^T g, ...
+//   coriolis_transpose_forces  eldyn::recursive::coriolis_transpose_forces(q, qd) -> C^T qd
+//   momentum_observer    control::MomentumObserver::update(q, qd, tau, 1 ms): one period of
+//                    the observer (p = M qd, C^T qd, g, friction, the integral)
 //   rk4_step         simulation::Simulator::step from (q, qd): one classic RK4 step of 1 ms of
 //                    the unactuated arm (4 ABA), no friction, no limits, no saturation
 //   rk4_ct_step      the same step with computed-torque control (kp = 100, kd = 20) tracking a
@@ -63,6 +66,7 @@ struct Ctx {
   Eigen::VectorXd q, qd;    // the simulation ops' state
   Eigen::MatrixXd Dq, Dqd;  // the finite-difference ops' outputs
   eldyn::TaskFrame task;    // the task-space ops' task: the first tip frame, 6 rows
+  std::unique_ptr<eldyn::control::MomentumObserver> observer;  // the observer op's
   Ctx(const bench::RobotSpec& s, eldyn::Model m) : spec(s), model(std::move(m)), data(model) {}
 };
 
@@ -211,6 +215,10 @@ int main(int argc, char** argv) {
       const Eigen::MatrixXd Lambda = (Jt * lag.M.inverse() * Jt.transpose()).inverse();
       check.add(spec.name, "task_space_inertia", data.Lambda, Lambda, "vs (J M^-1 J^T)^-1");
     }
+    // The momentum observer, started at state 0 (its update: p, C^T qd, g, friction)
+    ctx->observer = std::make_unique<eldyn::control::MomentumObserver>(
+        model, Eigen::VectorXd::Constant(model.n(), 50.0));
+    ctx->observer->reset(s.q, s.qd);
     // Link Jacobians [v; w] at each body origin (root axes) from data.J, and the tip frame's.
     eldyn::Matrix6X J(6, model.n()), Jk(6, model.n());
     double worst = 0, scale = 1e-12;
@@ -316,6 +324,13 @@ int main(int argc, char** argv) {
                    }});
     ops.push_back({r, "task_space_dynamics", [c, &S](int i) {
                      eldyn::task_space_dynamics(c->model, c->data, S[i].q, S[i].qd, c->task);
+                   }});
+    ops.push_back({r, "coriolis_transpose_forces", [c, &S](int i) {
+                     eldyn::recursive::coriolis_transpose_forces(c->model, c->data, S[i].q,
+                                                                 S[i].qd);
+                   }});
+    ops.push_back({r, "momentum_observer", [c, &S](int i) {
+                     c->observer->update(S[i].q, S[i].qd, S[i].tau, 1e-3);
                    }});
     ops.push_back({r, "rk4_step", [c, &S](int i) {
                      c->q = S[i].q;

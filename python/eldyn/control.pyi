@@ -24,6 +24,13 @@ class AdaptiveSlotineLi(Controller):
     estimated_parameters: List[int]
     parameters: NDArray  # (P,)
     def set_true_parameters(self, pi: ArrayLike) -> None: ...
+class MomentumObserver:
+    def __init__(self, model: Model, gains: ArrayLike, factorization: str = ...) -> None: ...
+    def reset(self, q: ArrayLike, qd: ArrayLike) -> None: ...
+    def update(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike, dt: float) -> NDArray: ...  # r (n,)
+    residual: NDArray  # (n,)
+    def wrench(self, q: ArrayLike, frame: int) -> NDArray: ...  # (6,) [f; m]
+    def collision(self, thresholds: ArrayLike) -> bool: ...
 class Trajectory:
     n: int
     def evaluate(self, t: float) -> Tuple[NDArray, NDArray, NDArray]: ...  # q_d, qd_d, qdd_d (n,)

@@ -279,6 +279,52 @@ void bind_trajectory_factory(py::module_& m) {
       "(n,) Kp^-1 (g^ - g)(q): where PD + gravity on a wrong model settles, off the set point.");
 }
 
+// MomentumObserver: r -> J^T F from q, qd and the torque
+void bind_observer(py::module_& m) {
+  using control::MomentumObserver;
+  py::class_<MomentumObserver, std::shared_ptr<MomentumObserver>>(
+      m, "MomentumObserver",
+      "De Luca & Mattone's generalized-momentum observer: r -> tau_ext = J^T F (first-order lag "
+      "1 / K_O).")
+      .def(py::init([](const PyModel& p, const py::object& gains, const std::string& f) {
+             return std::make_shared<MomentumObserver>(p.model, vec("gains", gains, p.model.n()),
+                                                       lagrange::parse_factorization(f));
+           }),
+           py::arg("model"), py::arg("gains"), py::arg("factorization") = "christoffel",
+           "gains K_O (n,) 1/s; factorization of the C^T qd term: 'christoffel' (right) or "
+           "'alternative' (wrong while moving).")
+      .def(
+          "reset",
+          [](MomentumObserver& o, const py::object& q, const py::object& qd) {
+            o.reset(vec("q", q, o.n()), vec("qd", qd, o.n()));
+          },
+          py::arg("q"), py::arg("qd"), "Start at (q, qd): p(0) = M qd, r = 0.")
+      .def(
+          "update",
+          [](MomentumObserver& o, const py::object& q, const py::object& qd,
+             const py::object& tau, double dt) {
+            return to_numpy(o.update(vec("q", q, o.n()), vec("qd", qd, o.n()),
+                                     vec("tau", tau, o.n()), dt));
+          },
+          py::arg("q"), py::arg("qd"), py::arg("tau"), py::arg("dt"),
+          "One period of dt s ending at (q, qd), tau held over it: r (n,).")
+      .def_property_readonly("residual",
+                             [](const MomentumObserver& o) { return to_numpy(o.residual()); })
+      .def(
+          "wrench",
+          [](MomentumObserver& o, const py::object& q, int frame) {
+            const Eigen::Matrix<double, 6, 1> F = o.wrench(vec("q", q, o.n()), frame);
+            return to_numpy(Eigen::VectorXd(F));
+          },
+          py::arg("q"), py::arg("frame"), "(6,) [f; m] at a frame (index) with J^T F closest to r.")
+      .def(
+          "collision",
+          [](const MomentumObserver& o, const py::object& thresholds) {
+            return o.collision(vec("thresholds", thresholds, o.n()));
+          },
+          py::arg("thresholds"), "True when |r_i| > thresholds_i for some joint.");
+}
+
 }  // namespace
 
 // eldyn.control: the submodule with its controllers, trajectories and gains
@@ -288,6 +334,7 @@ void bind_control(py::module_& parent) {
   bind_controller_base(m);
   bind_controllers(m);
   bind_adaptive(m);
+  bind_observer(m);
   bind_trajectories(m);
   bind_control_models(m);
   bind_control_factory(m);

@@ -81,3 +81,22 @@ def test_refusals(panda):
     with pytest.raises(eldyn.NumericalError, match="singular"):
         eldyn.task_space_inertia(ur5, np.zeros(6), "ee_link")
     assert np.isfinite(eldyn.task_space_inertia(ur5, np.zeros(6), "ee_link", damping=0.1)).all()
+
+
+def test_momentum_observer_settles_on_the_external_torque(panda):
+    # at rest with tau = g - tau_ext held: r -> tau_ext (Tustin's fixed point)
+    q, qd = np.linspace(-0.4, 0.9, panda.n), np.zeros(panda.n)
+    tau_ext = np.linspace(3, -2, panda.n)
+    obs = eldyn.control.MomentumObserver(panda, np.full(panda.n, 20.0))
+    obs.reset(q, qd)
+    tau = eldyn.gravity(panda, q) - tau_ext + eldyn.friction_torque(panda, qd)
+    for _ in range(2000):
+        r = obs.update(q, qd, tau, 1e-3)
+    np.testing.assert_allclose(r, tau_ext, rtol=1e-10, atol=1e-10)
+    assert obs.collision(np.full(panda.n, 2.5)) and not obs.collision(np.full(panda.n, 3.5))
+    F = obs.wrench(q, panda.frame_index("panda_link8"))
+    J = eldyn.frame_jacobian(panda, q, "panda_link8")
+    np.testing.assert_allclose(F, np.linalg.lstsq(J.T, tau_ext, rcond=None)[0], rtol=1e-8,
+                               atol=1e-8)
+    with pytest.raises(eldyn.ArgumentError, match="gains"):
+        eldyn.control.MomentumObserver(panda, np.zeros(panda.n))
