@@ -1,5 +1,6 @@
-// eldyn codegen MODEL --lang cpp --out DIR [--name NAME] [--symbolic-params] [--regressor]: the
-// model's M, C, g, tau and Christoffel tensor (and the regressor and base regressor) as plain C++17
+// eldyn codegen MODEL --lang cpp --out DIR [--name NAME] [--symbolic-params] [--regressor]
+// [--derivatives]: the model's M, C, g, tau and Christoffel tensor (and the regressor and base
+// regressor, the derivatives of the inverse and forward dynamics) as plain C++17
 // (DIR/NAME.h, DIR/NAME.cpp), from the symbolic engine (libeldyn_symbolic, docs/derive.md); prints
 // the operation counts of each function.
 #include <chrono>
@@ -29,6 +30,7 @@ struct CodegenOptions {
   bool json = false;
   bool symbolic_params = false;
   bool regressor = false;
+  bool derivatives = false;
   std::string source = "cheaper";
 };
 
@@ -72,6 +74,9 @@ void add_codegen_options(CLI::App& sub, CodegenOptions& opts) {
   sub.add_flag("--regressor", opts.regressor,
                "also NAME_regressor (Y, tau = Y pi, n x 15 n column-major) and "
                "NAME_base_regressor (its base columns, tau = Yb beta)");
+  sub.add_flag("--derivatives", opts.derivatives,
+               "also NAME_inverse_dynamics_derivatives (dtau/dq, dtau/dqd) and "
+               "NAME_forward_dynamics_derivatives (dqdd/dq, dqdd/dqd, M^-1), n x n row-major");
 }
 
 // the derivation and the code of the model, written into --out
@@ -106,7 +111,7 @@ Generated generate(const CodegenOptions& opts) {
       source == symbolic::Source::closed_form || model.has_mimic_joints() ||
       (source == symbolic::Source::cheaper && model.n() <= kClosedFormDynamicsJoints);
   const symbolic::Derivation d = symbolic::derive(model, dopt);
-  g.code = symbolic::generate_cpp(model, d, g.name, source, opts.regressor);
+  g.code = symbolic::generate_cpp(model, d, g.name, source, opts.regressor, opts.derivatives);
   g.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   h << g.code.header;
   cpp << g.code.source;

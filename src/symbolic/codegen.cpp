@@ -290,7 +290,7 @@ GeneratedFunction emit_function(const Spec& s, const std::string& name, Source s
   const bool has_closed = closed || s.closed_form || suffix == "mass_matrix" || suffix == "gravity";
   FunctionBuilder fb(*s.vars);
   OperationCount ops;
-  body = has_closed ? fb.emit(s.outputs, ops) : "";
+  body = !has_closed ? "" : s.closed ? fb.emit(s.outputs, s.closed(fb), ops) : fb.emit(s.outputs, ops);
   from = "";
   GeneratedFunction gf{name + "_" + s.suffix, ops, has_closed ? "closed form" : "", ops, {}};
   // the recursive algorithm on symbols, when it is asked for or cheaper than the closed form
@@ -364,7 +364,7 @@ void check(const Model& model, const Derivation& d, const std::string& name, Sou
 }  // namespace
 
 GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::string& name,
-                           Source source, bool regressor) {
+                           Source source, bool regressor, bool derivatives) {
   check(model, d, name, source);
   const Variables vars = variables(d);
   const Specs S(model, d);
@@ -373,6 +373,12 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
   RegressorFunctions rf;
   if (regressor) rf = regressor_functions(model, d, name, vars);
   specs.insert(specs.end(), rf.specs.begin(), rf.specs.end());
+  // codegen --derivatives: NAME_inverse_dynamics_derivatives, NAME_forward_dynamics_derivatives
+  // (codegen_derivatives.cpp)
+  if (derivatives) {
+    const std::vector<Spec> ds = derivative_functions(model, d, vars);
+    specs.insert(specs.end(), ds.begin(), ds.end());
+  }
   // the files' opening lines and parameter tables
   GeneratedCode code;
   code.name = name;

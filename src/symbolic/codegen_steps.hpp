@@ -32,6 +32,9 @@ struct Spec {
   const char* algorithm = "";
   bool closed_form = false;  // its outputs have their closed form without the closed-form
                              // dynamics of the derivation
+  // the outputs' nodes from the closed forms, where they are not the outputs' values nested
+  // (the derivatives: the closed form of tau differentiated on the graph)
+  std::function<std::vector<int>(FunctionBuilder&)> closed = {};
 };
 
 // NAME_regressor and NAME_base_regressor (codegen --regressor): their specifications, the
@@ -48,5 +51,12 @@ struct RegressorFunctions {
 // with mimic joints.
 RegressorFunctions regressor_functions(const Model& model, const Derivation& d,
                                        const std::string& name, const Variables& vars);
+
+// NAME_inverse_dynamics_derivatives and NAME_forward_dynamics_derivatives (codegen
+// --derivatives, codegen_derivatives.cpp): tau of NAME_inverse_dynamics, from its closed form
+// or the Newton-Euler algorithm on symbols, differentiated on the graph (forward mode), over
+// the variables `all`.
+std::vector<Spec> derivative_functions(const Model& model, const Derivation& d,
+                                       const Variables& vars);
 
 }  // namespace eldyn::symbolic

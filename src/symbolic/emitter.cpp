@@ -96,7 +96,8 @@ int FunctionBuilder::horner(Poly p, size_t from) {
 std::string FunctionBuilder::emit(const std::vector<Output>& outputs, OperationCount& ops) {
   // each output's nested graph (-1 for 0), then the body that stores them
   std::vector<int> roots;
-  for (const Output& o : outputs) roots.push_back(o.value.is_zero() ? -1 : horner(o.value));
+  for (const Output& o : outputs)
+    roots.push_back(o.value.is_zero() || o.targets.empty() ? -1 : horner(o.value));
   return emit(outputs, roots, ops);
 }
 
@@ -142,6 +143,10 @@ std::string FunctionBuilder::emit(const std::vector<Output>& outputs, const std:
   // each output: its temporaries, then its value, copied into its other targets
   for (size_t i = 0; i < outputs.size(); ++i) {
     const Output& o = outputs[i];
+    body_ << o.before;
+    ops.adds += o.before_ops.adds;
+    ops.muls += o.before_ops.muls;
+    if (o.targets.empty()) continue;
     std::string value = "0.0";
     if (roots[i] >= 0) {
       define(roots[i]);

@@ -26,10 +26,14 @@ struct Variable {
   bool trig = false;
 };
 
-/// An output entry: the array element(s) it is stored in and its expression.
+/// An output entry: the array element(s) it is stored in and its expression; `before`, lines
+/// of code written before it (and before the temporaries it needs), of `before_ops`
+/// operations. An output without targets is only its lines.
 struct Output {
   std::vector<std::string> targets;  ///< the first computed, the others copied from it
   GiNaC::ex value;
+  std::string before = {};
+  OperationCount before_ops = {};
 };
 
 /// One generated function: its graph over `vars` (outermost first) and its emitter.

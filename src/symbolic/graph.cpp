@@ -89,6 +89,79 @@ int Graph::sum(int a, int b) {
   return add(std::min(a, b), std::max(a, b));
 }
 
+std::vector<int> Graph::closure(const std::vector<int>& roots) const {
+  // depth first from the roots, then in the order of the nodes (a child is older than its
+  // parents)
+  std::vector<char> seen(nodes_.size(), 0);
+  std::vector<int> stack, out;
+  for (const int r : roots)
+    if (r >= 0) stack.push_back(r);
+  while (!stack.empty()) {
+    const int id = stack.back();
+    stack.pop_back();
+    if (seen[static_cast<size_t>(id)]) continue;
+    seen[static_cast<size_t>(id)] = 1;
+    out.push_back(id);
+    for (const int c : node(id).children) stack.push_back(c);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<int> Graph::derivative(const std::vector<int>& order, const std::vector<int>& roots,
+                                   const std::vector<std::pair<int, int>>& seed) {
+  // D[x]: dx, children before parents; a constant's and an unseeded variable's are 0
+  const int z = zero();
+  std::vector<int> D(nodes_.size(), z);
+  for (const auto& [v, dv] : seed) D[static_cast<size_t>(v)] = dv;
+  for (const int id : order) {
+    const Node nd = node(id);  // a copy: the nodes grow
+    if (nd.kind == Add) {
+      // d(k + sum x) = sum dx
+      int s = z;
+      for (const int c : nd.children) s = sum(s, D[static_cast<size_t>(c)]);
+      D[static_cast<size_t>(id)] = s;
+    } else if (nd.kind == Mul) {
+      // d(k prod x) = k sum_i dx_i prod_{j != i} x_j
+      int s = z;
+      for (size_t i = 0; i < nd.children.size(); ++i) {
+        int t = D[static_cast<size_t>(nd.children[i])];
+        if (t == z) continue;
+        for (size_t j = 0; j < nd.children.size(); ++j)
+          if (j != i) t = product(t, nd.children[j]);
+        s = sum(s, t);
+      }
+      D[static_cast<size_t>(id)] = scale(s, nd.value);
+    }
+  }
+  std::vector<int> out;
+  for (const int r : roots) out.push_back(r < 0 ? z : D[static_cast<size_t>(r)]);
+  return out;
+}
+
+std::vector<int> Graph::substitute(const std::vector<int>& order, const std::vector<int>& roots,
+                                   const std::vector<std::pair<int, int>>& values) {
+  // S[x]: x rebuilt from its children's, children before parents
+  std::vector<int> S(nodes_.size());
+  for (size_t i = 0; i < S.size(); ++i) S[i] = static_cast<int>(i);
+  for (const auto& [v, x] : values) S[static_cast<size_t>(v)] = x;
+  for (const int id : order) {
+    const Node nd = node(id);  // a copy: the nodes grow
+    if (nd.kind != Add && nd.kind != Mul) continue;
+    // unchanged children: the node itself
+    bool same = true;
+    for (const int c : nd.children) same = same && S[static_cast<size_t>(c)] == c;
+    if (same) continue;
+    int r = nd.kind == Add ? constant(nd.value) : constant(1);
+    for (const int c : nd.children)
+      r = nd.kind == Add ? sum(r, S[static_cast<size_t>(c)]) : product(r, S[static_cast<size_t>(c)]);
+    S[static_cast<size_t>(id)] = nd.kind == Add ? r : scale(r, nd.value);
+  }
+  std::vector<int> out;
+  for (const int r : roots) out.push_back(r < 0 ? -1 : S[static_cast<size_t>(r)]);
+  return out;
+}
+
 int Graph::intern(const Node& n) {
   // the key: the kind, then the name or the value (exact, in hex) and the children
   std::string key;

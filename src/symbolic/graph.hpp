@@ -6,6 +6,7 @@
 
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace eldyn::symbolic {
@@ -44,6 +45,18 @@ class Graph {
   int difference(int a, int b) { return sum(a, scale(b, -1)); }
   /// the canonical form of x: the graph's nodes are canonical as built (spatial.hpp's Ring)
   int fold(int x) const { return x; }
+
+  /// The nodes the roots depend on (the roots among them), children before parents.
+  std::vector<int> closure(const std::vector<int>& roots) const;
+  /// Forward-mode differentiation: the derivative of each root along one direction, given by
+  /// `seed` (a variable node and its derivative node; every other variable's is 0), over
+  /// `order` = closure(roots). The results are nodes of this graph, hash-consed like the rest.
+  std::vector<int> derivative(const std::vector<int>& order, const std::vector<int>& roots,
+                              const std::vector<std::pair<int, int>>& seed);
+  /// The roots with the variable nodes of `values` replaced by their nodes (`order` =
+  /// closure(roots)); constants folded and zeros dropped again.
+  std::vector<int> substitute(const std::vector<int>& order, const std::vector<int>& roots,
+                              const std::vector<std::pair<int, int>>& values);
 
   const Node& node(int i) const { return nodes_[static_cast<size_t>(i)]; }
   size_t size() const { return nodes_.size(); }

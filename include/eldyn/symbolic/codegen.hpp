@@ -44,7 +44,8 @@ struct GeneratedCode {
   int n = 0;
   std::string header, source;  ///< NAME.h, NAME.cpp
   /// mass_matrix, coriolis_matrix, gravity, inverse_dynamics, christoffel,
-  /// mass_coriolis_gravity (and regressor, base_regressor)
+  /// mass_coriolis_gravity (and regressor, base_regressor; inverse_dynamics_derivatives,
+  /// forward_dynamics_derivatives)
   std::vector<GeneratedFunction> functions;
   /// With symbolic parameters: the names of p[0], p[1], ... (every function takes p); empty
   /// with the model's numbers folded in.
@@ -81,9 +82,15 @@ enum class Source {
 /// exactly, every parameter group selected, the columns in the order of
 /// identification::base_parameters' `independent`, K in the comment above it); refused for a
 /// model with mimic joints.
+/// `derivatives`: also NAME_inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd), the
+/// n x n dtau/dq and dtau/dqd of NAME_inverse_dynamics' tau, and
+/// NAME_forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, Minv), dqdd/dq, dqdd/dqd
+/// and M^-1 of qdd = M^-1 (tau - b), all row-major: tau from its closed form or the
+/// Newton-Euler algorithm on symbols (the cheaper) differentiated on the graph; with mimic
+/// joints, with respect to the coordinates q.
 /// Throws ArgumentError for a bad name or a derivation of another model.
 ELDYN_API GeneratedCode generate_cpp(const Model& model, const Derivation& d,
                                      const std::string& name, Source source = Source::cheaper,
-                                     bool regressor = false);
+                                     bool regressor = false, bool derivatives = false);
 
 }  // namespace eldyn::symbolic

@@ -1,0 +1,265 @@
+// `eldyn codegen --derivatives` (include/eldyn/symbolic/codegen.hpp): the derivatives of the
+// inverse and forward dynamics. tau of NAME_inverse_dynamics, from its closed form or from the
+// Newton-Euler algorithm on symbols (whichever gives fewer operations, as for every function),
+// is differentiated on the function's graph in forward mode, one direction per coordinate: q_j
+// through s_j and c_j (ds_j = c_j dq_j, dc_j = -s_j dq_j) or itself (prismatic), qd_j itself.
+// Hash-consing shares the derivatives' common subexpressions and drops their zeros. The
+// forward dynamics' function adds M (the composite-rigid-body algorithm or its closed form), its
+// Cholesky factor and qdd = M^-1 (tau - b) as straight-line code, then M^-1 and the products
+// -M^-1 dtau/dq, -M^-1 dtau/dqd on the graph (the zeros of dtau/dq skipped).
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "codegen_steps.hpp"
+#include "recursions.hpp"
+
+namespace eldyn::symbolic {
+
+using GiNaC::ex;
+
+namespace {
+
+constexpr const char* kInverseArgs =
+    "const double* q, const double* qd, const double* qdd, double* dtau_dq, double* dtau_dqd";
+constexpr const char* kForwardArgs =
+    "const double* q, const double* qd, const double* tau, double* dqdd_dq, double* dqdd_dqd, "
+    "double* Minv";
+constexpr const char* kAlgorithm = "the Newton-Euler algorithm, differentiated,";
+
+std::string element(const char* a, size_t k) {
+  return std::string(a) + "[" + std::to_string(k) + "]";
+}
+
+// The nodes of tau's derivatives, dtau_i/dq_j (row-major, i n + j) then dtau_i/dqd_j.
+std::vector<int> tau_derivatives(FunctionBuilder& fb, const Derivation& d,
+                                 const std::vector<int>& tau) {
+  Graph& g = fb.graph();
+  const size_t n = static_cast<size_t>(d.n);
+  const std::vector<int> order = g.closure(tau);
+  std::vector<int> out(2 * n * n);
+  for (size_t j = 0; j < n; ++j) {
+    // the directions: q_j through its sine and cosine (or itself), qd_j
+    std::vector<std::pair<int, int>> dq;
+    if (d.types[j] == JointType::revolute) {
+      const int s = fb.horner(d.s[j]), c = fb.horner(d.c[j]);
+      dq = {{s, c}, {c, g.scale(s, -1)}};
+    } else {
+      dq = {{fb.horner(d.q[j]), g.constant(1)}};
+    }
+    const std::vector<int> a = g.derivative(order, tau, dq);
+    const std::vector<int> b = g.derivative(order, tau, {{fb.horner(d.qd[j]), g.constant(1)}});
+    for (size_t i = 0; i < n; ++i) {
+      out[i * n + j] = a[i];
+      out[n * n + i * n + j] = b[i];
+    }
+  }
+  return out;
+}
+
+// tau's nodes from its closed form (friction included)
+std::vector<int> closed_tau(FunctionBuilder& fb, const Derivation& d) {
+  std::vector<int> tau;
+  for (const ex& t : d.tau) tau.push_back(fb.horner(d.reduce(t)));
+  return tau;
+}
+
+using Terms = std::vector<std::pair<std::string, std::string>>;
+
+// "a0*b0 + a1*b1 + ...", its operations counted
+std::string products(const Terms& terms, OperationCount& ops) {
+  std::string s;
+  for (const auto& [a, b] : terms) {
+    if (!s.empty()) s += " + ";
+    s += a;
+    s += '*';
+    s += b;
+  }
+  ops.muls += terms.size();
+  ops.adds += terms.size() - 1;
+  return s;
+}
+
+// "  lhs = head*r[j];" with head - (the terms' products) for head where there are terms (head
+// a single name or parenthesized); `sqrt`: "  lhs = 1.0 / std::sqrt(head);"
+void line(std::string& s, const std::string& lhs, const std::string& head, const Terms& t,
+          size_t j, bool sqrt, OperationCount& ops) {
+  std::string h = head;
+  if (!t.empty()) {
+    h.insert(0, 1, '(');
+    h += " - (";
+    h += products(t, ops);
+    h += "))";
+    ++ops.adds;
+  }
+  s += "  ";
+  s += lhs;
+  if (sqrt) {
+    s += " = 1.0 / std::sqrt(";
+    s += h;
+    s += ");\n";
+    ops.muls += 2;
+    return;
+  }
+  s += " = ";
+  s += h;
+  s += "*r[";
+  s += std::to_string(j);
+  s += "];\n";
+  ++ops.muls;
+}
+
+// The straight-line code of M = L L^T (M's lower triangle in M[i n + j], L's in L, r_j =
+// 1 / L_jj) and of qdd = M^-1 (tau - b) by the two triangular solves; a division and a square
+// root counted as a multiplication each.
+std::string cholesky_and_solve(size_t n, OperationCount& ops) {
+  const auto at = [n](const char* a, size_t i, size_t j) { return element(a, i * n + j); };
+  std::string s = "  // M = L L^T (Cholesky; r_j = 1 / L_jj), qdd = M^-1 (tau - b)\n";
+  for (size_t j = 0; j < n; ++j) {
+    // r_j, then column j below the diagonal
+    Terms t;
+    for (size_t k = 0; k < j; ++k) t.push_back({at("L", j, k), at("L", j, k)});
+    line(s, element("r", j), at("M", j, j), t, j, true, ops);
+    for (size_t i = j + 1; i < n; ++i) {
+      Terms u;
+      for (size_t k = 0; k < j; ++k) u.push_back({at("L", i, k), at("L", j, k)});
+      line(s, at("L", i, j), at("M", i, j), u, j, false, ops);
+    }
+  }
+  // L y = tau - b, then L^T qdd = y (y in qdd)
+  for (size_t i = 0; i < n; ++i) {
+    Terms t;
+    for (size_t k = 0; k < i; ++k) t.push_back({at("L", i, k), element("qdd", k)});
+    const std::string k = std::to_string(i);
+    line(s, element("qdd", i), "(tau[" + k + "] - b[" + k + "])", t, i, false, ops);
+    ++ops.adds;
+  }
+  for (size_t i = n; i-- > 0;) {
+    Terms t;
+    for (size_t k = i + 1; k < n; ++k) t.push_back({at("L", k, i), element("qdd", k)});
+    line(s, element("qdd", i), element("qdd", i), t, i, false, ops);
+  }
+  return s;
+}
+
+// M^-1 = W^T W with W = L^-1 (W_ii = r_i, W_ij = -r_i sum_{j <= k < i} L_ik W_kj), as nodes
+// over the variables L[i n + j] and r[i]: Minv[i][j].
+std::vector<std::vector<int>> inverse_nodes(Graph& g, size_t n) {
+  const auto var = [&](const char* a, size_t k) { return g.variable(element(a, k)); };
+  std::vector<std::vector<int>> W(n, std::vector<int>(n, g.zero())), Mi = W;
+  for (size_t j = 0; j < n; ++j) {
+    W[j][j] = var("r", j);
+    for (size_t i = j + 1; i < n; ++i) {
+      int s = g.zero();
+      for (size_t k = j; k < i; ++k) s = g.sum(s, g.product(var("L", i * n + k), W[k][j]));
+      W[i][j] = g.scale(g.product(s, var("r", i)), -1);
+    }
+  }
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i; j < n; ++j) {
+      int s = g.zero();
+      for (size_t k = j; k < n; ++k) s = g.sum(s, g.product(W[k][i], W[k][j]));
+      Mi[i][j] = Mi[j][i] = s;
+    }
+  return Mi;
+}
+
+// The forward dynamics' nodes over the graph of tau (`tau`) and M (`M`): M's lower triangle
+// and b = tau at qdd = 0 (into the local arrays M, b), M^-1's upper triangle (Minv), then
+// -M^-1 dtau/dq and -M^-1 dtau/dqd (row-major), dtau at the qdd that the code solves for.
+std::vector<int> forward_roots(FunctionBuilder& fb, const Derivation& d,
+                               const std::vector<int>& tau, const NodeMatrix& M) {
+  Graph& g = fb.graph();
+  const size_t n = static_cast<size_t>(d.n);
+  std::vector<int> roots;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j <= i; ++j) roots.push_back(M[i][j]);
+  // b: qdd = 0 in tau
+  std::vector<std::pair<int, int>> rest;
+  for (size_t i = 0; i < n; ++i) rest.push_back({fb.horner(d.qdd[i]), g.zero()});
+  const std::vector<int> b = g.substitute(g.closure(tau), tau, rest);
+  roots.insert(roots.end(), b.begin(), b.end());
+  const std::vector<std::vector<int>> Mi = inverse_nodes(g, n);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i; j < n; ++j) roots.push_back(Mi[i][j]);
+  // -M^-1 D for D = dtau/dq, dtau/dqd
+  const std::vector<int> D = tau_derivatives(fb, d, tau);
+  for (size_t m = 0; m < 2; ++m)
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < n; ++j) {
+        int s = g.zero();
+        for (size_t k = 0; k < n; ++k) s = g.sum(s, g.product(Mi[i][k], D[m * n * n + k * n + j]));
+        roots.push_back(g.scale(s, -1));
+      }
+  return roots;
+}
+
+// The outputs of forward_roots: the local arrays first (declared before them), the Cholesky
+// factor and qdd before M^-1.
+std::vector<Output> forward_outputs(size_t n) {
+  const std::string nn = std::to_string(n * n), n1 = std::to_string(n);
+  std::vector<Output> out;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j <= i; ++j) out.push_back({{element("M", i * n + j)}, ex(0)});
+  out[0].before = "  double M[" + nn + "], L[" + nn + "], b[" + n1 + "], r[" + n1 + "], qdd[" +
+                  n1 + "];\n  // M (lower triangle) and b = tau(q, qd, 0)\n";
+  for (size_t i = 0; i < n; ++i) out.push_back({{element("b", i)}, ex(0)});
+  const size_t first = out.size();
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i; j < n; ++j) {
+      Output o{{element("Minv", i * n + j)}, ex(0)};
+      if (j != i) o.targets.push_back(element("Minv", j * n + i));
+      out.push_back(o);
+    }
+  out[first].before = cholesky_and_solve(n, out[first].before_ops) +
+                      "  // M^-1 = L^-T L^-1, then -M^-1 dtau/dq and -M^-1 dtau/dqd at qdd\n";
+  for (const char* a : {"dqdd_dq", "dqdd_dqd"})
+    for (size_t k = 0; k < n * n; ++k) out.push_back({{element(a, k)}, ex(0)});
+  return out;
+}
+
+}  // namespace
+
+std::vector<Spec> derivative_functions(const Model& model, const Derivation& d,
+                                       const Variables& vars) {
+  const size_t n = static_cast<size_t>(d.n);
+  const Model* m = &model;
+  const Derivation* dp = &d;
+  std::vector<Spec> specs;
+  // dtau/dq, dtau/dqd
+  std::vector<Output> inverse;
+  for (const char* a : {"dtau_dq", "dtau_dqd"})
+    for (size_t k = 0; k < n * n; ++k) inverse.push_back({{element(a, k)}, ex(0)});
+  Spec inv{"inverse_dynamics_derivatives", kInverseArgs,
+           "dtau/dq and dtau/dqd of tau(q, qd, qdd) of the inverse dynamics above, n x n "
+           "row-major (dtau_dq[i n + j] = dtau_i/dq_j):\n// friction and rotor inertia as "
+           "there, the viscous b_i on dtau_dqd's diagonal, the Coulomb term's derivative 0 "
+           "(exact for qd_i != 0)",
+           &vars.all, inverse};
+  inv.recursive = [m, dp](FunctionBuilder& b) {
+    return tau_derivatives(b, *dp, rnea_tau(b, *m, *dp));
+  };
+  inv.closed = [dp](FunctionBuilder& b) { return tau_derivatives(b, *dp, closed_tau(b, *dp)); };
+  inv.algorithm = kAlgorithm;
+  specs.push_back(inv);
+  // dqdd/dq, dqdd/dqd, M^-1
+  Spec fwd{"forward_dynamics_derivatives", kForwardArgs,
+           "qdd = M^-1 (tau - b(q, qd)) and its derivatives, n x n row-major: dqdd_dq = -M^-1 "
+           "dtau/dq and dqdd_dqd = -M^-1 dtau/dqd\n// (dtau as above, at that qdd) and Minv = "
+           "M^-1 = dqdd/dtau; from the Cholesky factor of M (M positive definite, else NaN)",
+           &vars.all, forward_outputs(n)};
+  fwd.recursive = [m, dp](FunctionBuilder& b) {
+    return forward_roots(b, *dp, rnea_tau(b, *m, *dp), crba_mass_matrix(b, *m, *dp));
+  };
+  fwd.closed = [dp](FunctionBuilder& b) {
+    NodeMatrix M(dp->M.size());
+    for (size_t i = 0; i < M.size(); ++i)
+      for (const ex& e : dp->M[i]) M[i].push_back(b.horner(e));
+    return forward_roots(b, *dp, closed_tau(b, *dp), M);
+  };
+  fwd.algorithm = "CRBA, the Newton-Euler algorithm differentiated and M's Cholesky factor,";
+  specs.push_back(fwd);
+  return specs;
+}
+
+}  // namespace eldyn::symbolic
