@@ -25,7 +25,7 @@ constexpr const char* kInverseArgs =
 constexpr const char* kForwardArgs =
     "const double* q, const double* qd, const double* tau, double* dqdd_dq, double* dqdd_dqd, "
     "double* Minv";
-constexpr const char* kAlgorithm = "the Newton-Euler algorithm, differentiated,";
+constexpr const char* kAlgorithm = "the derivative recursion";
 
 std::string element(const char* a, size_t k) {
   return std::string(a) + "[" + std::to_string(k) + "]";
@@ -164,26 +164,38 @@ std::vector<std::vector<int>> inverse_nodes(Graph& g, size_t n) {
   return Mi;
 }
 
-// The forward dynamics' nodes over the graph of tau (`tau`) and M (`M`): M's lower triangle
-// and b = tau at qdd = 0 (into the local arrays M, b), M^-1's upper triangle (Minv), then
-// -M^-1 dtau/dq and -M^-1 dtau/dqd (row-major), dtau at the qdd that the code solves for.
-std::vector<int> forward_roots(FunctionBuilder& fb, const Derivation& d,
-                               const std::vector<int>& tau, const NodeMatrix& M) {
+// tau at qdd = 0 (b = C qd + g + tau_f) from tau's nodes
+std::vector<int> bias(FunctionBuilder& fb, const Derivation& d, const std::vector<int>& tau) {
   Graph& g = fb.graph();
-  const size_t n = static_cast<size_t>(d.n);
+  std::vector<std::pair<int, int>> rest;
+  for (const GiNaC::symbol& a : d.qdd) rest.push_back({fb.horner(a), g.zero()});
+  return g.substitute(g.closure(tau), tau, rest);
+}
+
+// the nodes of the derivative recursion, dtau/dq then dtau/dqd, row-major
+std::vector<int> recursive_derivatives(FunctionBuilder& fb, const Model& model,
+                                       const Derivation& d) {
+  const TauDerivatives D = rnea_derivatives_recursive(fb, model, d);
+  std::vector<int> out;
+  for (const NodeMatrix* X : {&D.dq, &D.dqd})
+    for (const std::vector<int>& row : *X) out.insert(out.end(), row.begin(), row.end());
+  return out;
+}
+
+// The forward dynamics' nodes from M, b = tau(q, qd, 0) and D = dtau/dq, dtau/dqd (at the
+// qdd the code solves for): M's lower triangle and b (into the local arrays M, b), M^-1's
+// upper triangle (Minv), then -M^-1 dtau/dq and -M^-1 dtau/dqd (row-major).
+std::vector<int> forward_roots(Graph& g, const NodeMatrix& M, const std::vector<int>& b,
+                               const std::vector<int>& D) {
+  const size_t n = M.size();
   std::vector<int> roots;
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j <= i; ++j) roots.push_back(M[i][j]);
-  // b: qdd = 0 in tau
-  std::vector<std::pair<int, int>> rest;
-  for (size_t i = 0; i < n; ++i) rest.push_back({fb.horner(d.qdd[i]), g.zero()});
-  const std::vector<int> b = g.substitute(g.closure(tau), tau, rest);
   roots.insert(roots.end(), b.begin(), b.end());
   const std::vector<std::vector<int>> Mi = inverse_nodes(g, n);
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i; j < n; ++j) roots.push_back(Mi[i][j]);
   // -M^-1 D for D = dtau/dq, dtau/dqd
-  const std::vector<int> D = tau_derivatives(fb, d, tau);
   for (size_t m = 0; m < 2; ++m)
     for (size_t i = 0; i < n; ++i)
       for (size_t j = 0; j < n; ++j) {
@@ -236,9 +248,7 @@ std::vector<Spec> derivative_functions(const Model& model, const Derivation& d,
            "there, the viscous b_i on dtau_dqd's diagonal, the Coulomb term's derivative 0 "
            "(exact for qd_i != 0)",
            &vars.all, inverse};
-  inv.recursive = [m, dp](FunctionBuilder& b) {
-    return tau_derivatives(b, *dp, rnea_tau(b, *m, *dp));
-  };
+  inv.recursive = [m, dp](FunctionBuilder& b) { return recursive_derivatives(b, *m, *dp); };
   inv.closed = [dp](FunctionBuilder& b) { return tau_derivatives(b, *dp, closed_tau(b, *dp)); };
   inv.algorithm = kAlgorithm;
   specs.push_back(inv);
@@ -249,15 +259,18 @@ std::vector<Spec> derivative_functions(const Model& model, const Derivation& d,
            "M^-1 = dqdd/dtau; from the Cholesky factor of M (M positive definite, else NaN)",
            &vars.all, forward_outputs(n)};
   fwd.recursive = [m, dp](FunctionBuilder& b) {
-    return forward_roots(b, *dp, rnea_tau(b, *m, *dp), crba_mass_matrix(b, *m, *dp));
+    const NodeMatrix M = crba_mass_matrix(b, *m, *dp);
+    const std::vector<int> bs = bias(b, *dp, rnea_tau(b, *m, *dp));
+    return forward_roots(b.graph(), M, bs, recursive_derivatives(b, *m, *dp));
   };
   fwd.closed = [dp](FunctionBuilder& b) {
     NodeMatrix M(dp->M.size());
     for (size_t i = 0; i < M.size(); ++i)
       for (const ex& e : dp->M[i]) M[i].push_back(b.horner(e));
-    return forward_roots(b, *dp, closed_tau(b, *dp), M);
+    const std::vector<int> tau = closed_tau(b, *dp);
+    return forward_roots(b.graph(), M, bias(b, *dp, tau), tau_derivatives(b, *dp, tau));
   };
-  fwd.algorithm = "CRBA, the Newton-Euler algorithm differentiated and M's Cholesky factor,";
+  fwd.algorithm = "CRBA, the Newton-Euler algorithm, the derivative recursion";
   specs.push_back(fwd);
   return specs;
 }

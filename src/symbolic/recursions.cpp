@@ -190,6 +190,109 @@ NodeMatrix coriolis_matrix_recursive(FunctionBuilder& fb, const Model& model, co
   return C;
 }
 
+namespace {
+
+// What the derivative recursion adds to Algorithm 1's forward pass, per body: the spatial
+// acceleration a_i = X_i a_p + S_i qdd_i + v_i x S_i qd_i (a_0 = (0, -g0)), alpha_i = S_i x
+// X_i a_p + Sdot_i x X_i v_p (psi_i = S_i x X_i v_p = -Sdot_i) and the body's net force F_i =
+// I_i a_i + v_i x* I_i v_i (summed into the subtree's on the way back).
+struct DerivativeForward {
+  std::vector<Motion3> a, alpha;
+  std::vector<Force3> F;
+};
+
+void derivative_forward(FunctionBuilder& fb, const GA& A, const Model& model,
+                        const Derivation& d, const Bodies<int>& B, const V& O,
+                        const CoriolisForward& c, DerivativeForward& s) {
+  const Spatial X{A};
+  Motion3 base{O, O};
+  for (int r = 0; r < 3; ++r) base.u[static_cast<size_t>(r)] = fb.horner(-d.gravity[r]);
+  for (size_t i = 0; i < s.a.size(); ++i) {
+    const int parent = model.parent(static_cast<int>(i));
+    const size_t p = static_cast<size_t>(parent);
+    const Motion3 ap = X.down(parent < 0 ? base : s.a[p], B.R[i], B.P[i]);
+    const Motion3 vp = parent < 0 ? Motion3{O, O} : X.down(c.v[p], B.R[i], B.P[i]);
+    const Motion3 Si = joint_motion(d, B, i, O);
+    // alpha = S x a_p + Sdot x v_p; a = a_p + S qdd + Sdot qd
+    const Motion3 t = X.cross(Si, ap), u = X.cross(c.Sdot[i], vp);
+    s.alpha[i] = {A.vadd(t.w, u.w), A.vadd(t.u, u.u)};
+    const int qdd = fb.horner(d.qdd[i]), qd = fb.horner(d.qd[i]);
+    s.a[i] = {A.vadd(ap.w, A.vadd(A.scaled(Si.w, qdd), A.scaled(c.Sdot[i].w, qd))),
+              A.vadd(ap.u, A.vadd(A.scaled(Si.u, qdd), A.scaled(c.Sdot[i].u, qd)))};
+    s.F[i] = X.sum(X.apply(B.I[i], s.a[i]), X.cross(c.v[i], c.hC[i]));
+  }
+}
+
+// -x
+Force3 negated(const GA& A, const Force3& f) {
+  const V O{A.g.zero(), A.g.zero(), A.g.zero()};
+  return {A.minus(O, f.n), A.minus(O, f.f)};
+}
+
+}  // namespace
+
+// Leaves to root as Algorithm 1 (F1, F2 = IC_j S_j, F3 = 1/2 w_j carried to every ancestor
+// i: dtau/dqd = 2 C + dtau_f/dqd), with the subtree's net force F_j and G_j = S_j x* F_j - IC_j
+// alpha_j + ICdot_j Sdot_j + Sdot_j x* hC_j carried too: dtau_j/dq_i = 2 Sdot_i . F3 - alpha_i
+// . F2 (i = j or an ancestor), dtau_i/dq_j = S_i . G (i a strict ancestor).
+TauDerivatives rnea_derivatives_recursive(FunctionBuilder& fb, const Model& model,
+                                          const Derivation& d) {
+  Graph& g = fb.graph();
+  const GA A{g};
+  const size_t n = static_cast<size_t>(d.n);
+  const Bodies<int> B = graph_bodies(fb, d);
+  const int zero = g.constant(0);
+  const V O{zero, zero, zero};
+  const Spatial X{A};
+  const std::vector<Inertia> IC = composite_inertias(A, model, B);
+  CoriolisForward s{std::vector<Motion3>(n), std::vector<Motion3>(n), std::vector<Inertia>(n),
+                    std::vector<Force3>(n)};
+  coriolis_forward(fb, A, model, d, B, O, s);
+  DerivativeForward t{std::vector<Motion3>(n), std::vector<Motion3>(n), std::vector<Force3>(n)};
+  derivative_forward(fb, A, model, d, B, O, s, t);
+  TauDerivatives D{NodeMatrix(n, std::vector<int>(n, zero)), NodeMatrix(n, std::vector<int>(n, zero))};
+  const auto entries = [&](size_t j, size_t i, const Force3& F1, const Force3& F2, const Force3& F3) {
+    // row j against i = j or an ancestor of j
+    D.dq[j][i] = g.difference(g.scale(X.dot(s.Sdot[i], F3), 2), X.dot(t.alpha[i], F2));
+    D.dqd[j][i] = g.scale(g.sum(X.dot(s.Sdot[i], F2), X.dot(joint_motion(d, B, i, O), F3)), 2);
+    if (i != j) D.dqd[i][j] = g.scale(X.dot(joint_motion(d, B, i, O), F1), 2);
+  };
+  for (size_t j = n; j-- > 0;) {
+    const Motion3 Sj = joint_motion(d, B, j, O);
+    // a = 1/2 dIC_j/dt S_j, b = 1/2 S_j x* hC_j; F1, F2, F3 and G
+    const Force3 Ah = X.apply(s.ICdot[j], Sj), Bh = X.cross(Sj, s.hC[j]);
+    const Force3 a{half(g, Ah.n), half(g, Ah.f)}, b{half(g, Bh.n), half(g, Bh.f)};
+    Force3 F1 = X.sum(X.sum(X.apply(IC[j], s.Sdot[j]), a), b), F2 = X.apply(IC[j], Sj),
+           F3{A.minus(a.n, b.n), A.minus(a.f, b.f)};
+    Force3 G = X.sum(X.sum(X.cross(Sj, t.F[j]), negated(A, X.apply(IC[j], t.alpha[j]))),
+                     X.sum(X.apply(s.ICdot[j], s.Sdot[j]), X.cross(s.Sdot[j], s.hC[j])));
+    entries(j, j, F1, F2, F3);
+    for (int c = static_cast<int>(j); model.parent(c) >= 0; c = model.parent(c)) {
+      const size_t cu = static_cast<size_t>(c), i = static_cast<size_t>(model.parent(c));
+      F1 = X.up(F1, B.R[cu], B.P[cu]);
+      F2 = X.up(F2, B.R[cu], B.P[cu]);
+      F3 = X.up(F3, B.R[cu], B.P[cu]);
+      G = X.up(G, B.R[cu], B.P[cu]);
+      entries(j, i, F1, F2, F3);
+      D.dq[i][j] = X.dot(joint_motion(d, B, i, O), G);
+    }
+    // dIC_p/dt += dIC_j/dt, hC_p += hC_j, F_p += F_j
+    const int parent = model.parent(static_cast<int>(j));
+    if (parent < 0) continue;
+    const size_t p = static_cast<size_t>(parent);
+    add_to_parent(A, s.ICdot[p], s.ICdot[j], B.R[j], B.P[j]);
+    s.hC[p] = X.sum(s.hC[p], X.up(s.hC[j], B.R[j], B.P[j]));
+    t.F[p] = X.sum(t.F[p], X.up(t.F[j], B.R[j], B.P[j]));
+  }
+  // the friction's dtau_f/dqd
+  for (size_t i = 0; i < n; ++i)
+    for (size_t k = 0; k < n; ++k) {
+      const ex df = d.reduce(d.tau_f[i].diff(d.qd[k]));
+      if (!df.is_zero()) D.dqd[i][k] = g.sum(D.dqd[i][k], fb.horner(df));
+    }
+  return D;
+}
+
 // For every body k, in k's axes: its ancestors' axes S_m (carried down the tree, S_m in k =
 // X_k S_m in k's parent), F = IC_k S_k and per ancestor G_m = IC_k S_m, T_m = S_m x S_k, P_m =
 // S_m x* F; for ancestors i = chain[a], j = chain[b], a <= b: Y = T_a . G_b + T_b . G_a, Q =

@@ -23,6 +23,17 @@ NodeMatrix crba_mass_matrix(FunctionBuilder& fb, const Model& model, const Deriv
 /// body coordinates: the nodes C[k][j].
 NodeMatrix coriolis_matrix_recursive(FunctionBuilder& fb, const Model& model, const Derivation& d);
 
+/// dtau/dq and dtau/dqd as nodes dq[i][j] = dtau_i/dq_j, dqd[i][j] = dtau_i/dqd_j.
+struct TauDerivatives {
+  NodeMatrix dq, dqd;
+};
+
+/// dtau/dq and dtau/dqd of rnea_tau's tau by the derivative recursion
+/// (include/eldyn/recursive/derivatives.hpp's equations) in body axes, on Algorithm 1's
+/// quantities (dtau/dqd = 2 C + dtau_f/dqd); rotor inertia and friction as rnea_tau's.
+TauDerivatives rnea_derivatives_recursive(FunctionBuilder& fb, const Model& model,
+                                          const Derivation& d);
+
 /// The Christoffel symbols by Echeandia & Wensing's Algorithm 2 (the numeric one is
 /// src/recursive/christoffel.cpp): the nodes c[i][j][k] = c_ijk.
 std::vector<NodeMatrix> christoffel_recursive(FunctionBuilder& fb, const Model& model,
