@@ -172,21 +172,55 @@ std::vector<int> bias(FunctionBuilder& fb, const Derivation& d, const std::vecto
   return g.substitute(g.closure(tau), tau, rest);
 }
 
-// the nodes of the derivative recursion, dtau/dq then dtau/dqd, row-major
+// the nodes of the derivative recursion, dtau/dq then dtau/dqd, row-major, and (`tau`) tau
 std::vector<int> recursive_derivatives(FunctionBuilder& fb, const Model& model,
-                                       const Derivation& d) {
+                                       const Derivation& d, std::vector<int>* tau = nullptr) {
   const TauDerivatives D = rnea_derivatives_recursive(fb, model, d);
   std::vector<int> out;
   for (const NodeMatrix* X : {&D.dq, &D.dqd})
     for (const std::vector<int>& row : *X) out.insert(out.end(), row.begin(), row.end());
+  if (tau) *tau = D.tau;
+  return out;
+}
+
+// The order in which the recursion makes the entries of dtau/dq and dtau/dqd (k = m n^2 + i n
+// + j, m = 0 for dtau_i/dq_j, 1 for dtau_i/dqd_j), emitted so that the values of one chain
+// are used while they are fresh: for each body j, leaves to root, its pairs with itself and
+// each ancestor i (row j, column j); then the entries of no pair (0 on a branching tree).
+std::vector<size_t> entry_order(const Model& model) {
+  const size_t n = static_cast<size_t>(model.n());
+  std::vector<size_t> order;
+  std::vector<char> placed(2 * n * n, 0);
+  const auto place = [&](size_t r, size_t c) {
+    for (size_t m = 0; m < 2; ++m) {
+      const size_t k = m * n * n + r * n + c;
+      if (!placed[k]) order.push_back(k);
+      placed[k] = 1;
+    }
+  };
+  for (size_t j = n; j-- > 0;)
+    for (int i = static_cast<int>(j); i >= 0; i = model.parent(i)) {
+      place(j, static_cast<size_t>(i));
+      place(static_cast<size_t>(i), j);
+    }
+  for (size_t k = 0; k < 2 * n * n; ++k)
+    if (!placed[k]) order.push_back(k);
+  return order;
+}
+
+// the roots in `order`
+std::vector<int> ordered(const std::vector<int>& roots, const std::vector<size_t>& order) {
+  std::vector<int> out;
+  for (const size_t k : order) out.push_back(roots[k]);
   return out;
 }
 
 // The forward dynamics' nodes from M, b = tau(q, qd, 0) and D = dtau/dq, dtau/dqd (at the
 // qdd the code solves for): M's lower triangle and b (into the local arrays M, b), M^-1's
-// upper triangle (Minv), then -M^-1 dtau/dq and -M^-1 dtau/dqd (row-major).
+// upper triangle (Minv), D in `order` (into the local array D), then -M^-1 dtau/dq and -M^-1
+// dtau/dqd (row-major) over D's entries, its zeros skipped.
 std::vector<int> forward_roots(Graph& g, const NodeMatrix& M, const std::vector<int>& b,
-                               const std::vector<int>& D) {
+                               const std::vector<int>& D, const std::vector<size_t>& order) {
   const size_t n = M.size();
   std::vector<int> roots;
   for (size_t i = 0; i < n; ++i)
@@ -195,12 +229,18 @@ std::vector<int> forward_roots(Graph& g, const NodeMatrix& M, const std::vector<
   const std::vector<std::vector<int>> Mi = inverse_nodes(g, n);
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i; j < n; ++j) roots.push_back(Mi[i][j]);
+  const std::vector<int> Do = ordered(D, order);
+  roots.insert(roots.end(), Do.begin(), Do.end());
   // -M^-1 D for D = dtau/dq, dtau/dqd
   for (size_t m = 0; m < 2; ++m)
     for (size_t i = 0; i < n; ++i)
       for (size_t j = 0; j < n; ++j) {
         int s = g.zero();
-        for (size_t k = 0; k < n; ++k) s = g.sum(s, g.product(Mi[i][k], D[m * n * n + k * n + j]));
+        for (size_t k = 0; k < n; ++k) {
+          const size_t e = m * n * n + k * n + j;
+          if (g.node(D[e]).kind != Graph::Const || g.node(D[e]).value != 0)
+            s = g.sum(s, g.product(Mi[i][k], g.variable(element("D", e))));
+        }
         roots.push_back(g.scale(s, -1));
       }
   return roots;
@@ -208,13 +248,14 @@ std::vector<int> forward_roots(Graph& g, const NodeMatrix& M, const std::vector<
 
 // The outputs of forward_roots: the local arrays first (declared before them), the Cholesky
 // factor and qdd before M^-1.
-std::vector<Output> forward_outputs(size_t n) {
+std::vector<Output> forward_outputs(size_t n, const std::vector<size_t>& order) {
   const std::string nn = std::to_string(n * n), n1 = std::to_string(n);
   std::vector<Output> out;
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j <= i; ++j) out.push_back({{element("M", i * n + j)}, ex(0)});
   out[0].before = "  double M[" + nn + "], L[" + nn + "], b[" + n1 + "], r[" + n1 + "], qdd[" +
-                  n1 + "];\n  // M (lower triangle) and b = tau(q, qd, 0)\n";
+                  n1 + "], D[" + std::to_string(2 * n * n) +
+                  "];\n  // M (lower triangle) and b = tau(q, qd, 0)\n";
   for (size_t i = 0; i < n; ++i) out.push_back({{element("b", i)}, ex(0)});
   const size_t first = out.size();
   for (size_t i = 0; i < n; ++i)
@@ -223,8 +264,10 @@ std::vector<Output> forward_outputs(size_t n) {
       if (j != i) o.targets.push_back(element("Minv", j * n + i));
       out.push_back(o);
     }
-  out[first].before = cholesky_and_solve(n, out[first].before_ops) +
-                      "  // M^-1 = L^-T L^-1, then -M^-1 dtau/dq and -M^-1 dtau/dqd at qdd\n";
+  out[first].before = cholesky_and_solve(n, out[first].before_ops) + "  // M^-1 = L^-T L^-1\n";
+  for (const size_t k : order) out.push_back({{element("D", k)}, ex(0)});
+  out[first + n * (n + 1) / 2].before =
+      "  // D = dtau/dq, dtau/dqd at qdd; -M^-1 dtau/dq, -M^-1 dtau/dqd\n";
   for (const char* a : {"dqdd_dq", "dqdd_dqd"})
     for (size_t k = 0; k < n * n; ++k) out.push_back({{element(a, k)}, ex(0)});
   return out;
@@ -237,19 +280,24 @@ std::vector<Spec> derivative_functions(const Model& model, const Derivation& d,
   const size_t n = static_cast<size_t>(d.n);
   const Model* m = &model;
   const Derivation* dp = &d;
+  const std::vector<size_t> order = entry_order(model);
   std::vector<Spec> specs;
-  // dtau/dq, dtau/dqd
+  // dtau/dq, dtau/dqd, in the recursion's order
   std::vector<Output> inverse;
-  for (const char* a : {"dtau_dq", "dtau_dqd"})
-    for (size_t k = 0; k < n * n; ++k) inverse.push_back({{element(a, k)}, ex(0)});
+  for (const size_t k : order)
+    inverse.push_back({{element(k < n * n ? "dtau_dq" : "dtau_dqd", k % (n * n))}, ex(0)});
   Spec inv{"inverse_dynamics_derivatives", kInverseArgs,
            "dtau/dq and dtau/dqd of tau(q, qd, qdd) of the inverse dynamics above, n x n "
            "row-major (dtau_dq[i n + j] = dtau_i/dq_j):\n// friction and rotor inertia as "
            "there, the viscous b_i on dtau_dqd's diagonal, the Coulomb term's derivative 0 "
            "(exact for qd_i != 0)",
            &vars.all, inverse};
-  inv.recursive = [m, dp](FunctionBuilder& b) { return recursive_derivatives(b, *m, *dp); };
-  inv.closed = [dp](FunctionBuilder& b) { return tau_derivatives(b, *dp, closed_tau(b, *dp)); };
+  inv.recursive = [m, dp, order](FunctionBuilder& b) {
+    return ordered(recursive_derivatives(b, *m, *dp), order);
+  };
+  inv.closed = [dp, order](FunctionBuilder& b) {
+    return ordered(tau_derivatives(b, *dp, closed_tau(b, *dp)), order);
+  };
   inv.algorithm = kAlgorithm;
   specs.push_back(inv);
   // dqdd/dq, dqdd/dqd, M^-1
@@ -257,18 +305,20 @@ std::vector<Spec> derivative_functions(const Model& model, const Derivation& d,
            "qdd = M^-1 (tau - b(q, qd)) and its derivatives, n x n row-major: dqdd_dq = -M^-1 "
            "dtau/dq and dqdd_dqd = -M^-1 dtau/dqd\n// (dtau as above, at that qdd) and Minv = "
            "M^-1 = dqdd/dtau; from the Cholesky factor of M (M positive definite, else NaN)",
-           &vars.all, forward_outputs(n)};
-  fwd.recursive = [m, dp](FunctionBuilder& b) {
+           &vars.all, forward_outputs(n, order)};
+  fwd.recursive = [m, dp, order](FunctionBuilder& b) {
+    // M shares the composites and F2's chain; b = tau(q, qd, 0) the recursion's spatial forces
     const NodeMatrix M = crba_mass_matrix(b, *m, *dp);
-    const std::vector<int> bs = bias(b, *dp, rnea_tau(b, *m, *dp));
-    return forward_roots(b.graph(), M, bs, recursive_derivatives(b, *m, *dp));
+    std::vector<int> tau;
+    const std::vector<int> D = recursive_derivatives(b, *m, *dp, &tau);
+    return forward_roots(b.graph(), M, bias(b, *dp, tau), D, order);
   };
-  fwd.closed = [dp](FunctionBuilder& b) {
+  fwd.closed = [dp, order](FunctionBuilder& b) {
     NodeMatrix M(dp->M.size());
     for (size_t i = 0; i < M.size(); ++i)
       for (const ex& e : dp->M[i]) M[i].push_back(b.horner(e));
     const std::vector<int> tau = closed_tau(b, *dp);
-    return forward_roots(b.graph(), M, bias(b, *dp, tau), tau_derivatives(b, *dp, tau));
+    return forward_roots(b.graph(), M, bias(b, *dp, tau), tau_derivatives(b, *dp, tau), order);
   };
   fwd.algorithm = "CRBA, the Newton-Euler algorithm, the derivative recursion";
   specs.push_back(fwd);

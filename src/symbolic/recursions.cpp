@@ -250,30 +250,41 @@ TauDerivatives rnea_derivatives_recursive(FunctionBuilder& fb, const Model& mode
   coriolis_forward(fb, A, model, d, B, O, s);
   DerivativeForward t{std::vector<Motion3>(n), std::vector<Motion3>(n), std::vector<Force3>(n)};
   derivative_forward(fb, A, model, d, B, O, s, t);
-  TauDerivatives D{NodeMatrix(n, std::vector<int>(n, zero)), NodeMatrix(n, std::vector<int>(n, zero))};
-  const auto entries = [&](size_t j, size_t i, const Force3& F1, const Force3& F2, const Force3& F3) {
-    // row j against i = j or an ancestor of j
-    D.dq[j][i] = g.difference(g.scale(X.dot(s.Sdot[i], F3), 2), X.dot(t.alpha[i], F2));
-    D.dqd[j][i] = g.scale(g.sum(X.dot(s.Sdot[i], F2), X.dot(joint_motion(d, B, i, O), F3)), 2);
-    if (i != j) D.dqd[i][j] = g.scale(X.dot(joint_motion(d, B, i, O), F1), 2);
+  TauDerivatives D{NodeMatrix(n, std::vector<int>(n, zero)),
+                   NodeMatrix(n, std::vector<int>(n, zero)), std::vector<int>(n, zero)};
+  // 2 Sdot_i
+  std::vector<Motion3> Sdot2(n);
+  for (size_t i = 0; i < n; ++i)
+    Sdot2[i] = {A.scaled(s.Sdot[i].w, g.constant(2)), A.scaled(s.Sdot[i].u, g.constant(2))};
+  const auto entries = [&](size_t j, size_t i, const Force3& F1, const Force3& F2,
+                           const Force3& w) {
+    // row j against i = j or an ancestor of j; column j against a strict ancestor i
+    const Motion3 Si = joint_motion(d, B, i, O);
+    D.dq[j][i] = g.difference(X.dot(s.Sdot[i], w), X.dot(t.alpha[i], F2));
+    D.dqd[j][i] = g.sum(X.dot(Sdot2[i], F2), X.dot(Si, w));
+    if (i != j) D.dqd[i][j] = X.dot(Si, F1);
   };
   for (size_t j = n; j-- > 0;) {
     const Motion3 Sj = joint_motion(d, B, j, O);
-    // a = 1/2 dIC_j/dt S_j, b = 1/2 S_j x* hC_j; F1, F2, F3 and G
+    // F1 = IC 2 Sdot + Ah + Bh, F2 = IC S, w = Ah - Bh (Ah = dIC/dt S, Bh = S x* hC), G
     const Force3 Ah = X.apply(s.ICdot[j], Sj), Bh = X.cross(Sj, s.hC[j]);
-    const Force3 a{half(g, Ah.n), half(g, Ah.f)}, b{half(g, Bh.n), half(g, Bh.f)};
-    Force3 F1 = X.sum(X.sum(X.apply(IC[j], s.Sdot[j]), a), b), F2 = X.apply(IC[j], Sj),
-           F3{A.minus(a.n, b.n), A.minus(a.f, b.f)};
+    Force3 F1 = X.sum(X.apply(IC[j], Sdot2[j]), X.sum(Ah, Bh)), F2 = X.apply(IC[j], Sj),
+           w{A.minus(Ah.n, Bh.n), A.minus(Ah.f, Bh.f)};
     Force3 G = X.sum(X.sum(X.cross(Sj, t.F[j]), negated(A, X.apply(IC[j], t.alpha[j]))),
                      X.sum(X.apply(s.ICdot[j], s.Sdot[j]), X.cross(s.Sdot[j], s.hC[j])));
-    entries(j, j, F1, F2, F3);
+    entries(j, j, F1, F2, w);
+    // tau_j = S_j . F_j + I_r qdd_j + tau_f
+    int tj = g.sum(X.dot(Sj, t.F[j]), g.product(fb.horner(d.reduce(d.rotor_inertia[j])),
+                                                 fb.horner(d.qdd[j])));
+    if (!d.tau_f[j].is_zero()) tj = g.sum(tj, fb.horner(d.tau_f[j]));
+    D.tau[j] = tj;
     for (int c = static_cast<int>(j); model.parent(c) >= 0; c = model.parent(c)) {
       const size_t cu = static_cast<size_t>(c), i = static_cast<size_t>(model.parent(c));
       F1 = X.up(F1, B.R[cu], B.P[cu]);
       F2 = X.up(F2, B.R[cu], B.P[cu]);
-      F3 = X.up(F3, B.R[cu], B.P[cu]);
+      w = X.up(w, B.R[cu], B.P[cu]);
       G = X.up(G, B.R[cu], B.P[cu]);
-      entries(j, i, F1, F2, F3);
+      entries(j, i, F1, F2, w);
       D.dq[i][j] = X.dot(joint_motion(d, B, i, O), G);
     }
     // dIC_p/dt += dIC_j/dt, hC_p += hC_j, F_p += F_j

@@ -23,14 +23,16 @@ NodeMatrix crba_mass_matrix(FunctionBuilder& fb, const Model& model, const Deriv
 /// body coordinates: the nodes C[k][j].
 NodeMatrix coriolis_matrix_recursive(FunctionBuilder& fb, const Model& model, const Derivation& d);
 
-/// dtau/dq and dtau/dqd as nodes dq[i][j] = dtau_i/dq_j, dqd[i][j] = dtau_i/dqd_j.
+/// dtau/dq and dtau/dqd as nodes dq[i][j] = dtau_i/dq_j, dqd[i][j] = dtau_i/dqd_j, and tau.
 struct TauDerivatives {
   NodeMatrix dq, dqd;
+  std::vector<int> tau;
 };
 
 /// dtau/dq and dtau/dqd of rnea_tau's tau by the derivative recursion
 /// (include/eldyn/recursive/derivatives.hpp's equations) in body axes, on Algorithm 1's
-/// quantities (dtau/dqd = 2 C + dtau_f/dqd); rotor inertia and friction as rnea_tau's.
+/// quantities (dtau/dqd = 2 C + dtau_f/dqd), and tau itself from the spatial forces there;
+/// rotor inertia and friction as rnea_tau's.
 TauDerivatives rnea_derivatives_recursive(FunctionBuilder& fb, const Model& model,
                                           const Derivation& d);
 
