@@ -290,7 +290,9 @@ GeneratedFunction emit_function(const Spec& s, const std::string& name, Source s
   const bool has_closed = closed || s.closed_form || suffix == "mass_matrix" || suffix == "gravity";
   FunctionBuilder fb(*s.vars);
   OperationCount ops;
-  body = !has_closed ? "" : s.closed ? fb.emit(s.outputs, s.closed(fb), ops) : fb.emit(s.outputs, ops);
+  body = !has_closed ? ""
+         : s.closed  ? fb.emit(s.outputs, s.closed(fb), ops)
+                     : fb.emit(s.outputs, ops);
   from = "";
   GeneratedFunction gf{name + "_" + s.suffix, ops, has_closed ? "closed form" : "", ops, {}};
   // the recursive algorithm on symbols, when it is asked for or cheaper than the closed form

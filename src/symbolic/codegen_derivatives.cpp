@@ -82,8 +82,8 @@ std::string products(const Terms& terms, OperationCount& ops) {
 
 // "  lhs = head*r[j];" with head - (the terms' products) for head where there are terms (head
 // a single name or parenthesized); `sqrt`: "  lhs = 1.0 / std::sqrt(head);"
-void line(std::string& s, const std::string& lhs, const std::string& head, const Terms& t,
-          size_t j, bool sqrt, OperationCount& ops) {
+void line(std::string& s, const std::string& lhs, const std::string& head, const Terms& t, size_t j,
+          bool sqrt, OperationCount& ops) {
   std::string h = head;
   if (!t.empty()) {
     h.insert(0, 1, '(');
@@ -173,8 +173,8 @@ std::vector<int> bias(FunctionBuilder& fb, const Derivation& d, const std::vecto
 }
 
 // the nodes of the derivative recursion, dtau/dq then dtau/dqd, row-major, and (`tau`) tau
-std::vector<int> recursive_derivatives(FunctionBuilder& fb, const Model& model,
-                                       const Derivation& d, std::vector<int>* tau = nullptr) {
+std::vector<int> recursive_derivatives(FunctionBuilder& fb, const Model& model, const Derivation& d,
+                                       std::vector<int>* tau = nullptr) {
   const TauDerivatives D = rnea_derivatives_recursive(fb, model, d);
   std::vector<int> out;
   for (const NodeMatrix* X : {&D.dq, &D.dqd})
@@ -253,8 +253,8 @@ std::vector<Output> forward_outputs(size_t n, const std::vector<size_t>& order) 
   std::vector<Output> out;
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j <= i; ++j) out.push_back({{element("M", i * n + j)}, ex(0)});
-  out[0].before = "  double M[" + nn + "], L[" + nn + "], b[" + n1 + "], r[" + n1 + "], qdd[" +
-                  n1 + "], D[" + std::to_string(2 * n * n) +
+  out[0].before = "  double M[" + nn + "], L[" + nn + "], b[" + n1 + "], r[" + n1 + "], qdd[" + n1 +
+                  "], D[" + std::to_string(2 * n * n) +
                   "];\n  // M (lower triangle) and b = tau(q, qd, 0)\n";
   for (size_t i = 0; i < n; ++i) out.push_back({{element("b", i)}, ex(0)});
   const size_t first = out.size();

@@ -154,7 +154,8 @@ std::vector<int> Graph::substitute(const std::vector<int>& order, const std::vec
     if (same) continue;
     int r = nd.kind == Add ? constant(nd.value) : constant(1);
     for (const int c : nd.children)
-      r = nd.kind == Add ? sum(r, S[static_cast<size_t>(c)]) : product(r, S[static_cast<size_t>(c)]);
+      r = nd.kind == Add ? sum(r, S[static_cast<size_t>(c)])
+                         : product(r, S[static_cast<size_t>(c)]);
     S[static_cast<size_t>(id)] = nd.kind == Add ? r : scale(r, nd.value);
   }
   std::vector<int> out;

@@ -201,9 +201,9 @@ struct DerivativeForward {
   std::vector<Force3> F;
 };
 
-void derivative_forward(FunctionBuilder& fb, const GA& A, const Model& model,
-                        const Derivation& d, const Bodies<int>& B, const V& O,
-                        const CoriolisForward& c, DerivativeForward& s) {
+void derivative_forward(FunctionBuilder& fb, const GA& A, const Model& model, const Derivation& d,
+                        const Bodies<int>& B, const V& O, const CoriolisForward& c,
+                        DerivativeForward& s) {
   const Spatial X{A};
   Motion3 base{O, O};
   for (int r = 0; r < 3; ++r) base.u[static_cast<size_t>(r)] = fb.horner(-d.gravity[r]);
@@ -229,55 +229,47 @@ Force3 negated(const GA& A, const Force3& f) {
   return {A.minus(O, f.n), A.minus(O, f.f)};
 }
 
-}  // namespace
+// The leaves-to-root pass of the derivative recursion over the two forward passes' quantities
+// (s, t; their composites summed into the parents' as it goes), filling D.
+struct DerivativeBackward {
+  FunctionBuilder& fb;
+  const GA& A;
+  const Model& model;
+  const Derivation& d;
+  const Bodies<int>& B;
+  const V& O;
+  const std::vector<Inertia>& IC;
+  CoriolisForward& s;
+  DerivativeForward& t;
+  std::vector<Motion3> Sdot2;  // 2 Sdot_i
+  TauDerivatives& D;
 
-// Leaves to root as Algorithm 1 (F1, F2 = IC_j S_j, F3 = 1/2 w_j carried to every ancestor
-// i: dtau/dqd = 2 C + dtau_f/dqd), with the subtree's net force F_j and G_j = S_j x* F_j - IC_j
-// alpha_j + ICdot_j Sdot_j + Sdot_j x* hC_j carried too: dtau_j/dq_i = 2 Sdot_i . F3 - alpha_i
-// . F2 (i = j or an ancestor), dtau_i/dq_j = S_i . G (i a strict ancestor).
-TauDerivatives rnea_derivatives_recursive(FunctionBuilder& fb, const Model& model,
-                                          const Derivation& d) {
-  Graph& g = fb.graph();
-  const GA A{g};
-  const size_t n = static_cast<size_t>(d.n);
-  const Bodies<int> B = graph_bodies(fb, d);
-  const int zero = g.constant(0);
-  const V O{zero, zero, zero};
-  const Spatial X{A};
-  const std::vector<Inertia> IC = composite_inertias(A, model, B);
-  CoriolisForward s{std::vector<Motion3>(n), std::vector<Motion3>(n), std::vector<Inertia>(n),
-                    std::vector<Force3>(n)};
-  coriolis_forward(fb, A, model, d, B, O, s);
-  DerivativeForward t{std::vector<Motion3>(n), std::vector<Motion3>(n), std::vector<Force3>(n)};
-  derivative_forward(fb, A, model, d, B, O, s, t);
-  TauDerivatives D{NodeMatrix(n, std::vector<int>(n, zero)),
-                   NodeMatrix(n, std::vector<int>(n, zero)), std::vector<int>(n, zero)};
-  // 2 Sdot_i
-  std::vector<Motion3> Sdot2(n);
-  for (size_t i = 0; i < n; ++i)
-    Sdot2[i] = {A.scaled(s.Sdot[i].w, g.constant(2)), A.scaled(s.Sdot[i].u, g.constant(2))};
-  const auto entries = [&](size_t j, size_t i, const Force3& F1, const Force3& F2,
-                           const Force3& w) {
-    // row j against i = j or an ancestor of j; column j against a strict ancestor i
+  // row j against i = j or an ancestor of j; column j against a strict ancestor i
+  void entries(size_t j, size_t i, const Force3& F1, const Force3& F2, const Force3& w) {
+    Graph& g = A.g;
+    const Spatial X{A};
     const Motion3 Si = joint_motion(d, B, i, O);
     D.dq[j][i] = g.difference(X.dot(s.Sdot[i], w), X.dot(t.alpha[i], F2));
     D.dqd[j][i] = g.sum(X.dot(Sdot2[i], F2), X.dot(Si, w));
     if (i != j) D.dqd[i][j] = X.dot(Si, F1);
-  };
-  for (size_t j = n; j-- > 0;) {
+  }
+
+  // body j: F1 = IC 2 Sdot + Ah + Bh, F2 = IC S, w = Ah - Bh (Ah = dIC/dt S, Bh = S x* hC)
+  // and G, carried to every ancestor; tau_j = S_j . F_j + I_r qdd_j + tau_f; the composites
+  // dIC/dt, hC and F into the parent's
+  void body(size_t j) {
+    Graph& g = A.g;
+    const Spatial X{A};
     const Motion3 Sj = joint_motion(d, B, j, O);
-    // F1 = IC 2 Sdot + Ah + Bh, F2 = IC S, w = Ah - Bh (Ah = dIC/dt S, Bh = S x* hC), G
     const Force3 Ah = X.apply(s.ICdot[j], Sj), Bh = X.cross(Sj, s.hC[j]);
     Force3 F1 = X.sum(X.apply(IC[j], Sdot2[j]), X.sum(Ah, Bh)), F2 = X.apply(IC[j], Sj),
            w{A.minus(Ah.n, Bh.n), A.minus(Ah.f, Bh.f)};
     Force3 G = X.sum(X.sum(X.cross(Sj, t.F[j]), negated(A, X.apply(IC[j], t.alpha[j]))),
                      X.sum(X.apply(s.ICdot[j], s.Sdot[j]), X.cross(s.Sdot[j], s.hC[j])));
     entries(j, j, F1, F2, w);
-    // tau_j = S_j . F_j + I_r qdd_j + tau_f
-    int tj = g.sum(X.dot(Sj, t.F[j]), g.product(fb.horner(d.reduce(d.rotor_inertia[j])),
-                                                 fb.horner(d.qdd[j])));
-    if (!d.tau_f[j].is_zero()) tj = g.sum(tj, fb.horner(d.tau_f[j]));
-    D.tau[j] = tj;
+    D.tau[j] = g.sum(X.dot(Sj, t.F[j]),
+                     g.product(fb.horner(d.reduce(d.rotor_inertia[j])), fb.horner(d.qdd[j])));
+    if (!d.tau_f[j].is_zero()) D.tau[j] = g.sum(D.tau[j], fb.horner(d.tau_f[j]));
     for (int c = static_cast<int>(j); model.parent(c) >= 0; c = model.parent(c)) {
       const size_t cu = static_cast<size_t>(c), i = static_cast<size_t>(model.parent(c));
       F1 = X.up(F1, B.R[cu], B.P[cu]);
@@ -287,14 +279,43 @@ TauDerivatives rnea_derivatives_recursive(FunctionBuilder& fb, const Model& mode
       entries(j, i, F1, F2, w);
       D.dq[i][j] = X.dot(joint_motion(d, B, i, O), G);
     }
-    // dIC_p/dt += dIC_j/dt, hC_p += hC_j, F_p += F_j
     const int parent = model.parent(static_cast<int>(j));
-    if (parent < 0) continue;
+    if (parent < 0) return;
     const size_t p = static_cast<size_t>(parent);
     add_to_parent(A, s.ICdot[p], s.ICdot[j], B.R[j], B.P[j]);
     s.hC[p] = X.sum(s.hC[p], X.up(s.hC[j], B.R[j], B.P[j]));
     t.F[p] = X.sum(t.F[p], X.up(t.F[j], B.R[j], B.P[j]));
   }
+};
+
+}  // namespace
+
+// Root to leaves Algorithm 1's v_i, Sdot_i, dI_i/dt, h_i and the accelerations, alpha_i and
+// forces (derivative_forward); leaves to root (DerivativeBackward) F1, F2 = IC_j S_j and w_j =
+// 2 F3 (Algorithm 1's) carried to every ancestor i: dtau/dqd = 2 C + dtau_f/dqd, and with the
+// subtree's net force F_j, G_j = S_j x* F_j - IC_j alpha_j + ICdot_j Sdot_j + Sdot_j x* hC_j
+// carried too: dtau_j/dq_i = Sdot_i . w - alpha_i . F2 (i = j or an ancestor), dtau_i/dq_j =
+// S_i . G (i a strict ancestor).
+TauDerivatives rnea_derivatives_recursive(FunctionBuilder& fb, const Model& model,
+                                          const Derivation& d) {
+  Graph& g = fb.graph();
+  const GA A{g};
+  const size_t n = static_cast<size_t>(d.n);
+  const Bodies<int> B = graph_bodies(fb, d);
+  const int zero = g.constant(0);
+  const V O{zero, zero, zero};
+  const std::vector<Inertia> IC = composite_inertias(A, model, B);
+  CoriolisForward s{std::vector<Motion3>(n), std::vector<Motion3>(n), std::vector<Inertia>(n),
+                    std::vector<Force3>(n)};
+  coriolis_forward(fb, A, model, d, B, O, s);
+  DerivativeForward t{std::vector<Motion3>(n), std::vector<Motion3>(n), std::vector<Force3>(n)};
+  derivative_forward(fb, A, model, d, B, O, s, t);
+  TauDerivatives D{NodeMatrix(n, std::vector<int>(n, zero)),
+                   NodeMatrix(n, std::vector<int>(n, zero)), std::vector<int>(n, zero)};
+  DerivativeBackward back{fb, A, model, d, B, O, IC, s, t, std::vector<Motion3>(n), D};
+  for (size_t i = 0; i < n; ++i)
+    back.Sdot2[i] = {A.scaled(s.Sdot[i].w, g.constant(2)), A.scaled(s.Sdot[i].u, g.constant(2))};
+  for (size_t j = n; j-- > 0;) back.body(j);
   // the friction's dtau_f/dqd
   for (size_t i = 0; i < n; ++i)
     for (size_t k = 0; k < n; ++k) {

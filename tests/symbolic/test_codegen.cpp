@@ -1,8 +1,9 @@
 // Generated code (eldyn::symbolic::generate_cpp, `eldyn codegen`): the generator's output for
 // the bundled arms and random robots, compiled with g++ -O2 into a shared object, loaded with
-// dlopen and compared with the numeric textbook path (eldyn::lagrange) at 1000 random states;
-// the CLI writes the header with the five extern "C" functions of the issue and the combined
-// mass_coriolis_gravity, and rejects bad options.
+// dlopen and compared with the numeric textbook path (eldyn::lagrange) at 1000 random states,
+// the derivatives (--derivatives) with eldyn::recursive's; the CLI writes the header with the
+// five extern "C" functions of the issue and the combined mass_coriolis_gravity, and rejects
+// bad options.
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
@@ -37,6 +38,8 @@ using Fq = void (*)(const double*, double*);
 using Fqqd = void (*)(const double*, const double*, double*);
 using Fqqdqdd = void (*)(const double*, const double*, const double*, double*);
 using Fmcg = void (*)(const double*, const double*, double*, double*, double*);
+using Fid = void (*)(const double*, const double*, const double*, double*, double*);
+using Ffd = void (*)(const double*, const double*, const double*, double*, double*, double*);
 
 // the generated functions of one model, compiled and loaded
 struct Library {
@@ -45,6 +48,8 @@ struct Library {
   Fqqd coriolis_matrix = nullptr;
   Fqqdqdd inverse_dynamics = nullptr;
   Fmcg mass_coriolis_gravity = nullptr;
+  Fid inverse_dynamics_derivatives = nullptr;  // with derivatives only
+  Ffd forward_dynamics_derivatives = nullptr;
   ~Library() {
     if (handle) dlclose(handle);
   }
@@ -81,15 +86,18 @@ void* compile_and_load(const eldyn::symbolic::GeneratedCode& code, double genera
   return handle;
 }
 
-// generates `name` for the model, compiles it with g++ -O2 (and `flags`) and loads it
+// generates `name` for the model (with `derivatives`, the two derivative functions too),
+// compiles it with g++ -O2 (and `flags`) and loads it
 bool build(const eldyn::Model& model, const std::string& name, Library& lib,
            eldyn::symbolic::Source source = eldyn::symbolic::Source::cheaper,
-           bool closed_form_dynamics = true, const std::string& flags = "") {
+           bool closed_form_dynamics = true, const std::string& flags = "",
+           bool derivatives = false) {
   const auto t0 = std::chrono::steady_clock::now();
   eldyn::symbolic::DerivationOptions opt;
   opt.closed_form_dynamics = closed_form_dynamics;
   const eldyn::symbolic::Derivation d = eldyn::symbolic::derive(model, opt);
-  const eldyn::symbolic::GeneratedCode code = eldyn::symbolic::generate_cpp(model, d, name, source);
+  const eldyn::symbolic::GeneratedCode code =
+      eldyn::symbolic::generate_cpp(model, d, name, source, false, derivatives);
   lib.handle = compile_and_load(code, seconds_since(t0), flags);
   if (!lib.handle) return false;
   const auto sym = [&](const char* what) {
@@ -103,6 +111,11 @@ bool build(const eldyn::Model& model, const std::string& name, Library& lib,
   lib.coriolis_matrix = reinterpret_cast<Fqqd>(sym("coriolis_matrix"));
   lib.inverse_dynamics = reinterpret_cast<Fqqdqdd>(sym("inverse_dynamics"));
   lib.mass_coriolis_gravity = reinterpret_cast<Fmcg>(sym("mass_coriolis_gravity"));
+  if (derivatives) {
+    lib.inverse_dynamics_derivatives = reinterpret_cast<Fid>(sym("inverse_dynamics_derivatives"));
+    lib.forward_dynamics_derivatives = reinterpret_cast<Ffd>(sym("forward_dynamics_derivatives"));
+    if (!lib.inverse_dynamics_derivatives || !lib.forward_dynamics_derivatives) return false;
+  }
   return lib.mass_matrix && lib.gravity && lib.christoffel && lib.coriolis_matrix &&
          lib.inverse_dynamics && lib.mass_coriolis_gravity;
 }
@@ -131,6 +144,34 @@ void flatten(const eldyn::Data& data, std::vector<double>& M, std::vector<double
   }
 }
 
+// X (Eigen, column-major) row-major, as the generated code writes matrices
+std::vector<double> row_major(const Eigen::MatrixXd& X) {
+  std::vector<double> out;
+  for (int i = 0; i < X.rows(); ++i)
+    for (int j = 0; j < X.cols(); ++j) out.push_back(X(i, j));
+  return out;
+}
+
+// The generated derivatives against recursive:: at (q, qd, qdd) and at tau = tau(q, qd, qdd):
+// the relative errors of dtau/dq, dtau/dqd, dqdd/dq, dqdd/dqd and M^-1 into e[0 .. 4].
+void derivative_errors(const eldyn::Model& model, eldyn::Data& data, const Library& lib,
+                       const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                       const Eigen::VectorXd& qdd, double* e) {
+  const size_t N = static_cast<size_t>(model.n());
+  std::vector<double> A(N * N), B(N * N), Mi(N * N);
+  lib.inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), A.data(), B.data());
+  eldyn::recursive::inverse_dynamics_derivatives(model, data, q, qd, qdd);
+  const double m = data.M.norm();
+  e[0] = rel(A, row_major(data.dtau_dq), m);
+  e[1] = rel(B, row_major(data.dtau_dqd), m);
+  const Eigen::VectorXd tau = data.tau;
+  lib.forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), A.data(), B.data(), Mi.data());
+  eldyn::recursive::forward_dynamics_derivatives(model, data, q, qd, tau);
+  e[2] = rel(A, row_major(data.dqdd_dq), 1);
+  e[3] = rel(B, row_major(data.dqdd_dqd), 1);
+  e[4] = rel(Mi, row_major(data.Minv), 1 / m);
+}
+
 // every generated function against lagrange:: at `states` random states: q in the limits (or
 // [-pi, pi]), qd and qdd in [-1, 1]; 1e-10 relative
 void expect_agrees(const eldyn::Model& model, const Library& lib, int states, std::uint64_t seed,
@@ -143,7 +184,7 @@ void expect_agrees(const eldyn::Model& model, const Library& lib, int states, st
   std::vector<double> M(N * N), C(N * N), g(N), tau(N), c(N * N * N);
   std::vector<double> Mn(N * N), Cn(N * N), gn(N), taun(N), cn(N * N * N);
   std::vector<double> M3(N * N), C3(N * N), g3(N);  // from mass_coriolis_gravity
-  double worst[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  double worst[13] = {};
   for (int s = 0; s < states; ++s) {
     Eigen::VectorXd q(n), qd(n), qdd(n);
     for (int i = 0; i < n; ++i) {
@@ -171,28 +212,41 @@ void expect_agrees(const eldyn::Model& model, const Library& lib, int states, st
                          rel(C3, Cn, m * (1 + v)),
                          rel(g3, gn, m)};
     for (int i = 0; i < 8; ++i) worst[i] = std::max(worst[i], e[i]);
+    // the derivatives, where they are generated
+    double de[5] = {};
+    if (lib.inverse_dynamics_derivatives) derivative_errors(model, data, lib, q, qd, qdd, de);
+    for (int i = 0; i < 5; ++i) worst[8 + i] = std::max(worst[8 + i], de[i]);
   }
-  const char* names[8] = {"M",
-                          "C",
-                          "g",
-                          "tau",
-                          "c_ijk",
-                          "M of mass_coriolis_gravity",
-                          "C of mass_coriolis_gravity",
-                          "g of mass_coriolis_gravity"};
-  for (int i = 0; i < 8; ++i)
+  const char* names[13] = {"M",
+                           "C",
+                           "g",
+                           "tau",
+                           "c_ijk",
+                           "M of mass_coriolis_gravity",
+                           "C of mass_coriolis_gravity",
+                           "g of mass_coriolis_gravity",
+                           "dtau/dq",
+                           "dtau/dqd",
+                           "dqdd/dq",
+                           "dqdd/dqd",
+                           "M^-1 of forward_dynamics_derivatives"};
+  for (int i = 0; i < 13; ++i)
     EXPECT_LT(worst[i], 1e-10) << what << ": " << names[i] << ", worst of " << states << " states";
 }
 
 TEST(Codegen, GeneratedCodeAgreesWithTheTextbookPathOnEveryBundledModel) {
   // the two-link arm, the PUMA 560 (both tables), the Stanford arm, the Panda, the iiwa, the
-  // UR5; the DH tables accept their published non-physical inertias in the file itself
+  // UR5; the DH tables accept their published non-physical inertias in the file itself. The
+  // two-link arm, the Panda and the UR5 with the derivatives (against recursive::)
   std::uint64_t seed = 5100;
   for (const std::string& file : eldyn::testing::bundled_model_files()) {
     const eldyn::Model model = eldyn::load_model(std::string(ELDYN_MODELS_DIR) + "/" + file);
     const std::string name = eldyn::symbolic::c_identifier(fs::path(file).stem().string());
+    const bool derivatives = file == "two_link.urdf" || file == "panda.urdf" || file == "ur5.urdf";
     Library lib;
-    ASSERT_TRUE(build(model, name, lib)) << file;
+    ASSERT_TRUE(build(model, name, lib, eldyn::symbolic::Source::cheaper, true, "", derivatives))
+        << file;
+    EXPECT_EQ(lib.inverse_dynamics_derivatives != nullptr, derivatives) << file;
     expect_agrees(model, lib, 1000, seed++, file);
   }
 }
@@ -241,13 +295,15 @@ TEST(Codegen, GeneratedCodeAgreesWithTheTextbookPathOnRandomRobots) {
       coulomb += b.friction.coulomb_pos != 0 && b.friction.coulomb_pos != -b.friction.coulomb_neg;
       rotor += b.rotor_inertia != 0;
     }
-    // M and tau both ways: from the closed form and from CRBA and RNEA on symbols
+    // M and tau both ways: from the closed form and from CRBA and RNEA on symbols; the
+    // derivatives from the derivative recursion on symbols (the closed form's, tau
+    // differentiated on the graph, on the two-link arm and the mimic chain)
     for (const auto source :
          {eldyn::symbolic::Source::closed_form, eldyn::symbolic::Source::recursive}) {
-      const std::string name = "random" + std::to_string(robot.seed) +
-                               (source == eldyn::symbolic::Source::recursive ? "r" : "c");
+      const bool recursive = source == eldyn::symbolic::Source::recursive;
+      const std::string name = "random" + std::to_string(robot.seed) + (recursive ? "r" : "c");
       Library lib;
-      ASSERT_TRUE(build(robot.model, name, lib, source)) << robot.at(0);
+      ASSERT_TRUE(build(robot.model, name, lib, source, true, "", recursive)) << robot.at(0);
       expect_agrees(robot.model, lib, 1000, robot.seed, robot.at(0) + ", " + name);
     }
   }
@@ -289,6 +345,43 @@ TEST(Codegen, AModelWithMimicJointsComesFromTheReducedClosedForms) {
   const eldyn::symbolic::Derivation d = eldyn::symbolic::derive(model);
   EXPECT_THROW(eldyn::symbolic::generate_cpp(model, d, "x", eldyn::symbolic::Source::recursive),
                eldyn::ArgumentError);
+}
+
+// A chain j1, j2 (revolute) with j3 following j2 (gain -1, offset 0.3) and two fingers, fb
+// following fa (prismatic, gain 0.5); viscous and Coulomb friction on every joint.
+std::string mimic_chain() {
+  const std::string inertial =
+      R"(<inertial><mass value="0.5"/><origin xyz="0.01 0.02 0.03" rpy="0.1 0.2 0.3"/>)"
+      R"(<inertia ixx="0.01" ixy="0.001" ixz="0" iyy="0.02" iyz="0.002" izz="0.015"/></inertial>)";
+  const std::string rest = R"(<limit lower="-2" upper="2" effort="10" velocity="1"/>)"
+                           R"(<dynamics damping="0.2" friction="0.1"/>)";
+  // a link and the joint that moves it
+  const auto body = [&](const char* name, const char* type, const char* parent, const char* at,
+                        const char* axis, const char* mimic) {
+    return std::string("<link name=\"") + name + "\">" + inertial + "</link><joint name=\"" + name +
+           "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" + name +
+           "\"/><origin " + at + "/><axis xyz=\"" + axis + "\"/>" + rest + mimic + "</joint>";
+  };
+  return R"(<robot name="mimic"><link name="base"/>)" +
+         body("a", "revolute", "base", R"(xyz="0 0 0")", "0 0 1", "") +
+         body("b", "revolute", "a", R"(xyz="0.3 0 0" rpy="1.5708 0 0")", "0 0 1", "") +
+         body("c", "revolute", "b", R"(xyz="0.25 0 0")", "0 0 1",
+              R"(<mimic joint="b" multiplier="-1" offset="0.3"/>)") +
+         body("fa", "prismatic", "c", R"(xyz="0.1 0 0")", "0 1 0", "") +
+         body("fb", "prismatic", "c", R"(xyz="0.1 0 0")", "0 -1 0",
+              R"(<mimic joint="fa" multiplier="0.5" offset="0.01"/>)") +
+         "</robot>";
+}
+
+TEST(Codegen, DerivativesOfAModelWithMimicJointsAreInItsCoordinates) {
+  // 5 bodies, 3 coordinates: the closed form's tau differentiated with respect to q, against
+  // recursive:: (G^T (d/dq_b) G)
+  const eldyn::Model model = eldyn::load_urdf_string(mimic_chain());
+  ASSERT_TRUE(model.has_mimic_joints());
+  ASSERT_EQ(model.n(), 3);
+  Library lib;
+  ASSERT_TRUE(build(model, "mimic_chain", lib, eldyn::symbolic::Source::cheaper, true, "", true));
+  expect_agrees(model, lib, 300, 5700, "mimic chain");
 }
 
 // The code generated with symbolic parameters: every function takes p after the state.
@@ -472,6 +565,39 @@ TEST_F(CodegenCli, WritesTheHeaderWithTheExternCFunctions) {
         "void arm2p_inverse_dynamics(const double* q, const double* qd, const double* qdd, const "
         "double* p, double* tau);"})
     EXPECT_NE(hp.find(want), std::string::npos) << want << "\n" << hp;
+}
+
+TEST_F(CodegenCli, DerivativesWriteTheTwoFunctions) {
+  // --derivatives: the two functions declared and defined, their counts printed; with
+  // --symbolic-params they take p after the state
+  const fs::path dir = scratch() / "cli_derivatives";
+  const Outcome r = run({"codegen", model("two_link.urdf"), "--out", dir.string(), "--name", "arm",
+                         "--derivatives", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string h = slurp(dir / "arm.h"), cpp = slurp(dir / "arm.cpp");
+  for (const char* want :
+       {"void arm_inverse_dynamics_derivatives(const double* q, const double* qd, const double* "
+        "qdd, double* dtau_dq, double* dtau_dqd);",
+        "void arm_forward_dynamics_derivatives(const double* q, const double* qd, const double* "
+        "tau, double* dqdd_dq, double* dqdd_dqd, double* Minv);",
+        "dtau_dq[i n + j] = dtau_i/dq_j"})
+    EXPECT_NE(h.find(want), std::string::npos) << want << "\n" << h;
+  EXPECT_NE(cpp.find("arm_CLONES void arm_forward_dynamics_derivatives("), std::string::npos);
+  EXPECT_NE(cpp.find("std::sqrt"), std::string::npos);  // M's Cholesky factor
+  EXPECT_NE(r.out.find("\"arm_inverse_dynamics_derivatives\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"arm_forward_dynamics_derivatives\""), std::string::npos) << r.out;
+  // without the flag, neither
+  const Outcome plain = run({"codegen", model("two_link.urdf"), "--out", dir.string()});
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_EQ(slurp(dir / "two_link_planar.h").find("derivatives"), std::string::npos);
+  const Outcome p = run({"codegen", model("two_link.urdf"), "--out", dir.string(), "--name", "armp",
+                         "--derivatives", "--symbolic-params"});
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_NE(slurp(dir / "armp.h")
+                .find("void armp_forward_dynamics_derivatives(const double* q, const double* qd, "
+                      "const double* tau, const double* p, double* dqdd_dq, double* dqdd_dqd, "
+                      "double* Minv);"),
+            std::string::npos);
 }
 
 TEST_F(CodegenCli, BadInputIsOneLineAndExitCodeTwo) {
