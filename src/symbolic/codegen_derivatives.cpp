@@ -320,7 +320,7 @@ std::vector<Spec> derivative_functions(const Model& model, const Derivation& d,
     const std::vector<int> tau = closed_tau(b, *dp);
     return forward_roots(b.graph(), M, bias(b, *dp, tau), tau_derivatives(b, *dp, tau), order);
   };
-  fwd.algorithm = "CRBA, the Newton-Euler algorithm, the derivative recursion";
+  fwd.algorithm = "CRBA, the derivative recursion and M's Cholesky factor,";
   specs.push_back(fwd);
   return specs;
 }
