@@ -7,6 +7,7 @@
 // forward dynamics' function adds M (the composite-rigid-body algorithm or its closed form), its
 // Cholesky factor and qdd = M^-1 (tau - b) as straight-line code, then M^-1 and the products
 // -M^-1 dtau/dq, -M^-1 dtau/dqd on the graph (the zeros of dtau/dq skipped).
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -220,17 +221,25 @@ std::vector<int> ordered(const std::vector<int>& roots, const std::vector<size_t
 // upper triangle (Minv), D in `order` (into the local array D), then -M^-1 dtau/dq and -M^-1
 // dtau/dqd (row-major) over D's entries, its zeros skipped.
 std::vector<int> forward_roots(Graph& g, const NodeMatrix& M, const std::vector<int>& b,
-                               const std::vector<int>& D, const std::vector<size_t>& order) {
+                               const std::vector<int>& dtau, const std::vector<size_t>& order) {
   const size_t n = M.size();
+  // M's lower triangle, b and D in order, their sums collected together
   std::vector<int> roots;
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j <= i; ++j) roots.push_back(M[i][j]);
   roots.insert(roots.end(), b.begin(), b.end());
-  const std::vector<std::vector<int>> Mi = inverse_nodes(g, n);
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = i; j < n; ++j) roots.push_back(Mi[i][j]);
-  const std::vector<int> Do = ordered(D, order);
+  const size_t head = roots.size();
+  const std::vector<int> Do = ordered(dtau, order);
   roots.insert(roots.end(), Do.begin(), Do.end());
+  roots = g.collect(roots);
+  std::vector<int> D(dtau.size());
+  for (size_t t = 0; t < order.size(); ++t) D[order[t]] = roots[head + t];
+  // then M^-1 and D
+  const std::vector<std::vector<int>> Mi = inverse_nodes(g, n);
+  std::vector<int> Minv;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i; j < n; ++j) Minv.push_back(Mi[i][j]);
+  roots.insert(roots.begin() + static_cast<std::ptrdiff_t>(head), Minv.begin(), Minv.end());
   // -M^-1 D for D = dtau/dq, dtau/dqd
   for (size_t m = 0; m < 2; ++m)
     for (size_t i = 0; i < n; ++i)
@@ -293,10 +302,10 @@ std::vector<Spec> derivative_functions(const Model& model, const Derivation& d,
            "(exact for qd_i != 0)",
            &vars.all, inverse};
   inv.recursive = [m, dp, order](FunctionBuilder& b) {
-    return ordered(recursive_derivatives(b, *m, *dp), order);
+    return b.graph().collect(ordered(recursive_derivatives(b, *m, *dp), order));
   };
   inv.closed = [dp, order](FunctionBuilder& b) {
-    return ordered(tau_derivatives(b, *dp, closed_tau(b, *dp)), order);
+    return b.graph().collect(ordered(tau_derivatives(b, *dp, closed_tau(b, *dp)), order));
   };
   inv.algorithm = kAlgorithm;
   specs.push_back(inv);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <utility>
 
 namespace eldyn::symbolic {
@@ -160,6 +161,97 @@ std::vector<int> Graph::substitute(const std::vector<int>& order, const std::vec
   }
   std::vector<int> out;
   for (const int r : roots) out.push_back(r < 0 ? -1 : S[static_cast<size_t>(r)]);
+  return out;
+}
+
+namespace {
+
+// collect()'s rebuilding, children before parents: each node's new node; each sum's constant
+// and terms (node: coefficient), each product's coefficient and factors, for the sums and
+// products they are merged into when used only there.
+struct Collector {
+  Graph& g;
+  std::vector<int> uses, S;
+  std::map<int, std::pair<double, std::map<int, double>>> sums;
+  std::map<int, std::pair<double, std::vector<int>>> products;
+
+  bool once(int c) const { return uses[static_cast<size_t>(c)] == 1; }
+
+  // the coefficient and the factors in the order of their nodes: one node for each product of
+  // the same factors
+  void product(int id, const Graph::Node& nd) {
+    std::pair<double, std::vector<int>> P{nd.value, {}};
+    for (const int c : nd.children) {
+      const auto merged = products.find(c);
+      const int x = S[static_cast<size_t>(c)];
+      const Graph::Node& X = g.node(x);
+      if (merged != products.end() && once(c)) {
+        P.first *= merged->second.first;
+        P.second.insert(P.second.end(), merged->second.second.begin(), merged->second.second.end());
+      } else if (X.kind == Graph::Const) {
+        P.first *= X.value;
+      } else if (X.kind == Graph::Mul && X.children.size() == 1 && once(c)) {
+        P.first *= X.value;
+        P.second.push_back(X.children[0]);
+      } else {
+        P.second.push_back(x);
+      }
+    }
+    std::sort(P.second.begin(), P.second.end());
+    int r = g.constant(1);
+    for (const int f : P.second) r = g.product(r, f);
+    S[static_cast<size_t>(id)] = g.scale(r, P.first);
+    products.emplace(id, std::move(P));
+  }
+
+  // the constant and the terms by node, like terms combined, zeros dropped
+  void sum(int id, const Graph::Node& nd) {
+    std::pair<double, std::map<int, double>> L{nd.value, {}};
+    for (const int c : nd.children) {
+      const auto merged = sums.find(c);
+      const int x = S[static_cast<size_t>(c)];
+      const Graph::Node& X = g.node(x);
+      if (merged != sums.end() && once(c)) {
+        L.first += merged->second.first;
+        for (const auto& [y, k] : merged->second.second) L.second[y] += k;
+      } else if (X.kind == Graph::Const) {
+        L.first += X.value;
+      } else if (X.kind == Graph::Mul && X.children.size() == 1) {
+        L.second[X.children[0]] += X.value;
+      } else {
+        L.second[x] += 1;
+      }
+    }
+    int r = g.constant(L.first);
+    for (const auto& [y, k] : L.second)
+      if (k != 0) r = g.sum(r, g.scale(y, k));
+    S[static_cast<size_t>(id)] = r;
+    sums.emplace(id, std::move(L));
+  }
+};
+
+}  // namespace
+
+std::vector<int> Graph::collect(const std::vector<int>& roots) {
+  // the uses of each node among the roots' nodes, then each node rebuilt
+  const std::vector<int> order = closure(roots);
+  Collector c{
+      *this, std::vector<int>(nodes_.size(), 0), std::vector<int>(nodes_.size(), -1), {}, {}};
+  for (const int r : roots)
+    if (r >= 0) ++c.uses[static_cast<size_t>(r)];
+  for (const int id : order)
+    for (const int x : node(id).children) ++c.uses[static_cast<size_t>(x)];
+  for (const int id : order) {
+    const Node nd = node(id);  // a copy: the nodes grow
+    if (nd.kind == Mul)
+      c.product(id, nd);
+    else if (nd.kind == Add)
+      c.sum(id, nd);
+    else
+      c.S[static_cast<size_t>(id)] = id;
+  }
+  std::vector<int> out;
+  for (const int r : roots) out.push_back(r < 0 ? -1 : c.S[static_cast<size_t>(r)]);
   return out;
 }
 

@@ -58,6 +58,11 @@ class Graph {
   std::vector<int> substitute(const std::vector<int>& order, const std::vector<int>& roots,
                               const std::vector<std::pair<int, int>>& values);
 
+  /// The roots with their sums collected: a sum used once inside another is merged into it
+  /// and like terms are combined (c x + ... + d x = (c + d) x, zeros dropped), so that what
+  /// cancels across a sum's nesting is not emitted. The results are nodes of this graph.
+  std::vector<int> collect(const std::vector<int>& roots);
+
   const Node& node(int i) const { return nodes_[static_cast<size_t>(i)]; }
   size_t size() const { return nodes_.size(); }
 
