@@ -5,9 +5,10 @@
 // through s_j and c_j (ds_j = c_j dq_j, dc_j = -s_j dq_j) or itself (prismatic), qd_j itself.
 // Hash-consing shares the derivatives' common subexpressions and drops their zeros. The
 // forward dynamics' function adds M (the composite-rigid-body algorithm or its closed form), its
-// Cholesky factor and qdd = M^-1 (tau - b) as straight-line code, then M^-1 and the products
-// -M^-1 dtau/dq, -M^-1 dtau/dqd on the graph (the zeros of dtau/dq skipped).
+// factorization M = L D L^T and qdd = M^-1 (tau - b) as straight-line code, then M^-1 and the
+// products -M^-1 dtau/dq, -M^-1 dtau/dqd on the graph (the zeros of dtau/dq skipped).
 #include <cstddef>
+#include <initializer_list>
 #include <string>
 #include <utility>
 #include <vector>
@@ -81,85 +82,76 @@ std::string products(const Terms& terms, OperationCount& ops) {
   return s;
 }
 
-// "  lhs = head*r[j];" with head - (the terms' products) for head where there are terms (head
-// a single name or parenthesized); `sqrt`: "  lhs = 1.0 / std::sqrt(head);"
-void line(std::string& s, const std::string& lhs, const std::string& head, const Terms& t, size_t j,
-          bool sqrt, OperationCount& ops) {
-  std::string h = head;
-  if (!t.empty()) {
-    h.insert(0, 1, '(');
-    h += " - (";
-    h += products(t, ops);
-    h += "))";
-    ++ops.adds;
-  }
-  s += "  ";
-  s += lhs;
-  if (sqrt) {
-    s += " = 1.0 / std::sqrt(";
-    s += h;
-    s += ");\n";
-    ops.muls += 2;
-    return;
-  }
-  s += " = ";
-  s += h;
-  s += "*r[";
-  s += std::to_string(j);
-  s += "];\n";
-  ++ops.muls;
+// the strings one after another
+std::string cat(std::initializer_list<std::string> parts) {
+  std::string s;
+  for (const std::string& p : parts) s += p;
+  return s;
 }
 
-// The straight-line code of M = L L^T (M's lower triangle in M[i n + j], L's in L, r_j =
-// 1 / L_jj) and of qdd = M^-1 (tau - b) by the two triangular solves; a division and a square
-// root counted as a multiplication each.
-std::string cholesky_and_solve(size_t n, OperationCount& ops) {
+// head, or (head - (a0*b0 + a1*b1 + ...)) where there are terms; its operations counted
+std::string less(const std::string& head, const Terms& t, OperationCount& ops) {
+  if (t.empty()) return head;
+  ++ops.adds;
+  return cat({"(", head, " - (", products(t, ops), "))"});
+}
+
+// The straight-line code of M = L D L^T (L unit lower triangular in L[i n + j], i > j; r_j =
+// 1 / D_jj; E_ij = L_ij D_jj; M's lower triangle in M[i n + j]) and of qdd = M^-1 (tau - b) by
+// the two triangular solves: no square roots; a division counted as a multiplication.
+std::string factor_and_solve(size_t n, OperationCount& ops) {
   const auto at = [n](const char* a, size_t i, size_t j) { return element(a, i * n + j); };
-  std::string s = "  // M = L L^T (Cholesky; r_j = 1 / L_jj), qdd = M^-1 (tau - b)\n";
+  std::string s = "  // M = L D L^T (r_j = 1 / D_jj, E_ij = L_ij D_jj), qdd = M^-1 (tau - b)\n";
   for (size_t j = 0; j < n; ++j) {
     // r_j, then column j below the diagonal
     Terms t;
-    for (size_t k = 0; k < j; ++k) t.push_back({at("L", j, k), at("L", j, k)});
-    line(s, element("r", j), at("M", j, j), t, j, true, ops);
+    for (size_t k = 0; k < j; ++k) t.push_back({at("E", j, k), at("L", j, k)});
+    s += cat({"  r[", std::to_string(j), "] = 1.0 / ", less(at("M", j, j), t, ops), ";\n"});
+    ++ops.muls;
     for (size_t i = j + 1; i < n; ++i) {
       Terms u;
-      for (size_t k = 0; k < j; ++k) u.push_back({at("L", i, k), at("L", j, k)});
-      line(s, at("L", i, j), at("M", i, j), u, j, false, ops);
+      for (size_t k = 0; k < j; ++k) u.push_back({at("E", i, k), at("L", j, k)});
+      s += cat({"  ", at("E", i, j), " = ", less(at("M", i, j), u, ops), ";\n  ", at("L", i, j),
+                " = ", at("E", i, j), "*r[", std::to_string(j), "];\n"});
+      ++ops.muls;
     }
   }
-  // L y = tau - b, then L^T qdd = y (y in qdd)
+  // L y = tau - b (y in qdd), then L^T qdd = D^-1 y
   for (size_t i = 0; i < n; ++i) {
     Terms t;
     for (size_t k = 0; k < i; ++k) t.push_back({at("L", i, k), element("qdd", k)});
     const std::string k = std::to_string(i);
-    line(s, element("qdd", i), "(tau[" + k + "] - b[" + k + "])", t, i, false, ops);
+    s += cat({"  qdd[", k, "] = ", less(cat({"tau[", k, "] - b[", k, "]"}), t, ops), ";\n"});
     ++ops.adds;
   }
   for (size_t i = n; i-- > 0;) {
     Terms t;
     for (size_t k = i + 1; k < n; ++k) t.push_back({at("L", k, i), element("qdd", k)});
-    line(s, element("qdd", i), element("qdd", i), t, i, false, ops);
+    const std::string k = std::to_string(i);
+    s += cat({"  qdd[", k, "] = ", less(cat({"qdd[", k, "]*r[", k, "]"}), t, ops), ";\n"});
+    ++ops.muls;
   }
   return s;
 }
 
-// M^-1 = W^T W with W = L^-1 (W_ii = r_i, W_ij = -r_i sum_{j <= k < i} L_ik W_kj), as nodes
-// over the variables L[i n + j] and r[i]: Minv[i][j].
+// M^-1 = W^T D^-1 W with W = L^-1 (unit lower triangular: W_ij = -sum_{j <= k < i} L_ik W_kj),
+// as nodes over the variables L[i n + j] and r[i]: Minv[i][j].
 std::vector<std::vector<int>> inverse_nodes(Graph& g, size_t n) {
   const auto var = [&](const char* a, size_t k) { return g.variable(element(a, k)); };
   std::vector<std::vector<int>> W(n, std::vector<int>(n, g.zero())), Mi = W;
   for (size_t j = 0; j < n; ++j) {
-    W[j][j] = var("r", j);
+    W[j][j] = g.constant(1);
     for (size_t i = j + 1; i < n; ++i) {
       int s = g.zero();
       for (size_t k = j; k < i; ++k) s = g.sum(s, g.product(var("L", i * n + k), W[k][j]));
-      W[i][j] = g.scale(g.product(s, var("r", i)), -1);
+      W[i][j] = g.scale(s, -1);
     }
   }
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i; j < n; ++j) {
       int s = g.zero();
-      for (size_t k = j; k < n; ++k) s = g.sum(s, g.product(W[k][i], W[k][j]));
+      for (size_t k = j; k < n; ++k)
+        s = g.sum(s, g.product(g.product(W[k][i], var("r", k)), W[k][j]));
       Mi[i][j] = Mi[j][i] = s;
     }
   return Mi;
@@ -255,16 +247,16 @@ std::vector<int> forward_roots(Graph& g, const NodeMatrix& M, const std::vector<
   return roots;
 }
 
-// The outputs of forward_roots: the local arrays first (declared before them), the Cholesky
-// factor and qdd before M^-1.
+// The outputs of forward_roots: the local arrays first (declared before them), the L D L^T
+// factors and qdd before M^-1.
 std::vector<Output> forward_outputs(size_t n, const std::vector<size_t>& order) {
   const std::string nn = std::to_string(n * n), n1 = std::to_string(n);
   std::vector<Output> out;
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j <= i; ++j) out.push_back({{element("M", i * n + j)}, ex(0)});
-  out[0].before = "  double M[" + nn + "], L[" + nn + "], b[" + n1 + "], r[" + n1 + "], qdd[" + n1 +
-                  "], D[" + std::to_string(2 * n * n) +
-                  "];\n  // M (lower triangle) and b = tau(q, qd, 0)\n";
+  out[0].before = cat({"  double M[", nn, "], ", n > 1 ? cat({"L[", nn, "], E[", nn, "], "}) : "",
+                       "b[", n1, "], r[", n1, "], qdd[", n1, "], D[", std::to_string(2 * n * n),
+                       "];\n  // M (lower triangle) and b = tau(q, qd, 0)\n"});
   for (size_t i = 0; i < n; ++i) out.push_back({{element("b", i)}, ex(0)});
   const size_t first = out.size();
   for (size_t i = 0; i < n; ++i)
@@ -273,7 +265,7 @@ std::vector<Output> forward_outputs(size_t n, const std::vector<size_t>& order) 
       if (j != i) o.targets.push_back(element("Minv", j * n + i));
       out.push_back(o);
     }
-  out[first].before = cholesky_and_solve(n, out[first].before_ops) + "  // M^-1 = L^-T L^-1\n";
+  out[first].before = factor_and_solve(n, out[first].before_ops) + "  // M^-1 = L^-T D^-1 L^-1\n";
   for (const size_t k : order) out.push_back({{element("D", k)}, ex(0)});
   out[first + n * (n + 1) / 2].before =
       "  // D = dtau/dq, dtau/dqd at qdd; -M^-1 dtau/dq, -M^-1 dtau/dqd\n";
@@ -313,7 +305,7 @@ std::vector<Spec> derivative_functions(const Model& model, const Derivation& d,
   Spec fwd{"forward_dynamics_derivatives", kForwardArgs,
            "qdd = M^-1 (tau - b(q, qd)) and its derivatives, n x n row-major: dqdd_dq = -M^-1 "
            "dtau/dq and dqdd_dqd = -M^-1 dtau/dqd\n// (dtau as above, at that qdd) and Minv = "
-           "M^-1 = dqdd/dtau; from the Cholesky factor of M (M positive definite, else NaN)",
+           "M^-1 = dqdd/dtau; from M = L D L^T (M positive definite, as a physical model's is)",
            &vars.all, forward_outputs(n, order)};
   fwd.recursive = [m, dp, order](FunctionBuilder& b) {
     // M shares the composites and F2's chain; b = tau(q, qd, 0) the recursion's spatial forces
@@ -329,7 +321,7 @@ std::vector<Spec> derivative_functions(const Model& model, const Derivation& d,
     const std::vector<int> tau = closed_tau(b, *dp);
     return forward_roots(b.graph(), M, bias(b, *dp, tau), tau_derivatives(b, *dp, tau), order);
   };
-  fwd.algorithm = "CRBA, the derivative recursion and M's Cholesky factor,";
+  fwd.algorithm = "CRBA, the derivative recursion and M = L D L^T,";
   specs.push_back(fwd);
   return specs;
 }
