@@ -1,12 +1,17 @@
 // `eldyn codegen --derivatives` (include/eldyn/symbolic/codegen.hpp): the derivatives of the
-// inverse and forward dynamics. tau of NAME_inverse_dynamics, from its closed form or from the
-// Newton-Euler algorithm on symbols (whichever gives fewer operations, as for every function),
-// is differentiated on the function's graph in forward mode, one direction per coordinate: q_j
-// through s_j and c_j (ds_j = c_j dq_j, dc_j = -s_j dq_j) or itself (prismatic), qd_j itself.
-// Hash-consing shares the derivatives' common subexpressions and drops their zeros. The
-// forward dynamics' function adds M (the composite-rigid-body algorithm or its closed form), its
-// factorization M = L D L^T and qdd = M^-1 (tau - b) as straight-line code, then M^-1 and the
-// products -M^-1 dtau/dq, -M^-1 dtau/dqd on the graph (the zeros of dtau/dq skipped).
+// inverse and forward dynamics, from either of two sources, whichever gives fewer operations
+// (as for every function):
+// - the derivative recursion on symbols (recursions.hpp, rnea_derivatives_recursive: the
+//   equations of include/eldyn/recursive/derivatives.hpp in body axes, on the quantities of the
+//   Coriolis recursion), or
+// - tau's closed form differentiated on the function's graph in forward mode
+//   (Graph::derivative), one direction per coordinate: q_j through s_j and c_j (ds_j = c_j dq_j,
+//   dc_j = -s_j dq_j) or itself (prismatic), qd_j itself; the only one for mimic joints.
+// Hash-consing shares the common subexpressions and drops the zeros; the sums are collected
+// (Graph::collect). The forward dynamics' function adds M (the composite-rigid-body algorithm
+// or its closed form) and b = tau(q, qd, 0), factors M = L D L^T and solves for qdd as
+// straight-line code, then forms M^-1 and the products -M^-1 dtau/dq, -M^-1 dtau/dqd on the
+// graph (the zeros of dtau skipped).
 #include <cstddef>
 #include <initializer_list>
 #include <string>
@@ -240,7 +245,7 @@ std::vector<int> forward_roots(Graph& g, const NodeMatrix& M, const std::vector<
         for (size_t k = 0; k < n; ++k) {
           const size_t e = m * n * n + k * n + j;
           if (g.node(D[e]).kind != Graph::Const || g.node(D[e]).value != 0)
-            s = g.sum(s, g.product(Mi[i][k], g.variable(element("D", e))));
+            s = g.sum(s, g.product(Mi[i][k], g.variable(element("dtau", e))));
         }
         roots.push_back(g.scale(s, -1));
       }
@@ -255,7 +260,7 @@ std::vector<Output> forward_outputs(size_t n, const std::vector<size_t>& order) 
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j <= i; ++j) out.push_back({{element("M", i * n + j)}, ex(0)});
   out[0].before = cat({"  double M[", nn, "], ", n > 1 ? cat({"L[", nn, "], E[", nn, "], "}) : "",
-                       "b[", n1, "], r[", n1, "], qdd[", n1, "], D[", std::to_string(2 * n * n),
+                       "b[", n1, "], r[", n1, "], qdd[", n1, "], dtau[", std::to_string(2 * n * n),
                        "];\n  // M (lower triangle) and b = tau(q, qd, 0)\n"});
   for (size_t i = 0; i < n; ++i) out.push_back({{element("b", i)}, ex(0)});
   const size_t first = out.size();
@@ -266,9 +271,9 @@ std::vector<Output> forward_outputs(size_t n, const std::vector<size_t>& order) 
       out.push_back(o);
     }
   out[first].before = factor_and_solve(n, out[first].before_ops) + "  // M^-1 = L^-T D^-1 L^-1\n";
-  for (const size_t k : order) out.push_back({{element("D", k)}, ex(0)});
+  for (const size_t k : order) out.push_back({{element("dtau", k)}, ex(0)});
   out[first + n * (n + 1) / 2].before =
-      "  // D = dtau/dq, dtau/dqd at qdd; -M^-1 dtau/dq, -M^-1 dtau/dqd\n";
+      "  // dtau = dtau/dq, dtau/dqd at qdd; -M^-1 dtau/dq, -M^-1 dtau/dqd\n";
   for (const char* a : {"dqdd_dq", "dqdd_dqd"})
     for (size_t k = 0; k < n * n; ++k) out.push_back({{element(a, k)}, ex(0)});
   return out;
