@@ -68,7 +68,7 @@ enum class Source {
   closed_form,  ///< the derivation's expressions, nested and hash-consed
   /// the recursive algorithms on symbols: composite-rigid-body (M), Newton-Euler (tau), the
   /// Coriolis-matrix and Christoffel recursions of Echeandia & Wensing (C, c_ijk), the
-  /// composite inertias (g)
+  /// composite inertias (g), the derivative recursion (dtau/dq, dtau/dqd)
   recursive,
 };
 
@@ -83,11 +83,12 @@ enum class Source {
 /// identification::base_parameters' `independent`, K in the comment above it); refused for a
 /// model with mimic joints.
 /// `derivatives`: also NAME_inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd), the
-/// n x n dtau/dq and dtau/dqd of NAME_inverse_dynamics' tau, and
-/// NAME_forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, Minv), dqdd/dq, dqdd/dqd
-/// and M^-1 of qdd = M^-1 (tau - b), all row-major: tau from its closed form or the
-/// Newton-Euler algorithm on symbols (the cheaper) differentiated on the graph; with mimic
-/// joints, with respect to the coordinates q.
+/// n x n dtau/dq and dtau/dqd of NAME_inverse_dynamics' tau (friction and rotor inertia as
+/// there; the Coulomb term's derivative 0), and NAME_forward_dynamics_derivatives(q, qd, tau,
+/// dqdd_dq, dqdd_dqd, Minv), dqdd/dq, dqdd/dqd and M^-1 of qdd = M^-1 (tau - b), all
+/// row-major: from the derivative recursion on symbols or from tau's closed form
+/// differentiated on the graph, the cheaper; with mimic joints (the closed form), with respect
+/// to the coordinates q.
 /// Throws ArgumentError for a bad name or a derivation of another model.
 ELDYN_API GeneratedCode generate_cpp(const Model& model, const Derivation& d,
                                      const std::string& name, Source source = Source::cheaper,
