@@ -583,7 +583,7 @@ TEST_F(CodegenCli, DerivativesWriteTheTwoFunctions) {
         "dtau_dq[i n + j] = dtau_i/dq_j"})
     EXPECT_NE(h.find(want), std::string::npos) << want << "\n" << h;
   EXPECT_NE(cpp.find("arm_CLONES void arm_forward_dynamics_derivatives("), std::string::npos);
-  EXPECT_NE(cpp.find("std::sqrt"), std::string::npos);  // M's Cholesky factor
+  EXPECT_NE(cpp.find("// M = L D L^T"), std::string::npos);  // M factored in the function
   EXPECT_NE(r.out.find("\"arm_inverse_dynamics_derivatives\""), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"arm_forward_dynamics_derivatives\""), std::string::npos) << r.out;
   // without the flag, neither
