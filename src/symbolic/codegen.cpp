@@ -3,6 +3,7 @@
 // recursive algorithm on symbols that gives the same outputs (recursions.hpp); the emitter
 // (emitter.hpp) nests and hash-conses either into a graph and writes it, and the cheaper of the
 // two is kept.
+#include <cctype>
 #include <cstdio>
 #include <eldyn/error.hpp>
 #include <eldyn/symbolic/codegen.hpp>
@@ -335,11 +336,18 @@ void write_function(const std::string& name, const Spec& s, const GeneratedFunct
   src << "\n// " << s.what << from << "\n// operations: " << ops.adds << " adds, " << ops.muls
       << " muls, " << ops.trig << " sin/cos, " << ops.temporaries << " temporaries\n"
       << name << "_CLONES void " << gf.name << "(" << args << ") {\n";
-  // the state arrays the body does not read: cast to void (no unused-parameter warning)
+  // the state arrays the body does not read (a[ not preceded by a letter, digit or _, as in
+  // dtau_dqd[): cast to void (no unused-parameter warning)
+  const auto reads = [&body](const std::string& a) {
+    for (size_t at = body.find(a + "["); at != std::string::npos; at = body.find(a + "[", at + 1))
+      if (at == 0 ||
+          !(std::isalnum(static_cast<unsigned char>(body[at - 1])) || body[at - 1] == '_'))
+        return true;
+    return false;
+  };
   for (const char* a : {"qdd", "qd", "q", "p"}) {
     const std::string decl = std::string("const double* ") + a + ",";
-    if (args.find(decl) != std::string::npos &&
-        body.find(std::string(a) + "[") == std::string::npos)
+    if (args.find(decl) != std::string::npos && !reads(a))
       src << "  (void)" << a << ";  // not needed by this model\n";
   }
   src << body << "}\n";
