@@ -3,6 +3,7 @@
 // recursive algorithm on symbols that gives the same outputs (recursions.hpp); the emitter
 // (emitter.hpp) nests and hash-conses either into a graph and writes it, and the cheaper of the
 // two is kept.
+#include <cctype>
 #include <cstdio>
 #include <eldyn/error.hpp>
 #include <eldyn/symbolic/codegen.hpp>
@@ -290,7 +291,9 @@ GeneratedFunction emit_function(const Spec& s, const std::string& name, Source s
   const bool has_closed = closed || s.closed_form || suffix == "mass_matrix" || suffix == "gravity";
   FunctionBuilder fb(*s.vars);
   OperationCount ops;
-  body = has_closed ? fb.emit(s.outputs, ops) : "";
+  body = !has_closed ? ""
+         : s.closed  ? fb.emit(s.outputs, s.closed(fb), ops)
+                     : fb.emit(s.outputs, ops);
   from = "";
   GeneratedFunction gf{name + "_" + s.suffix, ops, has_closed ? "closed form" : "", ops, {}};
   // the recursive algorithm on symbols, when it is asked for or cheaper than the closed form
@@ -333,11 +336,18 @@ void write_function(const std::string& name, const Spec& s, const GeneratedFunct
   src << "\n// " << s.what << from << "\n// operations: " << ops.adds << " adds, " << ops.muls
       << " muls, " << ops.trig << " sin/cos, " << ops.temporaries << " temporaries\n"
       << name << "_CLONES void " << gf.name << "(" << args << ") {\n";
-  // the state arrays the body does not read: cast to void (no unused-parameter warning)
+  // the state arrays the body does not read (a[ not preceded by a letter, digit or _, as in
+  // dtau_dqd[): cast to void (no unused-parameter warning)
+  const auto reads = [&body](const std::string& a) {
+    for (size_t at = body.find(a + "["); at != std::string::npos; at = body.find(a + "[", at + 1))
+      if (at == 0 ||
+          !(std::isalnum(static_cast<unsigned char>(body[at - 1])) || body[at - 1] == '_'))
+        return true;
+    return false;
+  };
   for (const char* a : {"qdd", "qd", "q", "p"}) {
     const std::string decl = std::string("const double* ") + a + ",";
-    if (args.find(decl) != std::string::npos &&
-        body.find(std::string(a) + "[") == std::string::npos)
+    if (args.find(decl) != std::string::npos && !reads(a))
       src << "  (void)" << a << ";  // not needed by this model\n";
   }
   src << body << "}\n";
@@ -364,7 +374,7 @@ void check(const Model& model, const Derivation& d, const std::string& name, Sou
 }  // namespace
 
 GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::string& name,
-                           Source source, bool regressor) {
+                           Source source, bool regressor, bool derivatives) {
   check(model, d, name, source);
   const Variables vars = variables(d);
   const Specs S(model, d);
@@ -373,6 +383,12 @@ GeneratedCode generate_cpp(const Model& model, const Derivation& d, const std::s
   RegressorFunctions rf;
   if (regressor) rf = regressor_functions(model, d, name, vars);
   specs.insert(specs.end(), rf.specs.begin(), rf.specs.end());
+  // codegen --derivatives: NAME_inverse_dynamics_derivatives, NAME_forward_dynamics_derivatives
+  // (codegen_derivatives.cpp)
+  if (derivatives) {
+    const std::vector<Spec> ds = derivative_functions(model, d, vars);
+    specs.insert(specs.end(), ds.begin(), ds.end());
+  }
   // the files' opening lines and parameter tables
   GeneratedCode code;
   code.name = name;
