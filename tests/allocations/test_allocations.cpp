@@ -250,6 +250,16 @@ std::vector<Op> textbook_ops(Bench& b) {
        [&] { eldyn::point_jacobian_derivative(m, d, x.q, b.last, b.point, 0, b.J); }},
       {"point_jacobian_dot",
        [&] { eldyn::point_jacobian_dot(m, d, x.q, x.qd, b.last, b.point, b.J); }},
+      {"frame_jacobian_dot",
+       [&, frame] { eldyn::frame_jacobian_dot(m, d, x.q, x.qd, frame, b.J); }},
+      {"frame_jacobian_dot local",
+       [&, frame] {
+         eldyn::frame_jacobian_dot(m, d, x.q, x.qd, frame, b.J, eldyn::ReferenceFrame::local);
+       }},
+      {"frame_jacobian_dot world",
+       [&, frame] {
+         eldyn::frame_jacobian_dot(m, d, x.q, x.qd, frame, b.J, eldyn::ReferenceFrame::world);
+       }},
       {"friction_torque", [&] { eldyn::friction_torque(m, x.qd, b.out); }},
       {"lagrange::mass_matrix", [&] { lagrange::mass_matrix(m, d, x.q); }},
       {"lagrange::mass_matrix_derivatives", [&] { lagrange::mass_matrix_derivatives(m, d, x.q); }},
@@ -348,6 +358,33 @@ void expect_no_allocation(TestRobot& robot, const State& x, const std::string& a
   eldyn::forward_kinematics(b.model, b.data, b.x.q);
   for (const auto& ops : {textbook_ops(b), recursive_ops(b)})
     for (const Op& op : ops) EXPECT_EQ(allocations_in(op.call), 0) << at << ": " << op.name;
+}
+
+TEST(Allocations, TheTaskSpaceAndTheObserverAllocateNothingAfterTheirFirstCall) {
+  // the task's members are sized by the first call of each task dimension; the observer's
+  // buffers by its constructor
+  std::vector<TestRobot> robots = eldyn::testing::bundled_robots(61);
+  robots.push_back(
+      {eldyn::load_model(std::string(ELDYN_TEST_DATA_DIR) + "/urdf/panda_with_hand.urdf"),
+       "panda_with_hand.urdf", 62, std::mt19937_64(62)});
+  eldyn::testing::for_each_state(
+      robots, 1, [](TestRobot& robot, const State& x, const std::string& at) {
+        const eldyn::Model& m = robot.model;
+        eldyn::Data d(m);
+        d.reserve_all();
+        for (eldyn::TaskRows rows : {eldyn::TaskRows::all, eldyn::TaskRows::position}) {
+          const eldyn::TaskFrame task{eldyn::tip_frames(m)[0], rows,
+                                      eldyn::ReferenceFrame::local_world_aligned, 0.1};
+          eldyn::task_space_inertia(m, d, x.q, task);
+          EXPECT_EQ(allocations_in([&] { eldyn::task_space_inertia(m, d, x.q, task); }), 0) << at;
+          eldyn::task_space_dynamics(m, d, x.q, x.qd, task);
+          EXPECT_EQ(allocations_in([&] { eldyn::task_space_dynamics(m, d, x.q, x.qd, task); }), 0)
+              << at;
+        }
+        eldyn::control::MomentumObserver obs(m, Eigen::VectorXd::Constant(m.n(), 10.0));
+        obs.reset(x.q, x.qd);
+        EXPECT_EQ(allocations_in([&] { obs.update(x.q, x.qd, x.qdd, 1e-3); }), 0) << at;
+      });
 }
 
 TEST(Allocations, TheTensorsAreMadeAtTheirFirstUseOnly) {
