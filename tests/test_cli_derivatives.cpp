@@ -11,18 +11,12 @@
 
 #include "cli_runner.hpp"
 #include "expect.hpp"
+#include "json_matrices.hpp"
 
 namespace {
 
 using namespace eldyn::testing::cli;
-
-Eigen::MatrixXd matrix(const nlohmann::json& rows) {
-  Eigen::MatrixXd m(rows.size(), rows[0].size());
-  for (size_t i = 0; i < rows.size(); ++i)
-    for (size_t j = 0; j < rows[i].size(); ++j)
-      m(Eigen::Index(i), Eigen::Index(j)) = rows[i][j].get<double>();
-  return m;
-}
+const auto matrix = eldyn::testing::json_matrix;
 
 class DerivativesCli : public CliTest {};
 
