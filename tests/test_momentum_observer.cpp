@@ -113,11 +113,70 @@ TEST(MomentumObserver, IsWrongWithTheAlternativeFactorization) {
   const Observed right = observe(Factorization::christoffel, 50);
   const Observed wrong = observe(Factorization::alternative, 50);
   std::cout << "[observer] K = 50, against the lag: Christoffel C " << right.worst_against_lag
-            << ", alternative C' " << wrong.worst_against_lag << "; against J^T F: "
-            << right.worst_after_settling << ", " << wrong.worst_after_settling << "\n";
+            << ", alternative C' " << wrong.worst_against_lag
+            << "; against J^T F: " << right.worst_after_settling << ", "
+            << wrong.worst_after_settling << "\n";
   EXPECT_LT(right.worst_against_lag, 2e-3);
   EXPECT_GT(wrong.worst_against_lag, 0.05);
   EXPECT_GT(wrong.worst_after_settling, 3 * right.worst_after_settling);
+}
+
+TEST(MomentumObserver, FollowsAScheduledWrenchAndItsCollisionFlagRisesAndFalls) {
+  // a push from T0 = 0.3 s to T1 = 0.8 s on a Panda holding a posture (computed torque, set
+  // point): the samples' tau_ext is J^T F inside the window and 0 outside; r within 1 % of it
+  // from T0 + 5 / K to T1 and below 1 % of its size from T1 + 5 / K; the flag (1 N m) up within
+  // 5 ms of T0 and down within 40 ms of T1
+  const eldyn::Model model = frictionless_panda();
+  const int n = model.n(), frame = model.frame_index("panda_link8");
+  eldyn::simulation::TimedWrench push;
+  push.wrench.body = model.frames()[static_cast<size_t>(frame)].body;
+  push.wrench.force = Eigen::Vector3d(0, 15, -10);
+  push.t0 = 0.3;
+  push.t1 = 0.8;
+  eldyn::simulation::Options opt;
+  opt.duration = 1.2;
+  opt.friction = false;
+  opt.saturate_torque = false;
+  opt.timed_wrenches = {push};
+  const Eigen::VectorXd q0{{0.0, -0.5, 0.0, -2.0, 0.0, 1.6, 0.8}};
+  eldyn::control::ComputedTorque ct(model, Eigen::VectorXd::Constant(n, 400),
+                                    Eigen::VectorXd::Constant(n, 40));
+  eldyn::control::Setpoint hold(q0);
+  eldyn::simulation::Simulator sim(model, opt, &ct, &hold);
+  const double K = 100;
+  MomentumObserver obs(model, Eigen::VectorXd::Constant(n, K));
+  const Eigen::VectorXd threshold = Eigen::VectorXd::Constant(n, 1.0);
+  double rise = -1, fall = -1, worst_inside = 0, worst_after = 0, size = 0;
+  Eigen::VectorXd tau_prev;
+  sim.run(q0, Eigen::VectorXd::Zero(n), [&](const eldyn::simulation::Sample& s) {
+    const bool inside = s.t >= push.t0 && s.t < push.t1;
+    const Eigen::VectorXd expected =
+        inside ? joint_torque(model, s.q, push.wrench) : Eigen::VectorXd::Zero(n);
+    EXPECT_LT((s.tau_ext - expected).norm(), 1e-12 * (1 + expected.norm())) << s.t;
+    if (s.t == 0) {
+      obs.reset(s.q, s.qd);
+      tau_prev = s.tau;
+      return;
+    }
+    const Eigen::VectorXd& r = obs.update(s.q, s.qd, 0.5 * (tau_prev + s.tau), opt.dt);
+    tau_prev = s.tau;
+    const bool flag = obs.collision(threshold);
+    if (flag && rise < 0) rise = s.t;
+    if (!flag && rise >= 0 && fall < 0 && s.t >= push.t1) fall = s.t;
+    if (inside) size = std::max(size, expected.norm());
+    if (inside && s.t >= push.t0 + 5 / K)
+      worst_inside = std::max(worst_inside, (r - expected).norm() / expected.norm());
+    if (s.t >= push.t1 + 5 / K) worst_after = std::max(worst_after, r.norm());
+  });
+  std::cout << "[observer] scheduled push, K = " << K << ": inside " << worst_inside << ", after "
+            << worst_after / size << " of |J^T F|, flag up " << rise - push.t0
+            << " s after T0, down " << fall - push.t1 << " s after T1\n";
+  EXPECT_LT(worst_inside, 0.01);
+  EXPECT_LT(worst_after, 0.01 * size);
+  EXPECT_GE(rise, push.t0);
+  EXPECT_LT(rise, push.t0 + 0.005);
+  EXPECT_GT(fall, push.t1);
+  EXPECT_LT(fall, push.t1 + 0.04);
 }
 
 TEST(MomentumObserver, SettlesOnTheExternalTorqueAtRest) {

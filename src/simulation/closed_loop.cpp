@@ -7,6 +7,7 @@
 #include <eldyn/lagrange/dynamics.hpp>
 #include <eldyn/recursive/aba.hpp>
 #include <sstream>
+#include <string>
 
 namespace eldyn::simulation::detail {
 namespace {
@@ -37,6 +38,15 @@ ClosedLoop::ClosedLoop(const Model& plant, const Options& options, control::Cont
       saturated_(static_cast<size_t>(n_), 0),
       saturation_counts_(static_cast<size_t>(n_), 0) {
   check_wrenches(plant, options.wrenches);
+  for (size_t k = 0; k < options.timed_wrenches.size(); ++k) {
+    const TimedWrench& w = options.timed_wrenches[k];
+    check_wrenches(plant, {&w.wrench, 1});
+    if (!(w.t0 <= w.t1) || std::isnan(w.t0))
+      throw ArgumentError("timed_wrenches[" + std::to_string(k) +
+                          "]: t0 = " + std::to_string(w.t0) +
+                          " s must not be after t1 = " + std::to_string(w.t1) + " s");
+  }
+  active_.reserve(options.wrenches.size() + options.timed_wrenches.size());
   effort_.resize(n_);
   for (int i = 0; i < n_; ++i) effort_[i] = plant.coordinate_joint(i).limits.effort;
   // each body's joint friction, at its rate gain qd_coordinate (mimic joints: G's entries)
@@ -53,7 +63,7 @@ void ClosedLoop::derivative(double t, const Eigen::VectorXd& x, Eigen::VectorXd&
   // qdd = ABA(q, qd, tau - tau_f);  W' = qd^T (tau - tau_f)
   const auto q = x.head(n_);
   const auto qd = x.segment(n_, n_);
-  recursive::forward_dynamics(plant_, data_, q, qd, net_, options_.wrenches);
+  recursive::forward_dynamics(plant_, data_, q, qd, net_, active_);
   xdot.head(n_) = qd;
   xdot.segment(n_, n_) = data_.qdd;
   xdot[2 * n_] = qd.dot(net_) + qd.dot(external_);
@@ -98,9 +108,14 @@ void ClosedLoop::forces(double t, const Eigen::VectorXd& x, bool count) {
     tau_f_[f.coordinate] +=
         f.gain * friction_torque(f.law, f.gain * qd[f.coordinate], options_.coulomb);
   net_ = tau_ - tau_f_;
-  // J^T F of the external wrenches (for the work and the symplectic Euler step)
-  if (!options_.wrenches.empty())
-    lagrange::generalized_forces(plant_, data_, q, options_.wrenches, external_);
+  // the wrenches acting at t, and their J^T F (for the work and the symplectic Euler step)
+  active_.assign(options_.wrenches.begin(), options_.wrenches.end());
+  for (const TimedWrench& w : options_.timed_wrenches)
+    if (w.t0 <= t && t < w.t1) active_.push_back(w.wrench);
+  if (active_.empty())
+    external_.setZero();
+  else
+    lagrange::generalized_forces(plant_, data_, q, active_, external_);
 }
 
 void ClosedLoop::reset_counts() {

@@ -62,6 +62,7 @@ class ClosedLoop {
   const control::Trajectory* trajectory_;
   control::Reference reference_;
   Eigen::VectorXd tau_, tau_f_, net_, external_;
+  std::vector<ExternalWrench> active_;  // the wrenches acting at the last forces() (reserved)
   std::vector<char> saturated_;
   std::vector<long> saturation_counts_;
   long evaluations_ = 0;

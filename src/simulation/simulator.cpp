@@ -79,7 +79,8 @@ struct Simulator::Impl {
         x_sample(x),
         xdot(x) {
     const int n = loop.n();
-    for (Eigen::VectorXd* v : {&sample.q, &sample.qd, &sample.tau, &sample.tau_f}) v->setZero(n);
+    for (Eigen::VectorXd* v : {&sample.q, &sample.qd, &sample.tau, &sample.tau_f, &sample.tau_ext})
+      v->setZero(n);
     sample.reference = control::Reference(n);
   }
 
@@ -200,6 +201,7 @@ void Simulator::Impl::emit(double t, const Eigen::VectorXd& xs, Report& report,
   sample.reference.qdd = loop.reference().qdd;
   sample.tau = loop.tau();
   sample.tau_f = loop.tau_f();
+  sample.tau_ext = loop.external();
   // K = 1/2 qd^T M qd, P(q), E = K + P, W
   Data& data = loop.data();
   recursive::mass_matrix(loop.plant(), data, sample.q);

@@ -51,6 +51,13 @@ ELDYN_API const char* to_string(LimitMode mode);
 /// The mode named "ignore", "clamp" or "stop"; ArgumentError naming the choices otherwise.
 ELDYN_API LimitMode parse_limit_mode(const std::string& name);
 
+/// An external wrench that acts from t0 to t1 (t0 <= t < t1): a push, a contact, a collision.
+struct TimedWrench {
+  ExternalWrench wrench;
+  double t0 = 0;                                        ///< s
+  double t1 = std::numeric_limits<double>::infinity();  ///< s
+};
+
 struct Options {
   Integrator integrator = Integrator::rk4;
   double duration = 1.0;  ///< T, s: the run covers [0, T]
@@ -69,6 +76,9 @@ struct Options {
   /// Constant external wrenches on the links (a payload, a push): the J^T F of the equations
   /// of motion, included in the work W.
   std::vector<ExternalWrench> wrenches;
+  /// External wrenches acting in a time window each (a schedule), added to `wrenches`; an
+  /// explicit integrator steps over a window's ends as over any other discontinuity.
+  std::vector<TimedWrench> timed_wrenches;
 };
 
 /// One output sample, at t = 0, dt, 2 dt, ... (the run's last sample may be earlier when a
@@ -79,6 +89,7 @@ struct Sample {
   control::Reference reference;  ///< q_d, qd_d, qdd_d (n); q_d = q when there is no trajectory
   Eigen::VectorXd tau;           ///< the applied torque, after saturation (n), N m (N)
   Eigen::VectorXd tau_f;         ///< friction torque (n)
+  Eigen::VectorXd tau_ext;       ///< J^T F of the wrenches acting at t (n), N m (N)
   double kinetic_energy = 0;     ///< K = 1/2 qd^T M qd, J (rotor inertia included)
   double potential_energy = 0;   ///< P(q), J
   double energy = 0;             ///< E = K + P
