@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "csv_reader.hpp"
 
 namespace {
 
@@ -27,33 +28,8 @@ Outcome simulate(std::vector<std::string> args) {
   return run(args);
 }
 
-/// A CSV read back: the header and the rows of numbers.
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  /// the index of column `name`; fails the test when there is none
-  size_t column(const std::string& name) const {
-    const auto it = std::find(header.begin(), header.end(), name);
-    EXPECT_NE(it, header.end()) << name;
-    return static_cast<size_t>(it - header.begin());
-  }
-};
-
-Csv read_csv(const std::string& path) {
-  Csv csv;
-  std::ifstream f(path);
-  std::string line;
-  std::getline(f, line);
-  std::stringstream h(line);
-  for (std::string name; std::getline(h, name, ',');) csv.header.push_back(name);
-  while (std::getline(f, line)) {
-    std::vector<double> row;
-    std::stringstream r(line);
-    for (std::string x; std::getline(r, x, ',');) row.push_back(std::strtod(x.c_str(), nullptr));
-    csv.rows.push_back(row);
-  }
-  return csv;
-}
+using eldyn::testing::Csv;
+using eldyn::testing::read_csv;
 
 const std::vector<std::string> kPandaJoints{"panda_joint1", "panda_joint2", "panda_joint3",
                                             "panda_joint4", "panda_joint5", "panda_joint6",

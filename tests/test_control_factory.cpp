@@ -50,9 +50,10 @@ void expect_same_torque(control::Controller& a, control::Controller& b, const Ei
 }
 
 TEST(ControlFactory, NamesInTheCommandLinesOrder) {
-  EXPECT_EQ(control::controller_names(),
-            (std::vector<std::string>{"none", "pd-gravity", "computed-torque", "slotine-li",
-                                      "adaptive-slotine-li"}));
+  EXPECT_EQ(
+      control::controller_names(),
+      (std::vector<std::string>{"none", "pd-gravity", "computed-torque", "slotine-li",
+                                "adaptive-slotine-li", "osc", "impedance", "task-passivity"}));
   EXPECT_EQ(control::trajectory_names(),
             (std::vector<std::string>{"setpoint", "quintic", "sine", "file", "none"}));
 }
@@ -116,7 +117,7 @@ TEST(ControlFactory, ControllerMessagesNameTheBadValueAndTheValidNames) {
   const int n = m.n();
   EXPECT_EQ(argument_error([&] { control::make_controller("pid", m); }),
             "unknown controller 'pid' (valid: none, pd-gravity, computed-torque, slotine-li, "
-            "adaptive-slotine-li)");
+            "adaptive-slotine-li, osc, impedance, task-passivity)");
   control::ControllerOptions o;
   o.kp = Eigen::VectorXd::Ones(n);
   EXPECT_EQ(argument_error([&] { control::make_controller("slotine-li", m, o); }),
@@ -125,10 +126,9 @@ TEST(ControlFactory, ControllerMessagesNameTheBadValueAndTheValidNames) {
             "kp: not used by controller none");
   o = {};
   o.lambda = Eigen::VectorXd::Ones(n);
-  EXPECT_EQ(
-      argument_error([&] { control::make_controller("pd-gravity", m, o); }),
-      "lambda: not used by controller pd-gravity (only slotine-li and adaptive-slotine-li have a "
-      "lambda)");
+  EXPECT_EQ(argument_error([&] { control::make_controller("pd-gravity", m, o); }),
+            "lambda: not used by controller pd-gravity (only slotine-li, adaptive-slotine-li and "
+            "task-passivity have a lambda)");
   o = {};
   o.factorization = lagrange::Factorization::alternative;
   EXPECT_EQ(argument_error([&] { control::make_controller("computed-torque", m, o); }),

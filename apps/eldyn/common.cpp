@@ -172,10 +172,12 @@ std::string some_frames(const Model& model) {
 }
 }  // namespace
 
-int frame_named(const Model& model, const std::string& path, const std::string& name) {
+int frame_named(const Model& model, const std::string& path, const std::string& name,
+                const std::string& option) {
   for (size_t f = 0; f < model.frames().size(); ++f)
     if (model.frames()[f].name == name) return static_cast<int>(f);
-  throw std::invalid_argument(path + ": --frame: no frame '" + name + "'; " + some_frames(model));
+  throw std::invalid_argument(path + ": " + option + ": no frame '" + name + "'; " +
+                              some_frames(model));
 }
 
 Model without_friction(const Model& model) {

@@ -72,7 +72,8 @@ Model without_friction(const Model& model);
 
 /// The index of the frame `name`; else an error naming the model file, the frame and some frames
 /// that exist (a few names and the tips).
-int frame_named(const Model& model, const std::string& path, const std::string& name);
+int frame_named(const Model& model, const std::string& path, const std::string& name,
+                const std::string& option = "--frame");
 
 /// True when some joint of the model has friction (tau_f is not always 0).
 bool has_friction(const Model& model);

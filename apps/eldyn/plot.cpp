@@ -69,17 +69,25 @@ std::string exact(double x) {
   return s.str();
 }
 
-// the rows of the canvas: two of 2 panels of height h1 under the figure's title, then V (h3)
-// across the whole width
+// the rows of the canvas: two of 2 panels of height h1 under the figure's title, then V and
+// the task and observer row, each of height h3 across the whole width
 struct Layout {
+  int full = 0;  ///< the full-width rows: V, the task and the observer
   double top = 0.95, h1 = 0, h3 = 0;
-  explicit Layout(bool lyapunov) : h1(lyapunov ? 0.36 * top : 0.5 * top), h3(top - 2 * h1) {}
+  explicit Layout(const CsvColumns& c)
+      : full(int(c.lyapunov) + int(c.task || c.observer)),
+        h1(full == 0   ? 0.5 * top
+           : full == 1 ? 0.36 * top
+                       : 0.28 * top),
+        h3(full ? (top - 2 * h1) / full : 0) {}
+  /// the canvas' height in pixels
+  int height() const { return 900 + 300 * full; }
 };
 
 // the terminal, the output, the data file and what every panel shares
 std::string preamble(const Figure& f) {
   std::ostringstream s;
-  s << "set terminal pngcairo size 1200," << (f.columns.lyapunov ? 1200 : 900)
+  s << "set terminal pngcairo size 1200," << Layout(f.columns).height()
     << " noenhanced font 'sans,10' linewidth 1.2\n"
     << "set output " << quoted(f.png) << "\n"
     << "data = " << quoted(f.csv) << "\n"
@@ -102,11 +110,10 @@ std::string motion_panels(const Figure& f, const Layout& l) {
   if (f.reference)
     for (int j = 0; j < c.n; ++j)
       curves.push_back(curve(col(c.qdes(j)), "lc " + std::to_string(j + 1) + " dt 2", ""));
-  std::string s =
-      panel(0, l.top - l.h1, 0.5, l.h1,
-            f.reference ? "joint positions: q (solid), q_des (dashed)" : "joint positions q",
-            "q (" + pos + ")") +
-      plot(curves);
+  const char* title = f.task        ? "joint positions: q (solid), the posture q_0 (dashed)"
+                      : f.reference ? "joint positions: q (solid), q_des (dashed)"
+                                    : "joint positions q";
+  std::string s = panel(0, l.top - l.h1, 0.5, l.h1, title, "q (" + pos + ")") + plot(curves);
   // 2: the tracking error q - q_des, or the velocities when there is no reference
   curves.clear();
   for (int j = 0; j < c.n; ++j)
@@ -114,7 +121,9 @@ std::string motion_panels(const Figure& f, const Layout& l) {
                            "lc " + std::to_string(j + 1), f.joints[static_cast<size_t>(j)]));
   return s +
          panel(0.5, l.top - l.h1, 0.5, l.h1,
-               f.reference ? "tracking error q - q_des" : "joint velocities qd (no reference)",
+               f.task        ? "posture deviation q - q_0 (in the task's null space)"
+               : f.reference ? "tracking error q - q_des"
+                             : "joint velocities qd (no reference)",
                f.reference ? "q - q_des (" + pos + ")" : "qd (" + pos + "/s)") +
          plot(curves);
 }
@@ -154,13 +163,42 @@ std::string effort_panels(const Figure& f, const Layout& l) {
          plot(curves);
 }
 
+// the bottom row: the task's errors and the observer's r against the true J^T F, side by side
+// when both are there
+std::string interaction_panels(const Figure& f, const Layout& l) {
+  const CsvColumns& c = f.columns;
+  const double w = c.task && c.observer ? 0.5 : 1;
+  std::string s;
+  if (c.task)
+    s += panel(0, 0, w, l.h3, "task error: |p_d - p| (m, left), |log(R_d R^T)| (rad, right)",
+               "|p_d - p| (m)") +
+         "set y2tics\nset y2label 'rad'\n" +
+         plot({curve(col(c.task_column(6)), "lc rgb '#1f77b4'", "|p_d - p|"),
+               "data skip 1 using 1:(" + col(c.task_column(7)) +
+                   ") axes x1y2 with lines lc rgb '#d62728' title 'orientation'"}) +
+         "unset y2tics\nunset y2label\n";
+  if (!c.observer) return s;
+  std::vector<std::string> curves;
+  for (int j = 0; j < c.n; ++j) {
+    const std::string colour = "lc " + std::to_string(j + 1);
+    curves.push_back(curve(col(c.r(j)), colour + " dt 1", f.joints[static_cast<size_t>(j)]));
+    curves.push_back(curve(col(c.tau_ext(j)), colour + " dt 2", ""));
+  }
+  return s +
+         panel(1 - w, 0, w, l.h3, "momentum observer: r (solid), the true J^T F (dashed)",
+               std::string("r (") + (f.prismatic ? "N m or N" : "N m") + ")") +
+         plot(curves);
+}
+
 // the whole script
 std::string script(const Figure& f) {
-  const Layout l(f.columns.lyapunov);
+  const Layout l(f.columns);
   std::string s = preamble(f) + motion_panels(f, l) + effort_panels(f, l);
-  // 5: the controller's Lyapunov function
+  if (f.columns.task || f.columns.observer) s += interaction_panels(f, l);
+  // 5: the controller's Lyapunov function, above the interaction row when there is one
+  const double y = f.columns.task || f.columns.observer ? l.h3 : 0;
   if (f.columns.lyapunov)
-    s += panel(0, 0, 1, l.h3, "Lyapunov function V of the closed loop (docs/simulate.md)",
+    s += panel(0, y, 1, l.h3, "Lyapunov function V of the closed loop (docs/simulate.md)",
                std::string("V (J)") + (f.lyapunov_log ? ", log scale" : "")) +
          (f.lyapunov_log ? "set logscale y\nset format y '%.0e'\n" : "") +
          plot({curve(col(f.columns.lyapunov_column()), "lc rgb '#9467bd' lw 1.5", "V")});
@@ -185,6 +223,16 @@ std::vector<std::string> CsvColumns::header(const std::vector<std::string>& join
   for (const char* name : {"kinetic_energy", "potential_energy", "energy"}) h.emplace_back(name);
   if (lyapunov) h.emplace_back("lyapunov");
   h.emplace_back("work");
+  if (task)
+    for (const char* name :
+         {"x", "y", "z", "x_d", "y_d", "z_d", "position_error", "orientation_error"})
+      h.emplace_back(name);
+  if (external)
+    for (const std::string& j : joints) h.push_back("tau_ext_" + j);
+  if (observer) {
+    for (const std::string& j : joints) h.push_back("r_" + j);
+    h.emplace_back("collision");
+  }
   return h;
 }
 

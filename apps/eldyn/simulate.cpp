@@ -59,6 +59,8 @@ CLI::Validator trajectory_choice() {
   std::vector<std::string> valid;
   for (const std::string& name : control::trajectory_names())
     valid.push_back(name == "file" ? "file:PATH" : name);
+  // the task-space controllers' references
+  valid.insert(valid.end(), {"line", "circle"});
   return CLI::Validator(
       [valid](std::string& v) -> std::string {
         if (v == "file" || v == "file:") return "file needs a path: file:TRAJ.csv";
@@ -129,7 +131,7 @@ class CsvWriter {
     std::fwrite(line.data(), 1, line.size(), file_);
   }
 
-  void row(const simulation::Sample& s, bool lyapunov) {
+  void row(const simulation::Sample& s, const CsvColumns& c, const ExtraColumns& extra) {
     line_.clear();
     put(s.t);
     for (const Eigen::VectorXd* v : {&s.q, &s.qd, &s.reference.q, &s.tau})
@@ -137,8 +139,17 @@ class CsvWriter {
     put(s.kinetic_energy);
     put(s.potential_energy);
     put(s.energy);
-    if (lyapunov) put(s.lyapunov);
+    if (c.lyapunov) put(s.lyapunov);
     put(s.work);
+    // the task's pose, the true J^T F, the observer's r and its flag
+    if (c.task)
+      for (const double x : extra.task) put(x);
+    if (c.external)
+      for (Eigen::Index i = 0; i < extra.tau_ext.size(); ++i) put(extra.tau_ext[i]);
+    if (c.observer) {
+      for (Eigen::Index i = 0; i < extra.r.size(); ++i) put(extra.r[i]);
+      put(extra.collision ? 1 : 0);
+    }
     line_.back() = '\n';
     std::fwrite(line_.data(), 1, line_.size(), file_);
     ++rows_;
@@ -222,6 +233,7 @@ struct Outputs {
   std::unique_ptr<TempDir> tmp;
   long stride = 1;            ///< every stride-th sample goes into the plot's copy
   simulation::Sample last;    ///< the last sample, which the plot always shows
+  ExtraColumns last_extra;    ///< its task, J^T F and observer columns
   bool last_plotted = false;  ///< it is in the plot's copy already
 };
 
@@ -240,29 +252,37 @@ void open_outputs(const SimulateOptions& o, const Plan& p, const Model& model, O
   }
 }
 
-// the run: every sample into the CSV, the plot's copy and the statistics
-Result run_loop(const Plan& p, const Model& model, control::Controller* controller,
-                const control::Trajectory* trajectory, Outputs& out) {
+// the run: every sample into the CSV, the plot's copy and the statistics; the task's pose and
+// the observer (on the controller's model) sample by sample
+Result run_loop(const Plan& p, const Model& model, const Model& controller_model,
+                control::Controller* controller, const control::Trajectory* trajectory,
+                Outputs& out) {
   simulation::Simulator sim(model, p.sim, controller, trajectory);
+  Interaction interaction(p, controller_model, controller);
   Result r;
-  const bool v = out.columns.lyapunov;
+  const CsvColumns& c = out.columns;
   {
     Progress progress(p.sim.duration);
     const auto t0 = Clock::now();
     r.report = sim.run(p.q0, p.qd0, [&](const simulation::Sample& s) {
-      if (out.csv) out.csv->row(s, v);
+      interaction.sample(s);
+      const ExtraColumns& extra = interaction.columns();
+      if (out.csv) out.csv->row(s, c, extra);
       if (out.plot_csv) {
         out.last_plotted = r.stats.samples % out.stride == 0;
-        if (out.last_plotted)
-          out.plot_csv->row(s, v);
-        else
+        if (out.last_plotted) {
+          out.plot_csv->row(s, c, extra);
+        } else {
           out.last = s;
+          out.last_extra = extra;
+        }
       }
-      r.stats.add(s, v);
+      r.stats.add(s, c.lyapunov);
       progress.update(s.t);
     });
     r.wall = std::chrono::duration<double>(Clock::now() - t0).count();
   }
+  r.interaction = interaction.stats();
   if (out.csv) {
     r.rows = out.csv->rows();
     out.csv->close();
@@ -273,7 +293,7 @@ Result run_loop(const Plan& p, const Model& model, control::Controller* controll
 // the figure of --plot, from the plot's copy of the CSV
 void draw_figure(const SimulateOptions& o, const Plan& p, const Model& model, const Result& r,
                  Outputs& out) {
-  if (!out.last_plotted) out.plot_csv->row(out.last, out.columns.lyapunov);
+  if (!out.last_plotted) out.plot_csv->row(out.last, out.columns, out.last_extra);
   Figure f;
   f.csv = out.tmp->file("plot.csv");
   f.png = o.plot;
@@ -284,6 +304,7 @@ void draw_figure(const SimulateOptions& o, const Plan& p, const Model& model, co
   for (int i = 0; i < model.n(); ++i)
     f.prismatic = f.prismatic || model.coordinate_joint(i).joint_type == JointType::prismatic;
   f.reference = p.trajectory != "none";
+  f.task = p.task;
   f.actuated = p.controller != "none";
   // V on a log axis when it spans more than three decades
   const Stats& st = r.stats;
@@ -319,8 +340,11 @@ int run(const CLI::App& sub, const SimulateOptions& o) {
   if (!trajectory) trajectory = make_trajectory(p, model);
   Outputs out;
   out.columns = {model.n(), has_lyapunov(controller.get(), trajectory.get(), p)};
+  out.columns.task = p.task;
+  out.columns.observer = p.observer.size() > 0;
+  out.columns.external = out.columns.observer || !p.sim.timed_wrenches.empty();
   open_outputs(o, p, model, out);
-  const Result r = run_loop(p, model, controller.get(), trajectory.get(), out);
+  const Result r = run_loop(p, model, controller_model, controller.get(), trajectory.get(), out);
   if (!o.plot.empty()) draw_figure(o, p, model, r, out);
   // an integration that no longer follows the dynamics is said so (the results are still given)
   if (r.stats.balance > kBalanceWarning * r.stats.scale())
@@ -338,7 +362,8 @@ int run(const CLI::App& sub, const SimulateOptions& o) {
 void add_controller_options(CLI::App& sub, SimulateOptions& o) {
   sub.add_option("--controller", o.controller,
                  "none (unactuated, tau = 0; default), pd-gravity, computed-torque, slotine-li, "
-                 "adaptive-slotine-li")
+                 "adaptive-slotine-li; in task space (with --frame): osc, impedance, "
+                 "task-passivity")
       ->type_name("C")
       ->check(choice("controller", control::controller_names()));
   sub.add_option("--omega", o.omega,
@@ -346,8 +371,12 @@ void add_controller_options(CLI::App& sub, SimulateOptions& o) {
                  "omega M_ii (pd-gravity), lambda = omega, kd = 2 omega M_ii (slotine-li), "
                  "kp = omega^2, kd = 2 omega (computed-torque)")
       ->type_name("W");
-  sub.add_option("--kp", o.kp, "proportional gains, overriding --omega's")->type_name(kVector);
-  sub.add_option("--kd", o.kd, "derivative gains, overriding --omega's")->type_name(kVector);
+  sub.add_option("--kp", o.kp,
+                 "proportional gains, overriding --omega's (osc, impedance: one per task row)")
+      ->type_name(kVector);
+  sub.add_option("--kd", o.kd,
+                 "derivative gains, overriding --omega's (osc, impedance: one per task row)")
+      ->type_name(kVector);
   sub.add_option("--lambda", o.lambda,
                  "slotine-li, adaptive-slotine-li: Lambda, 1/s (default omega)")
       ->type_name(kVector);
@@ -369,14 +398,15 @@ void add_controller_options(CLI::App& sub, SimulateOptions& o) {
 void add_reference_options(CLI::App& sub, SimulateOptions& o) {
   sub.add_option("--trajectory", o.trajectory,
                  "setpoint, quintic, sine, file:PATH (a CSV of t, q_, qd_, qdd_, as eldyn excite "
-                 "writes) or none (default: quintic with a controller, none without)")
+                 "writes) or none (default: quintic with a controller, none without); a "
+                 "task-space controller: setpoint, line (default) or circle of its frame")
       ->type_name("T")
       ->check(trajectory_choice());
   sub.add_option("--qgoal", o.qgoal,
                  "setpoint, quintic: the goal (default q0 + 0.5 rad, 0.1 m for a prismatic "
                  "joint, clipped into the limits)")
       ->type_name(kVector);
-  sub.add_option("--tf", o.tf, "quintic: its duration, s (default 2)")->type_name("T");
+  sub.add_option("--tf", o.tf, "quintic, line: its duration, s (default 2)")->type_name("T");
   sub.add_option("--amplitude", o.amplitude,
                  "sine: amplitude about q0 (default 0.3 rad, 0.05 m for a prismatic joint)")
       ->type_name(kVector);
@@ -447,6 +477,7 @@ void add_simulate(CLI::App& app, int& status) {
   add_controller_options(*sub, *o);
   add_reference_options(*sub, *o);
   add_integration_options(*sub, *o);
+  add_interaction_options(*sub, *o);
   add_output_options(*sub, *o);
   add_no_friction_option(*sub, o->no_friction);
   sub->callback([o, sub, &status] {

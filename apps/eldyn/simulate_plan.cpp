@@ -11,7 +11,6 @@
 #include "simulate.hpp"
 
 namespace eldyn::cli {
-namespace {
 
 bool given(const CLI::App& sub, const std::string& option) {
   return sub.count(option) > 0;
@@ -24,7 +23,7 @@ void refuse_unused(const CLI::App& sub, const std::string& option, bool used,
 }
 
 // a number of `option` that must be > 0 (or >= 0)
-double positive(const std::string& option, const std::string& text, bool zero_allowed = false) {
+double positive(const std::string& option, const std::string& text, bool zero_allowed) {
   const double x = parse_number(option, text);
   if (x > 0 || (zero_allowed && x == 0)) return x;
   throw std::invalid_argument(option + " = " + fmt(x, 17) + ": must be a finite number " +
@@ -41,6 +40,8 @@ void require_nonnegative(const std::string& option, const std::string& text,
           (one ? option + " = " : option + ": value " + std::to_string(i + 1) + " = ") +
           fmt(v[i], 17) + ": " + what + " must be >= 0");
 }
+
+namespace {
 
 // a whole number in [0, 2^64 - 1]
 std::uint64_t parse_seed(const std::string& text) {
@@ -75,7 +76,7 @@ Eigen::VectorXd per_joint_type(const Model& model, double revolute, double prism
 // the options the chosen controller and trajectory do not use
 void refuse_unused_by_law(const CLI::App& sub, const Plan& p) {
   const bool controlled = p.controller != "none", slotine = has_lambda(p.controller);
-  const bool goal = p.trajectory == "setpoint" || p.trajectory == "quintic";
+  const bool goal = !p.task && (p.trajectory == "setpoint" || p.trajectory == "quintic");
   const std::string ctrl = "not used by --controller " + p.controller;
   refuse_unused(sub, "--omega", controlled, ctrl);
   refuse_unused(sub, "--kp", controlled && !slotine,
@@ -91,7 +92,7 @@ void refuse_unused_by_law(const CLI::App& sub, const Plan& p) {
   refuse_unused(sub, "--seed", given(sub, "--model-error"), "needs --model-error");
   const std::string traj = "not used by --trajectory " + p.trajectory;
   refuse_unused(sub, "--qgoal", goal, traj);
-  refuse_unused(sub, "--tf", p.trajectory == "quintic", traj);
+  refuse_unused(sub, "--tf", p.trajectory == "quintic" || p.trajectory == "line", traj);
   refuse_unused(sub, "--amplitude", p.trajectory == "sine", traj);
   refuse_unused(sub, "--frequency", p.trajectory == "sine", traj);
 }
@@ -115,9 +116,12 @@ void parse_integration(const SimulateOptions& o, Plan& p) {
   simulation::Options& s = p.sim;
   s.integrator = simulation::parse_integrator(o.integrator);
   s.dt = positive("--dt", o.dt);
-  if (p.trajectory == "quintic") p.tf = positive("--tf", o.tf);
-  s.duration = o.duration.empty() ? (p.trajectory == "quintic" ? p.tf + 1 : 3.0)
-                                  : positive("--duration", o.duration, true);
+  const bool timed = p.trajectory == "quintic" || p.trajectory == "line";
+  if (timed) p.tf = positive("--tf", o.tf);
+  s.duration = !o.duration.empty()        ? positive("--duration", o.duration, true)
+               : timed                    ? p.tf + 1
+               : p.trajectory == "circle" ? 2 * p.period
+                                          : 3.0;
   if (!o.rtol.empty()) s.rtol = positive("--rtol", o.rtol);
   if (!o.atol.empty()) s.atol = positive("--atol", o.atol);
   s.position_limits = simulation::parse_limit_mode(o.limits);
@@ -144,14 +148,17 @@ Eigen::VectorXd goal(const SimulateOptions& o, const Model& model, const Eigen::
   return q;
 }
 
-// the gains given on the command line (each checked >= 0); the controller's defaults otherwise
+// the gains given on the command line (each checked >= 0); the controller's defaults otherwise.
+// A task-space controller's are per task row (m), task-passivity's kd per joint.
 void parse_gains(const SimulateOptions& o, int n, Plan& p) {
-  if (!o.kp.empty()) p.kp = parse_joint_vector("--kp", o.kp, n);
-  if (!o.kd.empty()) p.kd = parse_joint_vector("--kd", o.kd, n);
+  const int m = p.task ? task_dimension(p.task_frame.rows) : n;
+  if (!o.kp.empty()) p.kp = parse_joint_vector("--kp", o.kp, m);
+  if (!o.kd.empty())
+    p.kd = parse_joint_vector("--kd", o.kd, p.controller == "task-passivity" ? n : m);
   require_nonnegative("--kp", o.kp, p.kp, "a gain");
   require_nonnegative("--kd", o.kd, p.kd, "a gain");
   if (!has_lambda(p.controller)) return;
-  if (!o.lambda.empty()) p.lambda = parse_joint_vector("--lambda", o.lambda, n);
+  if (!o.lambda.empty()) p.lambda = parse_joint_vector("--lambda", o.lambda, m);
   require_nonnegative("--lambda", o.lambda, p.lambda, "a gain");
 }
 
@@ -161,9 +168,14 @@ Plan parse_settings(const CLI::App& sub, const SimulateOptions& o) {
   Plan p;
   p.controller = o.controller;
   const bool controlled = p.controller != "none";
-  p.trajectory = o.trajectory.empty() ? (controlled ? "quintic" : "none") : o.trajectory;
+  const bool task = control::is_task_controller(p.controller);
+  p.trajectory = !o.trajectory.empty() ? o.trajectory
+                 : task                ? "line"
+                 : controlled          ? "quintic"
+                                       : "none";
   p.trajectory_file = trajectory_file(p.trajectory);
   if (!p.trajectory_file.empty()) p.trajectory = "file";
+  parse_interaction_settings(sub, o, p);
   refuse_unused_by_law(sub, p);
   refuse_unused_by_integration(sub, o);
   parse_integration(o, p);
@@ -192,7 +204,8 @@ void resolve_vectors(const SimulateOptions& o, const Model& model, Plan& p,
   p.qd0 = !o.qd0.empty() ? parse_joint_vector("--qd0", o.qd0, n)
           : file         ? start.qd
                          : Eigen::VectorXd::Zero(n);
-  if (p.trajectory == "setpoint" || p.trajectory == "quintic") p.qgoal = goal(o, model, p.q0);
+  if (!p.task && (p.trajectory == "setpoint" || p.trajectory == "quintic"))
+    p.qgoal = goal(o, model, p.q0);
   if (p.trajectory == "sine") {
     p.amplitude = o.amplitude.empty() ? per_joint_type(model, 0.3, 0.05)
                                       : parse_joint_vector("--amplitude", o.amplitude, n);
@@ -200,6 +213,7 @@ void resolve_vectors(const SimulateOptions& o, const Model& model, Plan& p,
     require_nonnegative("--frequency", o.frequency, p.frequency, "a frequency");
   }
   if (p.controller != "none") parse_gains(o, n, p);
+  resolve_interaction(o, model, p);
 }
 
 std::unique_ptr<control::Controller> make_controller(Plan& p, const Model& plant,
@@ -217,6 +231,10 @@ std::unique_ptr<control::Controller> make_controller(Plan& p, const Model& plant
     c.gamma = p.gamma;
     c.true_parameters = parameters(plant);
   }
+  if (p.task) {
+    c.task = p.task_frame;
+    c.task_trajectory = make_task_trajectory(p);
+  }
   auto controller = control::make_controller(p.controller, controller_model, c);
   // the gains it took, for the summary
   p.kp = p.kd = p.lambda = Eigen::VectorXd();
@@ -228,6 +246,8 @@ std::unique_ptr<control::Controller> make_controller(Plan& p, const Model& plant
     p.lambda = sl->lambda(), p.kd = sl->kd();
   if (const auto* a = dynamic_cast<const control::AdaptiveSlotineLi*>(controller.get()))
     p.lambda = a->lambda(), p.kd = a->kd(), p.gamma = a->gamma();
+  if (const auto* t = dynamic_cast<const control::TaskController*>(controller.get()))
+    p.kp = t->gains().kp, p.kd = t->gains().kd, p.lambda = t->gains().lambda;
   return controller;
 }
 
@@ -236,6 +256,8 @@ std::string trajectory_file(const std::string& trajectory) {
 }
 
 std::unique_ptr<control::Trajectory> make_trajectory(const Plan& p, const Model& model) {
+  // a task-space controller's joint reference: its posture, q0
+  if (p.task) return std::make_unique<control::Setpoint>(p.q0);
   control::TrajectoryOptions t;
   if (p.trajectory == "file") {
     t.path = p.trajectory_file;

@@ -73,14 +73,17 @@ void add_plan_rows(Table& t, const Plan& p, const Model& model) {
                        " N m s/rad, gamma " + fmt(p.gamma, 6)});
   else if (p.controller == "computed-torque")
     t.add_row({"", "kp " + vec_text(p.kp) + " 1/s^2, kd " + vec_text(p.kd) + " 1/s"});
+  else if (p.task)
+    t.add_row({"", task_gains_text(p)});
   else if (controlled)
     t.add_row({"", "kp " + vec_text(p.kp) + " N m/rad, kd " + vec_text(p.kd) + " N m s/rad"});
   if (controlled && p.model_error > 0)
     t.add_row({"", "controller's model: parameters off by up to " + fmt(p.model_error, 6) +
                        " % (seed " + std::to_string(p.seed) + ")"});
-  t.add_row({"trajectory", p.trajectory == "quintic" ? "quintic, " + fmt(p.tf, 6) + " s"
-                           : p.trajectory == "file"  ? "file " + p.trajectory_file
-                                                     : p.trajectory});
+  t.add_row({"trajectory", p.trajectory == "quintic" || p.trajectory == "line"
+                               ? p.trajectory + ", " + fmt(p.tf, 6) + " s"
+                           : p.trajectory == "file" ? "file " + p.trajectory_file
+                                                    : p.trajectory});
   t.add_row(
       {"integrator", std::string(simulation::to_string(p.sim.integrator)) +
                          (p.sim.integrator == simulation::Integrator::rk45
@@ -105,7 +108,7 @@ void add_run_rows(Table& t, const Plan& p, const Model& model, const Result& r) 
   t.add_row({"wall time", fmt(r.wall, 3) + " s (" +
                               grouped(r.wall > 0 ? static_cast<double>(rep.steps) / r.wall : 0) +
                               " steps/s)"});
-  if (p.trajectory == "none") return;
+  if (p.trajectory == "none" || p.task) return;  // a task's errors: add_interaction_rows
   t.add_row({"tracking", "max|q - q_des| at t = " + fmt(st.t_end, 10) +
                              " s: " + fmt(st.err_end, 3) + " " + unit + " (" +
                              names[static_cast<size_t>(st.err_end_joint)] + ")"});
@@ -239,7 +242,13 @@ std::string describe(const Plan& p, const Model& model) {
   if (p.controller == "slotine-li") s << " (C: " << lagrange::to_string(p.factorization) << ")";
   if (p.model_error > 0)
     s << ", model error " << fmt(p.model_error, 6) << " % (seed " << p.seed << ")";
-  if (p.trajectory == "quintic")
+  if (p.task)
+    s << " of " << model.frames()[static_cast<size_t>(p.task_frame.frame)].name << ", "
+      << (p.trajectory == "line" ? "line to x_goal in " + fmt(p.tf, 6) + " s"
+          : p.trajectory == "circle"
+              ? "circle of " + fmt(p.radius, 6) + " m in " + fmt(p.period, 6) + " s"
+              : std::string("set point x_goal"));
+  else if (p.trajectory == "quintic")
     s << ", quintic to q_goal in " << fmt(p.tf, 6) << " s";
   else if (p.trajectory == "setpoint")
     s << ", set point";
@@ -260,6 +269,7 @@ std::string text_summary(const Plan& p, const Model& model, const Result& r,
   Table t({"", ""});
   add_plan_rows(t, p, model);
   add_run_rows(t, p, model, r);
+  add_interaction_rows(t, p, model, r.interaction);
   add_energy_rows(t, r.stats);
   add_limit_rows(t, p, model, r, o);
   // the table without its (empty) header line, under the description
@@ -275,7 +285,7 @@ std::string json_summary(const Plan& p, const Model& model, const Result& r,
   const Stats& st = r.stats;
   const simulation::Report& rep = r.report;
   const double S = st.scale();
-  const bool reference = p.trajectory != "none";
+  const bool reference = p.trajectory != "none" && !p.task;  // a task's: interaction_json
   nlohmann::ordered_json j;
   plan_json(j, p, model);
   // the run
@@ -305,6 +315,7 @@ std::string json_summary(const Plan& p, const Model& model, const Result& r,
     j["lyapunov_max"] = st.V_max;
     j["lyapunov_max_rise"] = st.V_rise;
   }
+  interaction_json(j, p, model, r.interaction);
   j["saturated"] = nonzero_json(rep.saturated, names);
   j["limit_hits"] = nonzero_json(rep.limit_hits, names);
   j["stopped"] = rep.stopped;

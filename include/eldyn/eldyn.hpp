@@ -34,6 +34,8 @@
 #include <eldyn/control/momentum_observer.hpp>
 #include <eldyn/control/pd_gravity.hpp>
 #include <eldyn/control/slotine_li.hpp>
+#include <eldyn/control/task_controllers.hpp>
+#include <eldyn/control/task_trajectory.hpp>
 #include <eldyn/control/trajectory.hpp>
 #include <eldyn/data.hpp>
 #include <eldyn/error.hpp>

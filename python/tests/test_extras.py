@@ -92,7 +92,8 @@ def test_controllers_and_trajectories_by_name_are_the_librarys():
     model = eldyn.load(path("models/panda.urdf"))
     n = model.n
     assert eldyn.control.controller_names() == ["none", "pd-gravity", "computed-torque",
-                                                "slotine-li", "adaptive-slotine-li"]
+                                                "slotine-li", "adaptive-slotine-li", "osc",
+                                                "impedance", "task-passivity"]
     assert "quintic" in eldyn.control.trajectory_names()
     assert "file" in eldyn.control.trajectory_names()
     adaptive = eldyn.control.make_controller("adaptive-slotine-li", model, gamma=2,

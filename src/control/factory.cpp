@@ -6,6 +6,7 @@
 #include <eldyn/control/factory.hpp>
 #include <eldyn/control/pd_gravity.hpp>
 #include <eldyn/control/slotine_li.hpp>
+#include <eldyn/control/task_controllers.hpp>
 #include <eldyn/error.hpp>
 
 namespace eldyn::control {
@@ -35,13 +36,22 @@ void refuse_unused(const char* option, const Eigen::VectorXd& value, bool used,
 // the options that `name` does not use are empty
 void refuse_unused(const std::string& name, const ControllerOptions& o) {
   const bool controlled = name != "none", adaptive = name == "adaptive-slotine-li";
-  const bool slotine = name == "slotine-li" || adaptive;
+  const bool task = is_task_controller(name), passivity = name == "task-passivity";
+  const bool slotine = name == "slotine-li" || adaptive || passivity;
   const std::string why = "not used by controller " + name;
   refuse_unused("kp", o.kp, controlled && !slotine,
                 why + (slotine ? " (its gains are lambda and kd)" : ""));
   refuse_unused("kd", o.kd, controlled, why);
   refuse_unused("lambda", o.lambda, slotine,
-                why + " (only slotine-li and adaptive-slotine-li have a lambda)");
+                why + " (only slotine-li, adaptive-slotine-li and task-passivity have a lambda)");
+  const std::string task_why = why + " (only osc, impedance and task-passivity have a task)";
+  refuse_unused("kp_null", o.kp_null, task, task_why);
+  refuse_unused("kd_null", o.kd_null, task, task_why);
+  if (!task && (o.task.frame != -1 || o.task_trajectory))
+    throw ArgumentError(std::string(o.task_trajectory ? "task_trajectory" : "task") + ": " +
+                        task_why);
+  if (task && o.task.frame < 0)
+    throw ArgumentError("task: controller " + name + " needs a task frame (task.frame >= 0)");
   refuse_unused("q", o.q, controlled, why);
   if (o.factorization != lagrange::Factorization::christoffel && name != "slotine-li")
     throw ArgumentError("factorization " + std::string(lagrange::to_string(o.factorization)) +
@@ -71,12 +81,67 @@ void inertia_scaled(const Model& model, const ControllerOptions& o, Eigen::Vecto
   inertia_scaled_gains(model, q, o.omega, kp, kd);
 }
 
+// the default posture gains: kp_null = omega^2 / 4, kd_null = omega (1/s^2, 1/s), unless given
+void posture_defaults(const ControllerOptions& o, int n, TaskGains& g) {
+  g.kp_null = o.kp_null.size() ? o.kp_null : Eigen::VectorXd::Constant(n, 0.25 * o.omega * o.omega);
+  g.kd_null = o.kd_null.size() ? o.kd_null : Eigen::VectorXd::Constant(n, o.omega);
+}
+
+// impedance: K = omega^2 Lambda_kk(q), D = 2 omega Lambda_kk(q); joint damping 0.2 omega M_ii(q)
+void impedance_defaults(const Model& model, const ControllerOptions& o, TaskGains& g) {
+  const int n = model.n();
+  const Eigen::VectorXd q = o.q.size() ? o.q : Eigen::VectorXd::Zero(n);
+  check_vector("q", q, n);
+  Data data(model);
+  task_space_inertia(model, data, q, o.task);
+  const Eigen::VectorXd lambda = data.Lambda.diagonal();
+  if (!g.kp.size()) g.kp = o.omega * o.omega * lambda;
+  if (!g.kd.size()) g.kd = 2 * o.omega * lambda;
+  Eigen::VectorXd kp0(n), kd0(n);
+  inertia_scaled_gains(model, q, o.omega, kp0, kd0);
+  g.kp_null = o.kp_null.size() ? o.kp_null : Eigen::VectorXd::Zero(n);
+  g.kd_null = o.kd_null.size() ? o.kd_null : Eigen::VectorXd(0.1 * kd0);
+}
+
+// osc, impedance, task-passivity with the given gains or their defaults, and the trajectory
+std::unique_ptr<TaskController> task_controller(const std::string& name, const Model& model,
+                                                const ControllerOptions& o) {
+  const int m = task_dimension(o.task.rows), n = model.n();
+  TaskGains g;
+  g.kp = o.kp, g.kd = o.kd, g.lambda = o.lambda;
+  std::unique_ptr<TaskController> c;
+  if (name == "osc") {
+    if (!g.kp.size()) g.kp = Eigen::VectorXd::Constant(m, o.omega * o.omega);
+    if (!g.kd.size()) g.kd = Eigen::VectorXd::Constant(m, 2 * o.omega);
+    posture_defaults(o, n, g);
+    c = std::make_unique<OperationalSpace>(model, o.task, g);
+  } else if (name == "impedance") {
+    impedance_defaults(model, o, g);
+    c = std::make_unique<CartesianImpedance>(model, o.task, g);
+  } else {
+    if (!g.lambda.size()) g.lambda = Eigen::VectorXd::Constant(m, o.omega);
+    if (!g.kd.size()) {
+      Eigen::VectorXd kp0;
+      inertia_scaled(model, o, kp0, g.kd);
+    }
+    posture_defaults(o, n, g);
+    c = std::make_unique<TaskPassivity>(model, o.task, g);
+  }
+  c->set_trajectory(o.task_trajectory);
+  return c;
+}
+
 }  // namespace
 
 const std::vector<std::string>& controller_names() {
-  static const std::vector<std::string> names{"none", "pd-gravity", "computed-torque", "slotine-li",
-                                              "adaptive-slotine-li"};
+  static const std::vector<std::string> names{
+      "none", "pd-gravity", "computed-torque", "slotine-li", "adaptive-slotine-li",
+      "osc",  "impedance",  "task-passivity"};
   return names;
+}
+
+bool is_task_controller(const std::string& name) {
+  return name == "osc" || name == "impedance" || name == "task-passivity";
 }
 
 const std::vector<std::string>& trajectory_names() {
@@ -90,6 +155,12 @@ std::unique_ptr<Controller> make_controller(const std::string& name, const Model
   refuse_unused(name, options);
   if (name == "none") return nullptr;
   const int n = model.n();
+  if (is_task_controller(name)) {
+    if (!(options.omega > 0) || !std::isfinite(options.omega))
+      throw ArgumentError("omega = " + std::to_string(options.omega) +
+                          ": the bandwidth must be > 0 rad/s");
+    return task_controller(name, model, options);
+  }
   // the defaults of the gains not given: computed torque's are accelerations, the others'
   // inertia-scaled on the controller's model
   Eigen::VectorXd kp = options.kp, kd = options.kd, lambda = options.lambda;

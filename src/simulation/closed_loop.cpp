@@ -90,6 +90,7 @@ void ClosedLoop::forces(double t, const Eigen::VectorXd& x, bool count) {
     reference_.qd = qd;
     reference_.qdd.setZero();
   }
+  reference_.t = t;
   // tau = controller(ref, q, qd) at its state z, clipped to |tau_i| <= effort_i
   if (controller_) {
     if (m_) controller_->set_state(x.tail(m_));

@@ -199,6 +199,7 @@ void Simulator::Impl::emit(double t, const Eigen::VectorXd& xs, Report& report,
   sample.reference.q = loop.reference().q;
   sample.reference.qd = loop.reference().qd;
   sample.reference.qdd = loop.reference().qdd;
+  sample.reference.t = t;
   sample.tau = loop.tau();
   sample.tau_f = loop.tau_f();
   sample.tau_ext = loop.external();

@@ -488,6 +488,20 @@ TEST(Allocations, SimulationAllocatesNothingPerStep) {
   eldyn::control::AdaptiveSlotineLi adaptive(model, Eigen::VectorXd::Constant(n, 10), kd, 1);
   adaptive.set_true_parameters(eldyn::parameters(model));
   eldyn::control::Quintic path(q0, q0 + Eigen::VectorXd::Constant(n, 0.3), 1);
+  // the task-space controllers on the flange, along a line (impedance with a posture stiffness:
+  // its null-space projector too)
+  eldyn::control::ControllerOptions task;
+  task.task = {model.frame_index("panda_link8")};
+  task.q = q0;
+  eldyn::Data data(model);
+  const eldyn::Pose start = eldyn::frame_pose(model, data, q0, task.task.frame);
+  eldyn::Pose goal = start;
+  goal.translation() += Eigen::Vector3d(0.05, 0, 0.02);
+  task.task_trajectory = std::make_shared<eldyn::control::TaskLine>(start, goal, 1);
+  const auto osc = eldyn::control::make_controller("osc", model, task);
+  const auto passivity = eldyn::control::make_controller("task-passivity", model, task);
+  task.kp_null = Eigen::VectorXd::Constant(n, 5);
+  const auto impedance = eldyn::control::make_controller("impedance", model, task);
   const Eigen::VectorXd qd0 = Eigen::VectorXd::Zero(n);
   double sink = 0;
   const eldyn::simulation::Observer observer = [&](const eldyn::simulation::Sample& s) {
@@ -496,7 +510,8 @@ TEST(Allocations, SimulationAllocatesNothingPerStep) {
   using eldyn::simulation::Integrator;
   for (Integrator integrator : {Integrator::rk4, Integrator::semi_implicit_euler, Integrator::rk45})
     for (eldyn::control::Controller* c : std::initializer_list<eldyn::control::Controller*>{
-             nullptr, &pd, &ct, &sl, &sl_alt, &adaptive}) {
+             nullptr, &pd, &ct, &sl, &sl_alt, &adaptive, osc.get(), impedance.get(),
+             passivity.get()}) {
       eldyn::simulation::Options o;
       o.integrator = integrator;
       o.dt = 1e-3;

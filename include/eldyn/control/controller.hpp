@@ -27,6 +27,9 @@ struct Reference {
   Eigen::VectorXd q;    ///< q_d (n), rad or m
   Eigen::VectorXd qd;   ///< qd_d (n), rad/s or m/s
   Eigen::VectorXd qdd;  ///< qdd_d (n), rad/s^2 or m/s^2
+  /// s: the time the reference is for (simulation::Simulator sets it); a task-space controller
+  /// (task_controllers.hpp) reads its own task reference at t and takes q, qd as its posture
+  double t = 0;
 };
 
 // Controllers and trajectories are made, copied and freed inside the library (out-of-line

@@ -14,17 +14,19 @@
 #pragma once
 
 #include <eldyn/control/controller.hpp>
+#include <eldyn/control/task_trajectory.hpp>
 #include <eldyn/control/trajectory.hpp>
 #include <eldyn/export.hpp>
 #include <eldyn/lagrange/factorization.hpp>
+#include <eldyn/task_space.hpp>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace eldyn::control {
 
-/// "none", "pd-gravity", "computed-torque", "slotine-li", "adaptive-slotine-li": the names
-/// make_controller knows.
+/// "none", "pd-gravity", "computed-torque", "slotine-li", "adaptive-slotine-li", and the
+/// task-space "osc", "impedance", "task-passivity": the names make_controller knows.
 ELDYN_API const std::vector<std::string>& controller_names();
 
 /// "setpoint", "quintic", "sine", "file", "none": the names make_trajectory knows.
@@ -36,7 +38,13 @@ ELDYN_API const std::vector<std::string>& trajectory_names();
 ///   slotine-li       lambda = omega 1/s,            kd = 2 omega M_ii(q) N m s/rad
 ///   adaptive-slotine-li  as slotine-li, and gamma = 1 (Gamma = gamma 1)
 /// (inertia_scaled_gains: M on the controller's model, rotor inertia included). A gain given has
-/// n entries, all finite and >= 0.
+/// n entries, all finite and >= 0. The task-space controllers (task_controllers.hpp) need `task`
+/// and take kp, kd, lambda per task row (m), their posture gains per joint:
+///   osc             kp = omega^2, kd = 2 omega (m);  kp_null = omega^2 / 4, kd_null = omega
+///   impedance       kp = omega^2 Lambda_kk(q), kd = 2 omega Lambda_kk(q) (m, the task's
+///                   inertia); kp_null = 0, kd_null = 0.2 omega M_ii(q) (joint damping)
+///   task-passivity  lambda = omega (m), kd = 2 omega M_ii(q) (n); kp_null = omega^2 / 4,
+///                   kd_null = omega
 struct ControllerOptions {
   double omega = 10;       ///< the default gains' bandwidth, rad/s, > 0 (used when one is empty)
   Eigen::VectorXd kp;      ///< pd-gravity, computed-torque (n)
@@ -50,7 +58,15 @@ struct ControllerOptions {
   /// adaptive-slotine-li: the plant's pi (num_parameters), known in simulation, for its
   /// Lyapunov function (AdaptiveSlotineLi::set_true_parameters); empty: V is NaN.
   Eigen::VectorXd true_parameters;
+  /// osc, impedance, task-passivity: the task (its frame >= 0; -1: none), the posture gains
+  /// (n; empty: the defaults) and the reference torque() follows (may be set later).
+  TaskFrame task{};
+  Eigen::VectorXd kp_null, kd_null;
+  std::shared_ptr<const TaskTrajectory> task_trajectory;
 };
+
+/// The task-space controller names: osc, impedance, task-passivity.
+ELDYN_API bool is_task_controller(const std::string& name);
 
 /// The controller `name` (controller_names()) on `model` (the controller's model, which may
 /// differ from the plant's: model_error.hpp), with the given gains or their defaults: a
