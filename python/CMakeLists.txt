@@ -25,7 +25,8 @@ endif()
 set(ELDYN_PY_SOURCES
     src/module.cpp src/common.cpp src/model.cpp src/io.cpp src/kinematics.cpp src/parameters.cpp
     src/identification.cpp src/task_space.cpp
-    src/recursive.cpp src/lagrange.cpp src/batch.cpp src/control.cpp src/simulation.cpp
+    src/recursive.cpp src/lagrange.cpp src/batch.cpp src/control.cpp src/task_control.cpp
+    src/simulation.cpp
     src/builder.cpp src/identities.cpp src/symbolic.cpp)
 # NO_EXTRAS: no link-time optimization (a serial LTO link of the units took longer than
 # compiling them and warned); the extension calls into libeldyn, where the time is spent

@@ -194,7 +194,8 @@ def simulate(model: Model, q0: ArrayLike, qd0: Optional[ArrayLike] = ...,
              integrator: str = ..., duration: float = ..., dt: float = ..., rtol: float = ...,
              atol: float = ..., max_step: float = ..., position_limits: str = ...,
              saturate_torque: bool = ..., friction: bool = ..., coulomb: str = ...,
-             velocity_scale: float = ..., wrenches: Optional[Sequence[ExternalWrench]] = ...) -> Dict[str, Any]: ...
+             velocity_scale: float = ..., wrenches: Optional[Sequence[ExternalWrench]] = ...,
+             timed_wrenches: Optional[Sequence[Tuple[ExternalWrench, float, float]]] = ...) -> Dict[str, Any]: ...
 
 # present when has_symbolic (eldyn.symbolic)
 def derive(model: Model, symbolic_parameters: bool = ..., closed_form_dynamics: bool = ...) -> Any: ...

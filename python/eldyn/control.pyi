@@ -1,5 +1,5 @@
 # eldyn.control: controllers and trajectories (include/eldyn/control).
-from typing import List, Optional, Tuple
+from typing import Dict, List, Optional, Tuple, Union
 
 from . import ArrayLike, Model, NDArray
 
@@ -7,9 +7,9 @@ class Controller:
     name: str
     n: int
     def torque(self, q: ArrayLike, qd: ArrayLike, q_d: Optional[ArrayLike] = ..., qd_d: Optional[ArrayLike] = ...,
-               qdd_d: Optional[ArrayLike] = ...) -> NDArray: ...  # (n,) N m
+               qdd_d: Optional[ArrayLike] = ..., t: float = ...) -> NDArray: ...  # (n,) N m
     def lyapunov(self, q: ArrayLike, qd: ArrayLike, q_d: Optional[ArrayLike] = ..., qd_d: Optional[ArrayLike] = ...,
-                 qdd_d: Optional[ArrayLike] = ...) -> float: ...
+                 qdd_d: Optional[ArrayLike] = ..., t: float = ...) -> float: ...
     state_size: int
     state: NDArray  # (state_size,) settable
 class PdGravity(Controller):
@@ -24,6 +24,33 @@ class AdaptiveSlotineLi(Controller):
     estimated_parameters: List[int]
     parameters: NDArray  # (P,)
     def set_true_parameters(self, pi: ArrayLike) -> None: ...
+class TaskTrajectory:
+    def evaluate(self, t: float) -> Dict[str, NDArray]: ...  # p (3,), R (3, 3), v, a (6,)
+class TaskSetpoint(TaskTrajectory):
+    def __init__(self, goal: ArrayLike) -> None: ...  # (4, 4)
+class TaskLine(TaskTrajectory):
+    def __init__(self, start: ArrayLike, goal: ArrayLike, tf: float) -> None: ...
+class TaskCircle(TaskTrajectory):
+    def __init__(self, start: ArrayLike, radius: float, period: float) -> None: ...
+def orientation_error(R_d: ArrayLike, R: ArrayLike) -> NDArray: ...  # (3,) rad
+class TaskController(Controller):
+    m: int
+    frame: int
+    error: NDArray       # (m,)
+    error_rate: NDArray  # (m,)
+    def set_trajectory(self, trajectory: TaskTrajectory) -> None: ...
+    def task_torque(self, q: ArrayLike, qd: ArrayLike, p: ArrayLike, R: ArrayLike,
+                    v: Optional[ArrayLike] = ..., a: Optional[ArrayLike] = ...,
+                    q_posture: ArrayLike = ..., qd_posture: Optional[ArrayLike] = ...) -> NDArray: ...
+class OperationalSpace(TaskController):
+    def __init__(self, model: Model, frame: Union[int, str], kp: ArrayLike, kd: ArrayLike,
+                 kp_null: ArrayLike, kd_null: ArrayLike, rows: str = ..., damping: float = ...) -> None: ...
+class CartesianImpedance(TaskController):
+    def __init__(self, model: Model, frame: Union[int, str], kp: ArrayLike, kd: ArrayLike,
+                 kp_null: ArrayLike, kd_null: ArrayLike, rows: str = ..., damping: float = ...) -> None: ...
+class TaskPassivity(TaskController):
+    def __init__(self, model: Model, frame: Union[int, str], lambda_: ArrayLike, kd: ArrayLike,
+                 kp_null: ArrayLike, kd_null: ArrayLike, rows: str = ..., damping: float = ...) -> None: ...
 class MomentumObserver:
     def __init__(self, model: Model, gains: ArrayLike, factorization: str = ...) -> None: ...
     def reset(self, q: ArrayLike, qd: ArrayLike) -> None: ...
@@ -50,7 +77,10 @@ def trajectory_names() -> List[str]: ...
 def make_controller(name: str, model: Model, omega: float = ..., kp: Optional[ArrayLike] = ...,
                     kd: Optional[ArrayLike] = ..., lambda_: Optional[ArrayLike] = ...,
                     q: Optional[ArrayLike] = ..., factorization: str = ..., gamma: float = ...,
-                    true_parameters: Optional[ArrayLike] = ...) -> Optional[Controller]: ...
+                    true_parameters: Optional[ArrayLike] = ..., frame: Union[int, str, None] = ...,
+                    rows: str = ..., damping: float = ..., kp_null: Optional[ArrayLike] = ...,
+                    kd_null: Optional[ArrayLike] = ...,
+                    task_trajectory: Optional[TaskTrajectory] = ...) -> Optional[Controller]: ...
 def make_trajectory(name: str, q0: Optional[ArrayLike] = ..., q_goal: Optional[ArrayLike] = ...,
                     tf: float = ..., amplitude: Optional[ArrayLike] = ...,
                     frequency: Optional[ArrayLike] = ..., path: str = ...,

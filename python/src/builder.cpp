@@ -11,18 +11,6 @@ namespace {
 using BuilderClass = py::class_<ModelBuilder>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// a (4, 4) homogeneous matrix as a Pose (its rotation and translation)
-Pose pose_arg(const char* name, const py::object& obj) {
-  const Array a = to_array(name, obj);
-  if (a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
-    throw ArgumentError(std::string(name) + ": expected shape (4, 4), got " + shape_string(a));
-  const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> m(a.data());
-  Pose X = Pose::Identity();
-  X.linear() = m.topLeftCorner<3, 3>();
-  X.translation() = m.topRightCorner<3, 1>();
-  return X;
-}
-
 // "revolute", "prismatic" or "fixed"
 JointKind joint_kind(const std::string& type) {
   if (type == "revolute") return JointKind::revolute;

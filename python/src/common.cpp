@@ -52,6 +52,17 @@ py::array_t<double> to_numpy(const Eigen::VectorXd& v) {
   return out;
 }
 
+Pose pose_arg(const char* name, const py::object& obj) {
+  const Array a = to_array(name, obj);
+  if (a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
+    throw ArgumentError(std::string(name) + ": expected shape (4, 4), got " + shape_string(a));
+  const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> m(a.data());
+  Pose X = Pose::Identity();
+  X.linear() = m.topLeftCorner<3, 3>();
+  X.translation() = m.topRightCorner<3, 1>();
+  return X;
+}
+
 py::array_t<double> pose_to_numpy(const Pose& X) {
   return to_numpy_matrix(X.matrix());
 }

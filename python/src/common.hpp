@@ -87,8 +87,10 @@ py::array_t<double> to_numpy_matrix(const Eigen::MatrixBase<Derived>& m) {
   return out;
 }
 
-/// A pose as its (4, 4) homogeneous matrix.
+/// A pose as its (4, 4) homogeneous matrix; and back (ArgumentError naming `name` on another
+/// shape).
 py::array_t<double> pose_to_numpy(const Pose& X);
+Pose pose_arg(const char* name, const py::object& obj);
 
 /// out[(i n + j) n + k] = c_ijk (n^3 doubles) from data.christoffel[k](i, j).
 void put_christoffel(const Data& data, double* out);
@@ -119,6 +121,7 @@ void bind_recursive(py::module_& m);       // recursive.cpp: eldyn.recursive
 void bind_lagrange(py::module_& m);        // lagrange.cpp: eldyn.lagrange
 void bind_batch(py::module_& m);           // batch.cpp: eldyn.batch (thread pool)
 void bind_control(py::module_& m);         // control.cpp: eldyn.control
+void bind_task_control(py::module_& m);    // task_control.cpp: its task-space controllers
 void bind_simulation(py::module_& m);      // simulation.cpp: eldyn.simulate
 void bind_builder(py::module_& m);         // builder.cpp: eldyn.ModelBuilder
 void bind_identities(py::module_& m);      // identities.cpp: eldyn.identities

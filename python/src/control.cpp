@@ -9,10 +9,11 @@ namespace eldyn::python {
 
 namespace {
 
-// a reference (q_d, qd_d, qdd_d) from Python values (None: zeros)
+// a reference (q_d, qd_d, qdd_d) at t from Python values (None: zeros)
 control::Reference reference(const py::object& q, const py::object& qd, const py::object& qdd,
-                             long n) {
+                             long n, double t) {
   control::Reference r(static_cast<int>(n));
+  r.t = t;
   if (!q.is_none()) r.q = vec("q_d", q, n);
   if (!qd.is_none()) r.qd = vec("qd_d", qd, n);
   if (!qdd.is_none()) r.qdd = vec("qdd_d", qdd, n);
@@ -29,26 +30,28 @@ void bind_controller_base(py::module_& m) {
       .def(
           "torque",
           [](control::Controller& c, const py::object& q, const py::object& qd,
-             const py::object& q_d, const py::object& qd_d, const py::object& qdd_d) {
+             const py::object& q_d, const py::object& qd_d, const py::object& qdd_d, double t) {
             const long n = c.n();
-            const control::Reference r = reference(q_d, qd_d, qdd_d, n);
+            const control::Reference r = reference(q_d, qd_d, qdd_d, n, t);
             Eigen::VectorXd tau(n);
             c.torque(r, vec("q", q, n), vec("qd", qd, n), tau);
             return to_numpy(tau);
           },
           py::arg("q"), py::arg("qd"), py::arg("q_d") = py::none(), py::arg("qd_d") = py::none(),
-          py::arg("qdd_d") = py::none(),
+          py::arg("qdd_d") = py::none(), py::arg("t") = 0.0,
           "(n,) torque, N m, at the state q, qd (n,) for the reference q_d, qd_d, qdd_d (n,; "
-          "None: zeros).")
+          "None: zeros) at time t (s; a task-space controller reads its task trajectory at t "
+          "and takes q_d, qd_d as its posture).")
       .def(
           "lyapunov",
           [](control::Controller& c, const py::object& q, const py::object& qd,
-             const py::object& q_d, const py::object& qd_d, const py::object& qdd_d) {
+             const py::object& q_d, const py::object& qd_d, const py::object& qdd_d, double t) {
             const long n = c.n();
-            return c.lyapunov(reference(q_d, qd_d, qdd_d, n), vec("q", q, n), vec("qd", qd, n));
+            return c.lyapunov(reference(q_d, qd_d, qdd_d, n, t), vec("q", q, n), vec("qd", qd, n));
           },
           py::arg("q"), py::arg("qd"), py::arg("q_d") = py::none(), py::arg("qd_d") = py::none(),
-          py::arg("qdd_d") = py::none(), "The closed loop's Lyapunov function (J), NaN if none.")
+          py::arg("qdd_d") = py::none(), py::arg("t") = 0.0,
+          "The closed loop's Lyapunov function (J), NaN if none.")
       .def_property_readonly("state_size", &control::Controller::state_size,
                              "The size of the controller's own state (0 for a static law).")
       .def_property(
@@ -219,13 +222,26 @@ void bind_control_factory(py::module_& m) {
       "make_controller",
       [](const std::string& name, const PyModel& p, double omega, const py::object& kp,
          const py::object& kd, const py::object& lambda, const py::object& q,
-         const std::string& factorization, double gamma,
-         const py::object& true_parameters) -> std::shared_ptr<control::Controller> {
+         const std::string& factorization, double gamma, const py::object& true_parameters,
+         const py::object& frame, const std::string& rows, double damping,
+         const py::object& kp_null, const py::object& kd_null,
+         const std::shared_ptr<const control::TaskTrajectory>& task_trajectory)
+          -> std::shared_ptr<control::Controller> {
         const long n = p.model.n();
         control::ControllerOptions o;
+        // a task-space controller's gains are per task row, task-passivity's kd per joint
+        const bool task = control::is_task_controller(name);
+        if (!frame.is_none())
+          o.task = {frame_arg(p.model, frame), task_rows_from_string(rows),
+                    ReferenceFrame::local_world_aligned, damping};
+        const long m = task ? task_dimension(o.task.rows) : n;
+        o.task_trajectory = task_trajectory;
+        o.kp_null = optional_vector("kp_null", kp_null, n);
+        o.kd_null = optional_vector("kd_null", kd_null, n);
         o.omega = omega;
-        o.kp = optional_vector("kp", kp, n), o.kd = optional_vector("kd", kd, n);
-        o.lambda = optional_vector("lambda_", lambda, n), o.q = optional_vector("q", q, n);
+        o.kp = optional_vector("kp", kp, m);
+        o.kd = optional_vector("kd", kd, name == "task-passivity" ? n : m);
+        o.lambda = optional_vector("lambda_", lambda, m), o.q = optional_vector("q", q, n);
         o.factorization = lagrange::parse_factorization(factorization);
         o.gamma = gamma;
         o.true_parameters =
@@ -235,11 +251,15 @@ void bind_control_factory(py::module_& m) {
       py::arg("name"), py::arg("model"), py::arg("omega") = 10.0, py::arg("kp") = py::none(),
       py::arg("kd") = py::none(), py::arg("lambda_") = py::none(), py::arg("q") = py::none(),
       py::arg("factorization") = "christoffel", py::arg("gamma") = 0.0,
-      py::arg("true_parameters") = py::none(),
+      py::arg("true_parameters") = py::none(), py::arg("frame") = py::none(),
+      py::arg("rows") = "all", py::arg("damping") = 0.0, py::arg("kp_null") = py::none(),
+      py::arg("kd_null") = py::none(), py::arg("task_trajectory") = py::none(),
       "The controller `name` (controller_names()) on `model`; gains left None take their "
       "defaults from the bandwidth omega (rad/s) and M_ii(q); None for 'none'. "
       "adaptive-slotine-li: gamma (0: the default 1), true_parameters the plant's pi (P,) for "
-      "its Lyapunov function.");
+      "its Lyapunov function. osc, impedance, task-passivity: frame (index or name), rows, "
+      "damping, the posture gains kp_null, kd_null (n,) and the TaskTrajectory to follow; kp, "
+      "kd, lambda_ per task row.");
 }
 
 // trajectories by name (control/factory.hpp), and the steady-state offset of PD + gravity under
@@ -301,10 +321,10 @@ void bind_observer(py::module_& m) {
           py::arg("q"), py::arg("qd"), "Start at (q, qd): p(0) = M qd, r = 0.")
       .def(
           "update",
-          [](MomentumObserver& o, const py::object& q, const py::object& qd,
-             const py::object& tau, double dt) {
-            return to_numpy(o.update(vec("q", q, o.n()), vec("qd", qd, o.n()),
-                                     vec("tau", tau, o.n()), dt));
+          [](MomentumObserver& o, const py::object& q, const py::object& qd, const py::object& tau,
+             double dt) {
+            return to_numpy(
+                o.update(vec("q", q, o.n()), vec("qd", qd, o.n()), vec("tau", tau, o.n()), dt));
           },
           py::arg("q"), py::arg("qd"), py::arg("tau"), py::arg("dt"),
           "One period of dt s ending at (q, qd), tau held over it: r (n,).")
@@ -333,6 +353,7 @@ void bind_control(py::module_& parent) {
       parent.def_submodule("control", "Model-based controllers and reference trajectories.");
   bind_controller_base(m);
   bind_controllers(m);
+  bind_task_control(m);
   bind_adaptive(m);
   bind_observer(m);
   bind_trajectories(m);

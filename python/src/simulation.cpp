@@ -8,10 +8,11 @@ namespace eldyn::python {
 
 namespace {
 
-// the samples of a run as arrays: t (S,), q, qd, q_d, qd_d, qdd_d, tau, tau_f (S, n), energies (S,)
+// the samples of a run as arrays: t (S,), q, qd, q_d, qd_d, qdd_d, tau, tau_f, tau_ext (S, n),
+// energies (S,)
 struct Recorder {
   std::vector<double> t, K, P, E, W, V;
-  std::vector<double> q, qd, q_d, qd_d, qdd_d, tau, tau_f;
+  std::vector<double> q, qd, q_d, qd_d, qdd_d, tau, tau_f, tau_ext;
   void operator()(const simulation::Sample& s) {
     t.push_back(s.t);
     K.push_back(s.kinetic_energy);
@@ -23,7 +24,7 @@ struct Recorder {
       v.insert(v.end(), x.data(), x.data() + x.size());
     };
     add(q, s.q), add(qd, s.qd), add(q_d, s.reference.q), add(qd_d, s.reference.qd);
-    add(qdd_d, s.reference.qdd), add(tau, s.tau), add(tau_f, s.tau_f);
+    add(qdd_d, s.reference.qdd), add(tau, s.tau), add(tau_f, s.tau_f), add(tau_ext, s.tau_ext);
   }
   static py::array_t<double> array(const std::vector<double>& v, long cols) {
     const py::ssize_t rows = cols ? static_cast<py::ssize_t>(v.size()) / cols : 0;
@@ -40,6 +41,7 @@ struct Recorder {
     out["q_d"] = array(q_d, n), out["qd_d"] = array(qd_d, n);
     out["qdd_d"] = array(qdd_d, n);
     out["tau"] = array(tau, n), out["tau_f"] = array(tau_f, n);
+    out["tau_ext"] = array(tau_ext, n);
     out["kinetic_energy"] = array(K, 0);
     out["potential_energy"] = array(P, 0);
     out["energy"] = array(E, 0), out["work"] = array(W, 0);
@@ -64,7 +66,8 @@ py::dict simulate(PyModel& p, const py::object& q0, const py::object& qd0,
                   std::shared_ptr<control::Trajectory> trajectory, const std::string& integrator,
                   double duration, double dt, double rtol, double atol, double max_step,
                   const std::string& position_limits, bool saturate_torque, bool friction,
-                  const std::string& coulomb, double velocity_scale, const py::object& w) {
+                  const std::string& coulomb, double velocity_scale, const py::object& w,
+                  const py::object& timed) {
   const long n = p.model.n();
   simulation::Options o;
   o.integrator = simulation::parse_integrator(integrator);
@@ -74,6 +77,11 @@ py::dict simulate(PyModel& p, const py::object& q0, const py::object& qd0,
   o.coulomb.law = parse_coulomb_law(coulomb);
   o.coulomb.velocity_scale = velocity_scale;
   o.wrenches = wrenches(w);
+  // (wrench, t0, t1): the wrench acts for t0 <= t < t1
+  if (!timed.is_none())
+    for (const auto& [wrench, t0, t1] :
+         timed.cast<std::vector<std::tuple<ExternalWrench, double, double>>>())
+      o.timed_wrenches.push_back({wrench, t0, t1});
   const Eigen::VectorXd q = vec("q0", q0, n);
   const Eigen::VectorXd qd = qd0.is_none() ? Eigen::VectorXd::Zero(n) : vec("qd0", qd0, n);
   simulation::Simulator sim(p.model, o, controller.get(), trajectory.get());
@@ -99,10 +107,12 @@ void bind_simulation(py::module_& m) {
         py::arg("max_step") = std::numeric_limits<double>::infinity(),
         py::arg("position_limits") = "ignore", py::arg("saturate_torque") = true,
         py::arg("friction") = true, py::arg("coulomb") = "tanh", py::arg("velocity_scale") = 0.01,
-        py::arg("wrenches") = py::none(),
+        py::arg("wrenches") = py::none(), py::arg("timed_wrenches") = py::none(),
         "Simulates M qdd + C qd + g + tau_f = sat(tau) + J^T F from q0, qd0 (n,) for `duration` "
-        "s (integrator 'rk4', 'euler' or 'rk45'; samples every dt s). Returns a dict: t (S,), q, "
-        "qd, q_d, qd_d, qdd_d, tau, tau_f (S, n), kinetic_energy, potential_energy, energy, "
+        "s (integrator 'rk4', 'euler' or 'rk45'; samples every dt s); wrenches act throughout, "
+        "timed_wrenches [(ExternalWrench, t0, t1), ...] for t0 <= t < t1. Returns a dict: t "
+        "(S,), q, qd, q_d, qd_d, qdd_d, tau, tau_f, tau_ext (S, n; tau_ext = J^T F), "
+        "kinetic_energy, potential_energy, energy, "
         "work, lyapunov (S,) in J, and report (steps, evaluations, saturated, limit_hits, "
         "stopped, message).");
 }

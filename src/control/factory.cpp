@@ -94,7 +94,13 @@ void impedance_defaults(const Model& model, const ControllerOptions& o, TaskGain
   check_vector("q", q, n);
   Data data(model);
   task_space_inertia(model, data, q, o.task);
-  const Eigen::VectorXd lambda = data.Lambda.diagonal();
+  // the orientation rows share their mean inertia: an isotropic stiffness, whose potential
+  // 1/2 k |e_o|^2 has the law's torque as its exact gradient
+  Eigen::VectorXd lambda = data.Lambda.diagonal();
+  if (o.task.rows != TaskRows::position) {
+    const Eigen::Index first = o.task.rows == TaskRows::all ? 3 : 0;
+    lambda.segment<3>(first).setConstant(lambda.segment<3>(first).mean());
+  }
   if (!g.kp.size()) g.kp = o.omega * o.omega * lambda;
   if (!g.kd.size()) g.kd = 2 * o.omega * lambda;
   Eigen::VectorXd kp0(n), kd0(n);

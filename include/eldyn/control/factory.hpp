@@ -42,7 +42,8 @@ ELDYN_API const std::vector<std::string>& trajectory_names();
 /// and take kp, kd, lambda per task row (m), their posture gains per joint:
 ///   osc             kp = omega^2, kd = 2 omega (m);  kp_null = omega^2 / 4, kd_null = omega
 ///   impedance       kp = omega^2 Lambda_kk(q), kd = 2 omega Lambda_kk(q) (m, the task's
-///                   inertia); kp_null = 0, kd_null = 0.2 omega M_ii(q) (joint damping)
+///                   inertia, the orientation rows' mean for all three: an isotropic
+///                   stiffness); kp_null = 0, kd_null = 0.2 omega M_ii(q) (joint damping)
 ///   task-passivity  lambda = omega (m), kd = 2 omega M_ii(q) (n); kp_null = omega^2 / 4,
 ///                   kd_null = omega
 struct ControllerOptions {
