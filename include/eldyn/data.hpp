@@ -64,6 +64,9 @@ class ELDYN_API Data {
   Eigen::VectorXd Cqd;   ///< C(q, qd) qd (n): recursive::coriolis_forces
   Eigen::VectorXd b;     ///< C(q, qd) qd + g(q) (n): recursive::bias_forces
   Eigen::VectorXd CTqd;  ///< C(q, qd)^T qd (n): recursive::coriolis_transpose_forces
+  /// beta = g(q) - C(q, qd)^T qd, the momentum observer's term (De Luca & Mattone) (n):
+  /// recursive::observer_terms
+  Eigen::VectorXd beta;
   Eigen::MatrixXd Minv;  ///< M(q)^-1, rotor inertia included (n x n): mass_matrix_inverse
   /// Joint motion axes in the root frame (6 x n), column j = [v_j; w_j]: w_j the angular
   /// velocity and v_j the velocity of the point at the root origin for unit qd_j; link i's

@@ -1,11 +1,11 @@
 // The generalized-momentum observer (include/eldyn/control/momentum_observer.hpp).
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <eldyn/control/momentum_observer.hpp>
 #include <eldyn/error.hpp>
 #include <eldyn/friction.hpp>
 #include <eldyn/kinematics.hpp>
-#include <eldyn/recursive/coriolis.hpp>
 #include <eldyn/recursive/gravity.hpp>
 #include <eldyn/recursive/momentum.hpp>
 #include <string>
@@ -23,6 +23,9 @@ MomentumObserver::MomentumObserver(const Model& model, const VectorRef& gains,
       r_(p0_),
       sigma_(p0_),
       sigma_new_(p0_),
+      lag_(p0_),
+      friction_(std::any_of(model.bodies().begin(), model.bodies().end(),
+                            [](const Body& b) { return !b.friction.is_zero(); })),
       J_(6, model.n()) {
   check_vector("gains", gains, model.n());
   for (int i = 0; i < model.n(); ++i)
@@ -35,18 +38,21 @@ MomentumObserver::~MomentumObserver() = default;
 
 namespace {
 
-// sigma = -tau_f(qd) + C(q, qd)^T qd - g(q), C of the factorization
-void sigma(const Model& model, Data& data, lagrange::Factorization f, const VectorRef& q,
-           const VectorRef& qd, Eigen::VectorXd& out) {
+// data.p = M(q) qd and sigma = -tau_f(qd) + C(q, qd)^T qd - g(q), C of the factorization
+// (christoffel: both in one pass, recursive::observer_terms), tau_f only if `friction`
+void momentum_and_sigma(const Model& model, Data& data, lagrange::Factorization f, bool friction,
+                        const VectorRef& q, const VectorRef& qd, Eigen::VectorXd& out) {
   if (f == lagrange::Factorization::christoffel) {
-    recursive::coriolis_transpose_forces(model, data, q, qd);
-    out = data.CTqd;
+    recursive::observer_terms(model, data, q, qd);
+    out = -data.beta;
   } else {
+    recursive::generalized_momentum(model, data, q, qd);
     lagrange::alternative_coriolis_matrix(model, data, q, qd);
     out.noalias() = data.C.transpose() * qd;
+    recursive::gravity(model, data, q);
+    out -= data.g;
   }
-  recursive::gravity(model, data, q);
-  out -= data.g;
+  if (!friction) return;
   friction_torque(model, qd, data.tmp_n);
   out -= data.tmp_n;
 }
@@ -55,11 +61,10 @@ void sigma(const Model& model, Data& data, lagrange::Factorization f, const Vect
 
 void MomentumObserver::reset(const VectorRef& q, const VectorRef& qd) {
   // p(0) = M(q) qd;  the integral and r from zero
-  recursive::generalized_momentum(model_, data_, q, qd);
+  momentum_and_sigma(model_, data_, factorization_, friction_, q, qd, sigma_);
   p0_ = data_.p;
   integral_.setZero();
   r_.setZero();
-  sigma(model_, data_, factorization_, q, qd, sigma_);
 }
 
 const Eigen::VectorXd& MomentumObserver::update(const VectorRef& q, const VectorRef& qd,
@@ -67,17 +72,17 @@ const Eigen::VectorXd& MomentumObserver::update(const VectorRef& q, const Vector
   check_vector("tau", tau, n());
   if (!(dt > 0 && std::isfinite(dt)))
     throw ArgumentError("dt: must be positive and finite, got " + std::to_string(dt));
-  recursive::generalized_momentum(model_, data_, q, qd);
-  sigma(model_, data_, factorization_, q, qd, sigma_new_);
-  for (int i = 0; i < n(); ++i) {
-    // int += tau dt + (sigma_old + sigma_new) dt / 2 + (r_old + r_new) dt / 2, r_new solved for:
-    // r_new = K (p - p0 - int_partial) / (1 + K dt / 2)
-    const double partial =
-        integral_[i] + (tau[i] + 0.5 * (sigma_[i] + sigma_new_[i]) + 0.5 * r_[i]) * dt;
-    const double K = gains_[i];
-    r_[i] = K * (data_.p[i] - p0_[i] - partial) / (1 + 0.5 * K * dt);
-    integral_[i] = partial + 0.5 * r_[i] * dt;
+  momentum_and_sigma(model_, data_, factorization_, friction_, q, qd, sigma_new_);
+  // K / (1 + K dt / 2), made again when dt changes
+  if (dt != lag_dt_) {
+    lag_ = (gains_.array() / (1 + 0.5 * dt * gains_.array())).matrix();
+    lag_dt_ = dt;
   }
+  // int += tau dt + (sigma_old + sigma_new) dt / 2 + (r_old + r_new) dt / 2, r_new solved for:
+  // r_new = K (p - p0 - int_partial) / (1 + K dt / 2), int_partial the sum without r_new
+  integral_ += (tau + 0.5 * (sigma_ + sigma_new_) + 0.5 * r_) * dt;
+  r_ = lag_.cwiseProduct(data_.p - p0_ - integral_);
+  integral_ += 0.5 * r_ * dt;
   sigma_.swap(sigma_new_);
   return r_;
 }

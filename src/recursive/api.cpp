@@ -95,6 +95,17 @@ void generalized_momentum(const Model& model, Data& data, const VectorRef& q, co
       Q{q}, Qd{qd});
 }
 
+void observer_terms(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd) {
+  // p = M(q) qd and beta = g(q) - C(q, qd)^T qd in one pass
+  detail::run<Vector<&Data::p>, Vector<&Data::beta>>(
+      model, data,
+      [](const Model& m, Data& d, const auto& q, const auto& qd) {
+        K().observer_terms(m.tree(), W(d), m.gravity().data(), q.data(), qd.data(), d.p.data(),
+                           d.beta.data());
+      },
+      Q{q}, Qd{qd});
+}
+
 void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
                       const VectorRef& tau, std::span<const ExternalWrench> wrenches) {
   // qdd = ABA(q, qd, tau + sum J^T F); coupled joints: mimic.hpp

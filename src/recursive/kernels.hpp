@@ -34,6 +34,9 @@ void mass_matrix(const detail::Tree&, detail::Workspace&, const double* q, doubl
 // momentum.cpp: p = M(q) qd
 void generalized_momentum(const detail::Tree&, detail::Workspace&, const double* q,
                           const double* qd, double* p);
+// observer.cpp: p = M(q) qd and beta = g(q) - C(q, qd)^T qd (the momentum observer's terms)
+void observer_terms(const detail::Tree&, detail::Workspace&, const double* g0, const double* q,
+                    const double* qd, double* p, double* beta);
 // aba.cpp: qdd = ABA(q, qd, tau + sum J^T F)
 void forward_dynamics(const detail::Tree&, detail::Workspace&, const double* g0, const double* q,
                       const double* qd, const double* tau, Wrenches, double* qdd);
@@ -87,6 +90,7 @@ void task_space_inertia_inverse(const detail::Tree&, detail::Workspace&, const d
   X(coriolis_forces)                                                                         \
   X(bias_forces)                                                                             \
   X(mass_matrix)                                                                             \
+  X(observer_terms)                                                                          \
   X(generalized_momentum) X(forward_dynamics) X(mass_matrix_inverse) X(coriolis_matrix)      \
       X(coriolis_transpose_forces) X(christoffel) X(jacobians) X(inverse_dynamics_regressor) \
           X(slotine_li_regressor) X(momentum_regressor) X(energy_regressor)                  \
