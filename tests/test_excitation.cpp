@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "cli_runner.hpp"
+#include "csv_reader.hpp"
 
 namespace eldyn {
 namespace {
@@ -210,32 +211,8 @@ TEST(FileTrajectory, TheFactoryMakesItFromAPathAndTheJoints) {
 using testing::cli::CliTest;
 
 class ExciteCli : public CliTest {};
-
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  size_t column(const std::string& name) const {
-    const auto it = std::find(header.begin(), header.end(), name);
-    EXPECT_NE(it, header.end()) << name;
-    return static_cast<size_t>(it - header.begin());
-  }
-};
-
-Csv read_csv(const std::string& path) {
-  Csv csv;
-  std::ifstream f(path);
-  std::string line;
-  std::getline(f, line);
-  std::stringstream h(line);
-  for (std::string name; std::getline(h, name, ',');) csv.header.push_back(name);
-  while (std::getline(f, line)) {
-    std::vector<double> row;
-    std::stringstream r(line);
-    for (std::string x; std::getline(r, x, ',');) row.push_back(std::strtod(x.c_str(), nullptr));
-    csv.rows.push_back(row);
-  }
-  return csv;
-}
+using eldyn::testing::Csv;
+using eldyn::testing::read_csv;
 
 // max over the interior rows of |(x_k+1 - x_k-1) / 2h - dx_k|, and max |dx|
 std::pair<double, double> derivative_error(const Csv& c, size_t x, size_t dx) {

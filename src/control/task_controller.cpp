@@ -53,9 +53,11 @@ void TaskController::task_errors(const TaskReference& x, const Reference& postur
   check_vector("qd", qd, n);
   check_vector("q_d", posture.q, n);
   check_vector("qd_d", posture.qd, n);
-  // the frame's pose, J and Jdot qd at (q, qd), the task's rows
-  pose_ = frame_pose(model_, data_, q, task_.frame);
+  // the frame's J (its forward kinematics give the pose: X_world of its body, then the frame's
+  // pose on it; the task's frame moves, check_task), Jdot qd at (q, qd), the task's rows
   frame_jacobian(model_, data_, q, task_.frame, J6_);
+  const Frame& frame = model_.frames()[static_cast<size_t>(task_.frame)];
+  pose_ = data_.X_world[static_cast<size_t>(frame.body)] * frame.pose;
   frame_jacobian_dot(model_, data_, q, qd, task_.frame, Jdot6_);
   J_ = J6_.middleRows(row0_, m_);
   Jdqd_.noalias() = Jdot6_.middleRows(row0_, m_) * qd;
