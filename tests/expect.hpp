@@ -81,6 +81,26 @@ inline std::vector<TestRobot> bundled_robots(std::uint64_t seed) {
   return robots;
 }
 
+// True in a build under AddressSanitizer (scripts/sanitize address, clang or g++).
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kUnderAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kUnderAddressSanitizer = true;
+#else
+inline constexpr bool kUnderAddressSanitizer = false;
+#endif
+#else
+inline constexpr bool kUnderAddressSanitizer = false;
+#endif
+
+/// `count` states in a plain build, a quarter of them (at least one) under AddressSanitizer: the
+/// long sweeps of the textbook path's O(n^4) terms run 100-200x slower there, and the code they
+/// run is the same at every state (CI must stay under 45 minutes).
+inline int states_for_this_build(int count) {
+  return kUnderAddressSanitizer ? std::max(1, count / 4) : count;
+}
+
 /// f(robot, state, where) at `count` random states of every robot, where = robot.at(k).
 template <class F>
 void for_each_state(std::vector<TestRobot>& robots, int count, F f) {

@@ -76,7 +76,8 @@ void expect_properties_hold(TestRobot& robot, const State& x, const std::string&
 TEST(Identities, HoldOnTheBundledModelsOnBothPaths) {
   auto robots = eldyn::testing::bundled_robots(2000);
   ASSERT_GE(robots.size(), 7u);
-  eldyn::testing::for_each_state(robots, 200, expect_properties_hold);
+  eldyn::testing::for_each_state(robots, eldyn::testing::states_for_this_build(200),
+                                 expect_properties_hold);
 }
 
 TEST(Identities, HoldOnRandomRobotsOnBothPaths) {

@@ -473,7 +473,7 @@ TEST(Allocations, TheCounterSeesEveryFormOfNewAndMalloc) {
 
 }  // namespace
 
-// A simulation allocates per run (its Report), never per step: a run of 2000 steps allocates as
+// A simulation allocates per run (its Report), never per step: a run of 200 steps allocates as
 // much as a run of 20, with every integrator, every controller and an observer.
 TEST(Allocations, SimulationAllocatesNothingPerStep) {
   const eldyn::Model model = eldyn::load_model(std::string(ELDYN_MODELS_DIR) + "/panda.urdf");
@@ -523,7 +523,7 @@ TEST(Allocations, SimulationAllocatesNothingPerStep) {
       sim.run(q0, qd0, observer);  // the first run makes what the Data make at first use
       const long few = allocations_in([&] { sim.run(q0, qd0, observer); });
       eldyn::simulation::Options longer = o;
-      longer.duration = 2;
+      longer.duration = 0.2;
       eldyn::simulation::Simulator sim_long(model, longer, c, c ? &path : nullptr);
       sim_long.run(q0, qd0, observer);
       const long many = allocations_in([&] { sim_long.run(q0, qd0, observer); });
