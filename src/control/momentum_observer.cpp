@@ -10,6 +10,8 @@
 #include <eldyn/recursive/momentum.hpp>
 #include <string>
 
+#include "../recursive/observer_step_api.hpp"
+
 namespace eldyn::control {
 
 MomentumObserver::MomentumObserver(const Model& model, const VectorRef& gains,
@@ -21,8 +23,7 @@ MomentumObserver::MomentumObserver(const Model& model, const VectorRef& gains,
       p0_(Eigen::VectorXd::Zero(model.n())),
       integral_(p0_),
       r_(p0_),
-      sigma_(p0_),
-      sigma_new_(p0_),
+      b_(p0_),
       lag_(p0_),
       friction_(std::any_of(model.bodies().begin(), model.bodies().end(),
                             [](const Body& b) { return !b.friction.is_zero(); })),
@@ -38,30 +39,34 @@ MomentumObserver::~MomentumObserver() = default;
 
 namespace {
 
-// data.p = M(q) qd and sigma = -tau_f(qd) + C(q, qd)^T qd - g(q), C of the factorization
-// (christoffel: both in one pass, recursive::observer_terms), tau_f only if `friction`
-void momentum_and_sigma(const Model& model, Data& data, lagrange::Factorization f, bool friction,
-                        const VectorRef& q, const VectorRef& qd, Eigen::VectorXd& out) {
+// data.p = M(q) qd, and b = g(q) - C(q, qd)^T qd + tau_f(qd) (= -sigma), C of the factorization;
+// returns b: data.beta itself for the Christoffel C without friction, else data.tmp_n; tau_f
+// only if `friction`
+const Eigen::VectorXd& momentum_and_b(const Model& model, Data& data, lagrange::Factorization f,
+                                      bool friction, const VectorRef& q, const VectorRef& qd) {
   if (f == lagrange::Factorization::christoffel) {
     recursive::observer_terms(model, data, q, qd);
-    out = -data.beta;
-  } else {
-    recursive::generalized_momentum(model, data, q, qd);
-    lagrange::alternative_coriolis_matrix(model, data, q, qd);
-    out.noalias() = data.C.transpose() * qd;
-    recursive::gravity(model, data, q);
-    out -= data.g;
+    if (!friction) return data.beta;
+    friction_torque(model, qd, data.tau_f);
+    data.tmp_n = data.beta + data.tau_f;
+    return data.tmp_n;
   }
-  if (!friction) return;
-  friction_torque(model, qd, data.tmp_n);
-  out -= data.tmp_n;
+  recursive::generalized_momentum(model, data, q, qd);
+  lagrange::alternative_coriolis_matrix(model, data, q, qd);
+  recursive::gravity(model, data, q);
+  data.tmp_n = data.g;
+  data.tmp_n.noalias() -= data.C.transpose() * qd;
+  if (!friction) return data.tmp_n;
+  friction_torque(model, qd, data.tau_f);
+  data.tmp_n += data.tau_f;
+  return data.tmp_n;
 }
 
 }  // namespace
 
 void MomentumObserver::reset(const VectorRef& q, const VectorRef& qd) {
-  // p(0) = M(q) qd;  the integral and r from zero
-  momentum_and_sigma(model_, data_, factorization_, friction_, q, qd, sigma_);
+  // p(0) = M(q) qd and b at (q, qd);  the integral and r from zero
+  b_ = momentum_and_b(model_, data_, factorization_, friction_, q, qd);
   p0_ = data_.p;
   integral_.setZero();
   r_.setZero();
@@ -69,21 +74,34 @@ void MomentumObserver::reset(const VectorRef& q, const VectorRef& qd) {
 
 const Eigen::VectorXd& MomentumObserver::update(const VectorRef& q, const VectorRef& qd,
                                                 const VectorRef& tau, double dt) {
-  check_vector("tau", tau, n());
   if (!(dt > 0 && std::isfinite(dt)))
     throw ArgumentError("dt: must be positive and finite, got " + std::to_string(dt));
-  momentum_and_sigma(model_, data_, factorization_, friction_, q, qd, sigma_new_);
   // K / (1 + K dt / 2), made again when dt changes
   if (dt != lag_dt_) {
     lag_ = (gains_.array() / (1 + 0.5 * dt * gains_.array())).matrix();
     lag_dt_ = dt;
   }
-  // int += tau dt + (sigma_old + sigma_new) dt / 2 + (r_old + r_new) dt / 2, r_new solved for:
-  // r_new = K (p - p0 - int_partial) / (1 + K dt / 2), int_partial the sum without r_new
-  integral_ += (tau + 0.5 * (sigma_ + sigma_new_) + 0.5 * r_) * dt;
-  r_ = lag_.cwiseProduct(data_.p - p0_ - integral_);
-  integral_ += 0.5 * r_ * dt;
-  sigma_.swap(sigma_new_);
+  kernels::ObserverStep step;
+  step.dt = dt;
+  step.lag = lag_.data();
+  step.p0 = p0_.data();
+  step.integral = integral_.data();
+  step.r = r_.data();
+  step.b = b_.data();
+  // the Christoffel C: the terms and the period in one pass over the tree (friction first)
+  if (factorization_ == lagrange::Factorization::christoffel) {
+    if (friction_) {
+      friction_torque(model_, qd, data_.tau_f);
+      step.tau_f = data_.tau_f.data();
+    }
+    recursive::observer_step(model_, data_, q, qd, tau, step);
+    return r_;
+  }
+  // another C: its terms, then the period joint by joint
+  check_vector("tau", tau, n());
+  const Eigen::VectorXd& b = momentum_and_b(model_, data_, factorization_, friction_, q, qd);
+  step.tau = tau.data();
+  for (int i = 0; i < n(); ++i) kernels::advance(step, i, data_.p[i], b[i]);  // b has tau_f
   return r_;
 }
 

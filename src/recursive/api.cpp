@@ -14,6 +14,7 @@
 
 #include "../front_door.hpp"
 #include "../pivots.hpp"
+#include "observer_step_api.hpp"
 #include "kernels.hpp"
 
 namespace eldyn::recursive {
@@ -101,9 +102,27 @@ void observer_terms(const Model& model, Data& data, const VectorRef& q, const Ve
       model, data,
       [](const Model& m, Data& d, const auto& q, const auto& qd) {
         K().observer_terms(m.tree(), W(d), m.gravity().data(), q.data(), qd.data(), d.p.data(),
-                           d.beta.data());
+                           d.beta.data(), nullptr);
       },
       Q{q}, Qd{qd});
+}
+
+void observer_step(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
+                           const VectorRef& tau, kernels::ObserverStep step) {
+  // p, beta and the observer's period in one pass; coupled joints: the terms in the model's
+  // coordinates (observer_terms), then the period
+  step.tau = tau.data();
+  eldyn::detail::run_or(
+      model, data,
+      [&step](const Model& m, Data& d, const auto& q, const auto& qd, const auto&) {
+        K().observer_terms(m.tree(), W(d), m.gravity().data(), q.data(), qd.data(), d.p.data(),
+                           d.beta.data(), &step);
+      },
+      [&step](const Model& m, Data& d, const auto& q, const auto& qd, const auto&) {
+        observer_terms(m, d, q, qd);
+        for (int i = 0; i < m.n(); ++i) kernels::advance(step, i, d.p[i], d.beta[i]);
+      },
+      Q{q}, Qd{qd}, Checked{"tau", tau});
 }
 
 void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,

@@ -12,6 +12,7 @@
 #include <span>
 
 #include "../algebra/isa.hpp"
+#include "observer_step.hpp"
 #include "tree.hpp"
 #include "workspace.hpp"
 
@@ -34,9 +35,10 @@ void mass_matrix(const detail::Tree&, detail::Workspace&, const double* q, doubl
 // momentum.cpp: p = M(q) qd
 void generalized_momentum(const detail::Tree&, detail::Workspace&, const double* q,
                           const double* qd, double* p);
-// observer.cpp: p = M(q) qd and beta = g(q) - C(q, qd)^T qd (the momentum observer's terms)
+// observer.cpp: p = M(q) qd and beta = g(q) - C(q, qd)^T qd (the momentum observer's terms),
+// and, unless `step` is null, the observer's period in the same pass (observer_step.hpp)
 void observer_terms(const detail::Tree&, detail::Workspace&, const double* g0, const double* q,
-                    const double* qd, double* p, double* beta);
+                    const double* qd, double* p, double* beta, const ObserverStep* step);
 // aba.cpp: qdd = ABA(q, qd, tau + sum J^T F)
 void forward_dynamics(const detail::Tree&, detail::Workspace&, const double* g0, const double* q,
                       const double* qd, const double* tau, Wrenches, double* qdd);

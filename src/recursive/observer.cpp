@@ -14,7 +14,7 @@ inline namespace ELDYN_ISA {
 using namespace packed;
 
 void observer_terms(const detail::Tree& t, detail::Workspace& w, const double* g0, const double* q,
-                    const double* qd, double* p, double* beta) {
+                    const double* qd, double* p, double* beta, const ObserverStep* step) {
   joint_transforms(t, w, q);
   // a_0 = -g0: gravity as an upward acceleration of the base, linear only
   const Vec a0 = -load(g0);
@@ -32,13 +32,19 @@ void observer_terms(const detail::Tree& t, detail::Workspace& w, const double* g
     const Vec a = w.a[i].v = rotate(X, parent < 0 ? a0 : w.a[parent].v);
     w.f[i] = Force{cross(I.h, a), I.m * a};
   }
+  const ObserverStep s = step ? *step : ObserverStep{};  // a local copy: no reload per joint
   for (int i = t.n - 1; i >= 0; --i) {
     const Force& h = w.hC[i];
     const Force& fg = w.f[i];
     // p_i = S^T hC_i;  beta_i = g_i - (C^T qd)_i = S^T (f_i + v_i x* hC_i), f_i the force that
     // holds the subtree against gravity
-    p[i] = joint::S_transpose(t.type[i], h);
-    beta[i] = joint::S_transpose(t.type[i], fg + cross(w.v[i], h));
+    double p_i = joint::S_transpose(t.type[i], h);
+    if (t.has_joint_terms) p_i += t.rotor_inertia[i] * qd[i];  // p_i += rotor inertia qd_i
+    const double beta_i = joint::S_transpose(t.type[i], fg + cross(w.v[i], h));
+    p[i] = p_i;
+    beta[i] = beta_i;
+    // the observer's period of joint i (observer_step.hpp), while the pass goes on
+    if (step) advance(s, i, p_i, beta_i);
     // hC_p += Xup_i^T hC_i;  f_p += Xup_i^T f_i
     const int parent = t.parent[i];
     if (parent < 0) continue;
@@ -46,9 +52,6 @@ void observer_terms(const detail::Tree& t, detail::Workspace& w, const double* g
     w.hC[parent] += apply_transpose(X, h);
     w.f[parent] += apply_transpose(X, fg);
   }
-  // p_i += rotor inertia qd_i
-  if (!t.has_joint_terms) return;
-  for (int i = 0; i < t.n; ++i) p[i] += t.rotor_inertia[i] * qd[i];
 }
 
 }  // namespace ELDYN_ISA

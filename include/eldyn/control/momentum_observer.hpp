@@ -65,9 +65,9 @@ class ELDYN_API MomentumObserver {
   Model model_;
   Data data_;
   lagrange::Factorization factorization_;
-  /// (n) each: K_O, p(0), int (tau + sigma + r), r, sigma at the last update, and
-  /// K_O / (1 + K_O dt / 2) for the dt of the last update
-  Eigen::VectorXd gains_, p0_, integral_, r_, sigma_, sigma_new_, lag_;
+  /// (n) each: K_O, p(0), int (tau + sigma + r), r, b = -sigma = g - C^T qd + tau_f at the last
+  /// update, and K_O / (1 + K_O dt / 2) for the dt of the last update
+  Eigen::VectorXd gains_, p0_, integral_, r_, b_, lag_;
   double lag_dt_ = 0;  ///< the dt of lag_ (0: none yet)
   bool friction_;      ///< some joint of the model has friction (else tau_f = 0, not computed)
   Matrix6X J_;         ///< (6 x n) scratch
