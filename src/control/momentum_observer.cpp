@@ -97,11 +97,11 @@ const Eigen::VectorXd& MomentumObserver::update(const VectorRef& q, const Vector
     recursive::observer_step(model_, data_, q, qd, tau, step);
     return r_;
   }
-  // another C: its terms, then the period joint by joint
+  // another C: its terms, then the period
   check_vector("tau", tau, n());
   const Eigen::VectorXd& b = momentum_and_b(model_, data_, factorization_, friction_, q, qd);
   step.tau = tau.data();
-  for (int i = 0; i < n(); ++i) kernels::advance(step, i, data_.p[i], b[i]);  // b has tau_f
+  recursive::observer_advance(step, n(), data_.p.data(), b.data());  // b has tau_f
   return r_;
 }
 

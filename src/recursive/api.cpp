@@ -14,8 +14,8 @@
 
 #include "../front_door.hpp"
 #include "../pivots.hpp"
-#include "observer_step_api.hpp"
 #include "kernels.hpp"
+#include "observer_step_api.hpp"
 
 namespace eldyn::recursive {
 namespace {
@@ -108,7 +108,7 @@ void observer_terms(const Model& model, Data& data, const VectorRef& q, const Ve
 }
 
 void observer_step(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
-                           const VectorRef& tau, kernels::ObserverStep step) {
+                   const VectorRef& tau, kernels::ObserverStep step) {
   // p, beta and the observer's period in one pass; coupled joints: the terms in the model's
   // coordinates (observer_terms), then the period
   step.tau = tau.data();
@@ -120,9 +120,14 @@ void observer_step(const Model& model, Data& data, const VectorRef& q, const Vec
       },
       [&step](const Model& m, Data& d, const auto& q, const auto& qd, const auto&) {
         observer_terms(m, d, q, qd);
-        for (int i = 0; i < m.n(); ++i) kernels::advance(step, i, d.p[i], d.beta[i]);
+        K().observer_advance(step, m.n(), d.p.data(), d.beta.data());
       },
       Q{q}, Qd{qd}, Checked{"tau", tau});
+}
+
+void observer_advance(const kernels::ObserverStep& step, int n, const double* p, const double* b) {
+  // the period alone (b already holds tau_f when step.tau_f is null)
+  K().observer_advance(step, n, p, b);
 }
 
 void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,

@@ -39,6 +39,8 @@ void generalized_momentum(const detail::Tree&, detail::Workspace&, const double*
 // and, unless `step` is null, the observer's period in the same pass (observer_step.hpp)
 void observer_terms(const detail::Tree&, detail::Workspace&, const double* g0, const double* q,
                     const double* qd, double* p, double* beta, const ObserverStep* step);
+// observer.cpp: the observer's period alone, p and beta (n) at its end given
+void observer_advance(const ObserverStep& step, int n, const double* p, const double* beta);
 // aba.cpp: qdd = ABA(q, qd, tau + sum J^T F)
 void forward_dynamics(const detail::Tree&, detail::Workspace&, const double* g0, const double* q,
                       const double* qd, const double* tau, Wrenches, double* qdd);
@@ -93,11 +95,12 @@ void task_space_inertia_inverse(const detail::Tree&, detail::Workspace&, const d
   X(bias_forces)                                                                             \
   X(mass_matrix)                                                                             \
   X(observer_terms)                                                                          \
-  X(generalized_momentum) X(forward_dynamics) X(mass_matrix_inverse) X(coriolis_matrix)      \
-      X(coriolis_transpose_forces) X(christoffel) X(jacobians) X(inverse_dynamics_regressor) \
-          X(slotine_li_regressor) X(momentum_regressor) X(energy_regressor)                  \
-              X(inverse_dynamics_derivatives) X(forward_dynamics_derivatives)                \
-                  X(task_space_inertia_inverse)
+  X(observer_advance)                                                                        \
+  X(generalized_momentum)                                                                    \
+  X(forward_dynamics) X(mass_matrix_inverse) X(coriolis_matrix) X(coriolis_transpose_forces) \
+      X(christoffel) X(jacobians) X(inverse_dynamics_regressor) X(slotine_li_regressor)      \
+          X(momentum_regressor) X(energy_regressor) X(inverse_dynamics_derivatives)          \
+              X(forward_dynamics_derivatives) X(task_space_inertia_inverse)
 
 /// One variant's kernels, a member per kernel of the same name.
 struct Table {

@@ -13,6 +13,36 @@ inline namespace ELDYN_ISA {
 
 using namespace packed;
 
+namespace {
+
+// The period of joints 0..n-1 (sigma = -b), p = M qd, beta = g - C^T qd and tau_f (if
+// `friction`) at its end: b_end = beta + tau_f; int += tau dt + (sigma_start + sigma_end) dt / 2
+// + (r_start + r_end) dt / 2, r_end solved for: r_end = K (p - p0 - int_partial) / (1 + K dt / 2)
+// = lag (p - p0 - int_partial), int_partial the sum without r_end; then b = b_end. Restrict
+// parameters: vectorised.
+template <bool friction>
+void advance(int n, double dt, const double* __restrict p, const double* __restrict beta,
+             const double* __restrict tau_f, const double* __restrict tau,
+             const double* __restrict lag, const double* __restrict p0, double* __restrict integral,
+             double* __restrict r, double* __restrict b) {
+  for (int i = 0; i < n; ++i) {
+    const double b_end = friction ? beta[i] + tau_f[i] : beta[i];
+    const double partial = integral[i] + (tau[i] - 0.5 * (b[i] + b_end) + 0.5 * r[i]) * dt;
+    r[i] = lag[i] * (p[i] - p0[i] - partial);
+    integral[i] = partial + 0.5 * r[i] * dt;
+    b[i] = b_end;
+  }
+}
+
+}  // namespace
+
+void observer_advance(const ObserverStep& s, int n, const double* p, const double* beta) {
+  if (s.tau_f)
+    advance<true>(n, s.dt, p, beta, s.tau_f, s.tau, s.lag, s.p0, s.integral, s.r, s.b);
+  else
+    advance<false>(n, s.dt, p, beta, nullptr, s.tau, s.lag, s.p0, s.integral, s.r, s.b);
+}
+
 void observer_terms(const detail::Tree& t, detail::Workspace& w, const double* g0, const double* q,
                     const double* qd, double* p, double* beta, const ObserverStep* step) {
   joint_transforms(t, w, q);
@@ -32,7 +62,6 @@ void observer_terms(const detail::Tree& t, detail::Workspace& w, const double* g
     const Vec a = w.a[i].v = rotate(X, parent < 0 ? a0 : w.a[parent].v);
     w.f[i] = Force{cross(I.h, a), I.m * a};
   }
-  const ObserverStep s = step ? *step : ObserverStep{};  // a local copy: no reload per joint
   for (int i = t.n - 1; i >= 0; --i) {
     const Force& h = w.hC[i];
     const Force& fg = w.f[i];
@@ -43,8 +72,6 @@ void observer_terms(const detail::Tree& t, detail::Workspace& w, const double* g
     const double beta_i = joint::S_transpose(t.type[i], fg + cross(w.v[i], h));
     p[i] = p_i;
     beta[i] = beta_i;
-    // the observer's period of joint i (observer_step.hpp), while the pass goes on
-    if (step) advance(s, i, p_i, beta_i);
     // hC_p += Xup_i^T hC_i;  f_p += Xup_i^T f_i
     const int parent = t.parent[i];
     if (parent < 0) continue;
@@ -52,6 +79,8 @@ void observer_terms(const detail::Tree& t, detail::Workspace& w, const double* g
     w.hC[parent] += apply_transpose(X, h);
     w.f[parent] += apply_transpose(X, fg);
   }
+  // the observer's period (observer_step.hpp)
+  if (step) observer_advance(*step, t.n, p, beta);
 }
 
 }  // namespace ELDYN_ISA

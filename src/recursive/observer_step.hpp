@@ -1,8 +1,8 @@
-// One period of the momentum observer (control::MomentumObserver::update) done in the pass over
-// the tree that makes its terms p = M(q) qd and beta = g(q) - C(q, qd)^T qd (observer.cpp;
-// private to the library): joint i's period runs as soon as p_i and beta_i are known, so that
-// it overlaps the rest of the backward pass instead of following it.
-// The kernel's side: no Eigen (kernels.hpp); the front door's: observer_step_api.hpp.
+// One period of the momentum observer (control::MomentumObserver::update) done at the end of
+// the pass over the tree that makes its terms p = M(q) qd and beta = g(q) - C(q, qd)^T qd, in the
+// same kernel (observer.cpp; private to the library): one call, the period's loop vectorised for
+// the instruction set the kernel runs. This is the kernel's side (no Eigen: kernels.hpp); the
+// front door's is observer_step_api.hpp.
 #pragma once
 
 namespace eldyn::kernels {
@@ -18,16 +18,5 @@ struct ObserverStep {
   double* r = nullptr;            ///< the residual (n): the period's start in, its end out
   double* b = nullptr;            ///< b = -sigma = g - C^T qd + tau_f (n): start in, end out
 };
-
-/// Joint i's period, p_i = (M qd)_i and beta_i = (g - C^T qd)_i at its end (sigma = -b):
-/// int += tau dt + (sigma_start + sigma_end) dt / 2 + (r_start + r_end) dt / 2, r_end solved for:
-/// r_end = K (p - p0 - int_partial) / (1 + K dt / 2), int_partial the sum without r_end.
-inline void advance(const ObserverStep& s, int i, double p, double beta) {
-  const double b = s.tau_f ? beta + s.tau_f[i] : beta;
-  const double partial = s.integral[i] + (s.tau[i] - 0.5 * (s.b[i] + b) + 0.5 * s.r[i]) * s.dt;
-  s.r[i] = s.lag[i] * (p - s.p0[i] - partial);
-  s.integral[i] = partial + 0.5 * s.r[i] * s.dt;
-  s.b[i] = b;
-}
 
 }  // namespace eldyn::kernels

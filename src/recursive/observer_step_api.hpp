@@ -16,4 +16,8 @@ namespace eldyn::recursive {
 void observer_step(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
                    const VectorRef& tau, kernels::ObserverStep step);
 
+/// The observer's period alone, p = M qd and b = g - C^T qd (+ tau_f when step.tau_f is null)
+/// at its end (arrays of n): for an observer whose terms come from elsewhere (another C).
+void observer_advance(const kernels::ObserverStep& step, int n, const double* p, const double* b);
+
 }  // namespace eldyn::recursive
