@@ -2,8 +2,9 @@
 // p against M(q) qd of CRBA and beta = g - C^T qd against gravity and
 // coriolis_transpose_forces, and against C(q, qd)^T qd of the Coriolis matrix, on the bundled
 // models (the PUMA 560 with rotor inertia), random trees (branches, prismatic joints, rotor
-// inertia) and a model with mimic joints; one observer update against its equations written
-// out on the separate calls, with friction and rotor inertia; the argument checks.
+// inertia) and a model with mimic joints; three observer updates against their equations written
+// out on the separate calls, with friction and rotor inertia, also with mimic joints; the
+// argument checks.
 #include <gtest/gtest.h>
 
 #include <eldyn/eldyn.hpp>
@@ -70,18 +71,15 @@ TEST(ObserverTerms, AreMQdAndGMinusCTransposeQdWithMimicJoints) {
   eldyn::testing::for_each_state(robots, 20, expect_terms_agree);
 }
 
-TEST(ObserverTerms, MakeTheObserverUpdateItsEquationsOnTheSeparateCalls) {
-  // a random tree with friction and rotor inertia: reset at x0, one update to x1 with tau,
-  // against r = K (p1 - p0 - (tau + (sigma0 + sigma1) / 2) dt) / (1 + K dt / 2), sigma =
-  // -tau_f + C^T qd - g of the separate calls
-  std::mt19937_64 rng(2701);
-  eldyn::testing::RandomRobotOptions opt;
-  opt.min_joints = 6;
-  const eldyn::Model model = eldyn::testing::random_robot(rng, opt);
-  const State x0 = eldyn::testing::random_state(model, rng);
-  const State x1 = eldyn::testing::random_state(model, rng);
+// Three updates of the observer on `model` from a reset at a random state, each against
+// int += (tau + (sigma_start + sigma_end) / 2 + (r_start + r_end) / 2) dt,
+// r_end = K (p - p0 - int_partial) / (1 + K dt / 2), sigma = -tau_f + C^T qd - g of the separate
+// calls (the period's start carried from the update before: sigma and r)
+void expect_updates_follow_their_equations(const eldyn::Model& model, std::uint64_t seed,
+                                           const std::string& at) {
+  std::mt19937_64 rng(seed);
   const int n = model.n();
-  const Eigen::VectorXd K = Eigen::VectorXd::LinSpaced(n, 20, 80), tau = x0.qdd;
+  const Eigen::VectorXd K = Eigen::VectorXd::LinSpaced(n, 20, 80);
   const double dt = 2e-3;
   eldyn::Data data(model);
   const auto momentum_and_sigma = [&](const State& x, Eigen::VectorXd& sigma) {
@@ -92,17 +90,42 @@ TEST(ObserverTerms, MakeTheObserverUpdateItsEquationsOnTheSeparateCalls) {
     eldyn::recursive::generalized_momentum(model, data, x.q, x.qd);
     return Eigen::VectorXd(data.p);
   };
-  Eigen::VectorXd sigma0, sigma1;
-  const Eigen::VectorXd p0 = momentum_and_sigma(x0, sigma0), p1 = momentum_and_sigma(x1, sigma1);
-  ASSERT_GT(data.tau_f.norm(), 0);
-  const Eigen::VectorXd drift = p1 - p0 - (tau + 0.5 * (sigma0 + sigma1)) * dt;
-  const Eigen::VectorXd expected =
-      (K.array() * drift.array() / (1 + 0.5 * K.array() * dt)).matrix();
+  State x = eldyn::testing::random_state(model, rng);
+  Eigen::VectorXd sigma, sigma_end;
+  const Eigen::VectorXd p0 = momentum_and_sigma(x, sigma);
+  ASSERT_GT(data.tau_f.norm(), 0) << at << ": the model has friction";
+  Eigen::VectorXd integral = Eigen::VectorXd::Zero(n), r = integral;
   eldyn::control::MomentumObserver obs(model, K);
-  obs.reset(x0.q, x0.qd);
-  const Eigen::VectorXd& r = obs.update(x1.q, x1.qd, tau, dt);
-  const double scale = (K.array() * (p1.array().abs() + p0.array().abs())).matrix().norm();
-  EXPECT_TRUE(agree("random tree, seed 2701", "r after one update", r, expected, scale, kExact));
+  obs.reset(x.q, x.qd);
+  for (int k = 0; k < 3; ++k) {
+    x = eldyn::testing::random_state(model, rng);
+    const Eigen::VectorXd tau = x.qdd;
+    const Eigen::VectorXd p = momentum_and_sigma(x, sigma_end);
+    const Eigen::VectorXd partial = integral + (tau + 0.5 * (sigma + sigma_end) + 0.5 * r) * dt;
+    r = (K.array() * (p - p0 - partial).array() / (1 + 0.5 * K.array() * dt)).matrix();
+    integral = partial + 0.5 * r * dt;
+    sigma = sigma_end;
+    const Eigen::VectorXd& r_obs = obs.update(x.q, x.qd, tau, dt);
+    const double scale = (K.array() * (p.array().abs() + p0.array().abs())).matrix().norm();
+    EXPECT_TRUE(agree(at + ", update " + std::to_string(k + 1), "r", r_obs, r, scale, kExact));
+  }
+}
+
+TEST(ObserverTerms, MakeTheObserverUpdateItsEquationsOnTheSeparateCalls) {
+  // a random tree with friction and rotor inertia
+  std::mt19937_64 rng(2701);
+  eldyn::testing::RandomRobotOptions opt;
+  opt.min_joints = 6;
+  const eldyn::Model model = eldyn::testing::random_robot(rng, opt);
+  expect_updates_follow_their_equations(model, 2702, "random tree, seed 2701");
+}
+
+TEST(ObserverTerms, MakeTheObserverUpdateItsEquationsWithMimicJoints) {
+  // the Panda with its hand (the finger mimics the other), its joint damping
+  const eldyn::Model model =
+      eldyn::load_model(std::string(ELDYN_TEST_DATA_DIR) + "/urdf/panda_with_hand.urdf");
+  ASSERT_TRUE(model.has_mimic_joints());
+  expect_updates_follow_their_equations(model, 2703, "panda_with_hand.urdf");
 }
 
 TEST(ObserverTerms, CheckTheirArgumentsAndAreCopiedWithTheData) {
