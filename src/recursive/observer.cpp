@@ -67,11 +67,8 @@ void observer_terms(const detail::Tree& t, detail::Workspace& w, const double* g
     const Force& fg = w.f[i];
     // p_i = S^T hC_i;  beta_i = g_i - (C^T qd)_i = S^T (f_i + v_i x* hC_i), f_i the force that
     // holds the subtree against gravity
-    double p_i = joint::S_transpose(t.type[i], h);
-    if (t.has_joint_terms) p_i += t.rotor_inertia[i] * qd[i];  // p_i += rotor inertia qd_i
-    const double beta_i = joint::S_transpose(t.type[i], fg + cross(w.v[i], h));
-    p[i] = p_i;
-    beta[i] = beta_i;
+    p[i] = joint::S_transpose(t.type[i], h);
+    beta[i] = joint::S_transpose(t.type[i], fg + cross(w.v[i], h));
     // hC_p += Xup_i^T hC_i;  f_p += Xup_i^T f_i
     const int parent = t.parent[i];
     if (parent < 0) continue;
@@ -79,6 +76,9 @@ void observer_terms(const detail::Tree& t, detail::Workspace& w, const double* g
     w.hC[parent] += apply_transpose(X, h);
     w.f[parent] += apply_transpose(X, fg);
   }
+  // p_i += rotor inertia qd_i
+  if (t.has_joint_terms)
+    for (int i = 0; i < t.n; ++i) p[i] += t.rotor_inertia[i] * qd[i];
   // the observer's period (observer_step.hpp)
   if (step) observer_advance(*step, t.n, p, beta);
 }

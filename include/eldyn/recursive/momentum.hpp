@@ -21,7 +21,8 @@ ELDYN_API void generalized_momentum(const Model& model, Data& data, const Vector
 /// subtree momenta hC_i and the subtree forces fC_i that hold the bodies against gravity
 /// (f_i = I_i [0; a_i]): p_i = S_i^T hC_i (+ rotor inertia qd_i), beta_i = S_i^T (fC_i +
 /// v_i x* hC_i). data.g and data.CTqd are not written; friction is not in beta. O(n), about the
-/// cost of coriolis_transpose_forces alone (control::MomentumObserver::update calls it).
+/// cost of coriolis_transpose_forces alone (control::MomentumObserver::update runs the same pass
+/// with its period in one kernel).
 ELDYN_API void observer_terms(const Model& model, Data& data, const VectorRef& q,
                               const VectorRef& qd);
 
