@@ -3,8 +3,8 @@
 // coriolis_transpose_forces, and against C(q, qd)^T qd of the Coriolis matrix, on the bundled
 // models (the PUMA 560 with rotor inertia), random trees (branches, prismatic joints, rotor
 // inertia) and a model with mimic joints; three observer updates against their equations written
-// out on the separate calls, with friction and rotor inertia, also with mimic joints; the
-// argument checks.
+// out on the separate calls, with friction and rotor inertia, for 1 to 9 joints, also with mimic
+// joints; the argument checks.
 #include <gtest/gtest.h>
 
 #include <eldyn/eldyn.hpp>
@@ -76,7 +76,7 @@ TEST(ObserverTerms, AreMQdAndGMinusCTransposeQdWithMimicJoints) {
 // r_end = K (p - p0 - int_partial) / (1 + K dt / 2), sigma = -tau_f + C^T qd - g of the separate
 // calls (the period's start carried from the update before: sigma and r)
 void expect_updates_follow_their_equations(const eldyn::Model& model, std::uint64_t seed,
-                                           const std::string& at) {
+                                           const std::string& at, bool friction = true) {
   std::mt19937_64 rng(seed);
   const int n = model.n();
   const Eigen::VectorXd K = Eigen::VectorXd::LinSpaced(n, 20, 80);
@@ -93,7 +93,7 @@ void expect_updates_follow_their_equations(const eldyn::Model& model, std::uint6
   State x = eldyn::testing::random_state(model, rng);
   Eigen::VectorXd sigma, sigma_end;
   const Eigen::VectorXd p0 = momentum_and_sigma(x, sigma);
-  ASSERT_GT(data.tau_f.norm(), 0) << at << ": the model has friction";
+  ASSERT_EQ(data.tau_f.norm() > 0, friction) << at << ": the model's friction";
   Eigen::VectorXd integral = Eigen::VectorXd::Zero(n), r = integral;
   eldyn::control::MomentumObserver obs(model, K);
   obs.reset(x.q, x.qd);
@@ -118,6 +118,23 @@ TEST(ObserverTerms, MakeTheObserverUpdateItsEquationsOnTheSeparateCalls) {
   opt.min_joints = 6;
   const eldyn::Model model = eldyn::testing::random_robot(rng, opt);
   expect_updates_follow_their_equations(model, 2702, "random tree, seed 2701");
+}
+
+TEST(ObserverTerms, MakeTheObserverUpdateItsEquationsForEveryNumberOfJoints) {
+  // 1 to 9 joints: the period one joint at a time (n < 4), four at a time, and four at a time
+  // with the last four overlapping the four before; with and without friction
+  for (int n = 1; n <= 9; ++n)
+    for (bool friction : {true, false}) {
+      std::mt19937_64 rng(2800 + 2 * n + friction);
+      eldyn::testing::RandomRobotOptions opt;
+      opt.min_joints = opt.max_joints = n;
+      opt.rotor_and_friction = friction;
+      const eldyn::Model model = eldyn::testing::random_robot(rng, opt);
+      ASSERT_EQ(model.n(), n);
+      expect_updates_follow_their_equations(
+          model, 2900 + n, std::to_string(n) + " joints, friction " + std::to_string(friction),
+          friction);
+    }
 }
 
 TEST(ObserverTerms, MakeTheObserverUpdateItsEquationsWithMimicJoints) {

@@ -13,6 +13,7 @@ def coriolis_forces(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Da
 def bias_forces(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,)
 def coriolis_transpose_forces(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,)
 def generalized_momentum(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n,) p = M(q) qd
+def observer_terms(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> Tuple[NDArray, NDArray]: ...  # (p, beta): M(q) qd and g - C^T qd, (n,) each
 def coriolis_matrix(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
 def mass_matrix_dot(model: Model, q: ArrayLike, qd: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n)
 def christoffel(model: Model, q: ArrayLike, data: Optional[Data] = ...) -> NDArray: ...  # (n, n, n)

@@ -66,6 +66,12 @@ void bind_recursive_coriolis(py::module_& m) {
       "p = M(q) qd = dK/dqd (n,), kg m^2/s or kg m/s, rotor inertia included, without forming "
       "M. O(n).");
   def_q_qd(
+      m, "observer_terms",
+      [](const Model& mo, Data& d, VRef q, VRef qd) { rec::observer_terms(mo, d, q, qd); },
+      [](const Data& d) { return py::make_tuple(to_numpy(d.p), to_numpy(d.beta)); },
+      "(p, beta): p = M(q) qd and beta = g(q) - C(q, qd)^T qd (n,) each, in one pass: the "
+      "momentum observer's terms (control.MomentumObserver). O(n).");
+  def_q_qd(
       m, "coriolis_matrix",
       [](const Model& mo, Data& d, VRef q, VRef qd) { rec::coriolis_matrix(mo, d, q, qd); }, C,
       "C(q, qd) (n, n), N m s: C_kj = sum_i c_ijk qd_i (Mdot - 2C skew). O(N d).");

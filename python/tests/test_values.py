@@ -111,3 +111,18 @@ def test_generalized_momentum_is_m_times_qd_on_both_paths(file):
                   eldyn.lagrange.generalized_momentum(model, q, qd)):
             assert p.shape == (model.n,)
             assert np.max(np.abs(p - want)) <= 1e-13 * scale
+
+
+@pytest.mark.parametrize("file", ["models/panda.urdf", "tests/data/urdf/panda_with_hand.urdf"])
+def test_observer_terms_are_momentum_and_gravity_minus_coriolis_transpose(file):
+    """recursive.observer_terms: (p, beta) = (M qd, g - C^T qd) in one pass, against crba, gravity
+    and the Coriolis matrix (the Panda with its hand: a mimic finger)."""
+    model = eldyn.load(path(file))
+    rec = eldyn.recursive
+    for q, qd, _, _ in states(model.n):
+        p, beta = rec.observer_terms(model, q, qd)
+        M, C, g = eldyn.crba(model, q), rec.coriolis_matrix(model, q, qd), rec.gravity(model, q)
+        assert p.shape == beta.shape == (model.n,)
+        assert np.max(np.abs(p - M @ qd)) <= 1e-13 * np.linalg.norm(M) * np.linalg.norm(qd)
+        want = g - C.T @ qd
+        assert np.max(np.abs(beta - want)) <= 1e-13 * (np.linalg.norm(g) + np.linalg.norm(C.T @ qd))

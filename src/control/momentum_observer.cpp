@@ -81,26 +81,23 @@ const Eigen::VectorXd& MomentumObserver::update(const VectorRef& q, const Vector
     lag_ = (gains_.array() / (1 + 0.5 * dt * gains_.array())).matrix();
     lag_dt_ = dt;
   }
-  kernels::ObserverStep step;
-  step.dt = dt;
-  step.lag = lag_.data();
-  step.p0 = p0_.data();
-  step.integral = integral_.data();
-  step.r = r_.data();
-  step.b = b_.data();
+  const kernels::ObserverStep step{tau.data(), nullptr,          dt,        lag_.data(),
+                                   p0_.data(), integral_.data(), r_.data(), b_.data()};
   // the Christoffel C: the terms and the period in one pass over the tree (friction first)
-  if (factorization_ == lagrange::Factorization::christoffel) {
-    if (friction_) {
-      friction_torque(model_, qd, data_.tau_f);
-      step.tau_f = data_.tau_f.data();
+  if (factorization_ == lagrange::Factorization::christoffel) [[likely]] {
+    if (!friction_) {
+      recursive::observer_step(model_, data_, q, qd, tau, step);
+      return r_;
     }
-    recursive::observer_step(model_, data_, q, qd, tau, step);
+    friction_torque(model_, qd, data_.tau_f);
+    kernels::ObserverStep with_friction = step;
+    with_friction.tau_f = data_.tau_f.data();
+    recursive::observer_step(model_, data_, q, qd, tau, with_friction);
     return r_;
   }
   // another C: its terms, then the period
   check_vector("tau", tau, n());
   const Eigen::VectorXd& b = momentum_and_b(model_, data_, factorization_, friction_, q, qd);
-  step.tau = tau.data();
   recursive::observer_advance(step, n(), data_.p.data(), b.data());  // b has tau_f
   return r_;
 }

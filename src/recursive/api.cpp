@@ -108,10 +108,9 @@ void observer_terms(const Model& model, Data& data, const VectorRef& q, const Ve
 }
 
 void observer_step(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
-                   const VectorRef& tau, kernels::ObserverStep step) {
+                   const VectorRef& tau, const kernels::ObserverStep& step) {
   // p, beta and the observer's period in one pass; coupled joints: the terms in the model's
   // coordinates (observer_terms), then the period
-  step.tau = tau.data();
   eldyn::detail::run_or(
       model, data,
       [&step](const Model& m, Data& d, const auto& q, const auto& qd, const auto&) {

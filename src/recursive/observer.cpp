@@ -15,32 +15,67 @@ using namespace packed;
 
 namespace {
 
-// The period of joints 0..n-1 (sigma = -b), p = M qd, beta = g - C^T qd and tau_f (if
-// `friction`) at its end: b_end = beta + tau_f; int += tau dt + (sigma_start + sigma_end) dt / 2
-// + (r_start + r_end) dt / 2, r_end solved for: r_end = K (p - p0 - int_partial) / (1 + K dt / 2)
-// = lag (p - p0 - int_partial), int_partial the sum without r_end; then b = b_end. Restrict
-// parameters: vectorised.
+// The period's inputs and state at joint i as a V (double, or Vec: joints i..i+3)
+template <class V>
+ELDYN_PACKED V at(const double* x, int i) {
+  V v;
+  __builtin_memcpy(&v, x + i, sizeof v);
+  return v;
+}
+template <class V>
+ELDYN_PACKED void put(double* x, int i, const V& v) {
+  __builtin_memcpy(x + i, &v, sizeof v);
+}
+
+// The end of the period at joint i (V = double) or joints i..i+3 (V = Vec), from the state at
+// its start: the residual r, the integral and b
+template <class V>
+struct End {
+  V r, integral, b;
+};
+
+// p = M qd, beta = g - C^T qd and tau_f (if `friction`) at the period's end: b_end = beta +
+// tau_f (sigma = -b); int += tau dt + (sigma_start + sigma_end) dt / 2 + (r_start + r_end) dt / 2,
+// r_end solved for: r_end = K (p - p0 - int_partial) / (1 + K dt / 2) = lag (p - p0 -
+// int_partial), int_partial the sum without r_end
+template <bool friction, class V>
+ELDYN_PACKED End<V> period_end(const ObserverStep& s, const double* p, const double* beta, int i) {
+  V b_end = at<V>(beta, i);
+  if constexpr (friction) b_end += at<V>(s.tau_f, i);
+  const V partial = at<V>(s.integral, i) +
+                    (at<V>(s.tau, i) - 0.5 * (at<V>(s.b, i) + b_end) + 0.5 * at<V>(s.r, i)) * s.dt;
+  const V r = at<V>(s.lag, i) * (at<V>(p, i) - at<V>(s.p0, i) - partial);
+  return {r, partial + 0.5 * r * s.dt, b_end};
+}
+template <class V>
+ELDYN_PACKED void store(const ObserverStep& s, int i, const End<V>& e) {
+  put(s.r, i, e.r);
+  put(s.integral, i, e.integral);
+  put(s.b, i, e.b);
+}
+
+// The period of joints 0..n-1, four at a time: the last four (ending at joint n - 1, overlapping
+// the four before) computed before any store, so that both write the same values where they
+// overlap; one at a time below four joints
 template <bool friction>
-void advance(int n, double dt, const double* __restrict p, const double* __restrict beta,
-             const double* __restrict tau_f, const double* __restrict tau,
-             const double* __restrict lag, const double* __restrict p0, double* __restrict integral,
-             double* __restrict r, double* __restrict b) {
-  for (int i = 0; i < n; ++i) {
-    const double b_end = friction ? beta[i] + tau_f[i] : beta[i];
-    const double partial = integral[i] + (tau[i] - 0.5 * (b[i] + b_end) + 0.5 * r[i]) * dt;
-    r[i] = lag[i] * (p[i] - p0[i] - partial);
-    integral[i] = partial + 0.5 * r[i] * dt;
-    b[i] = b_end;
+void advance(const ObserverStep& step, int n, const double* p, const double* beta) {
+  const ObserverStep s = step;  // a copy: the stores through its pointers cannot change it
+  if (n < 4) {
+    for (int i = 0; i < n; ++i) store(s, i, period_end<friction, double>(s, p, beta, i));
+    return;
   }
+  const End<Vec> last = period_end<friction, Vec>(s, p, beta, n - 4);
+  for (int i = 0; i < n - 4; i += 4) store(s, i, period_end<friction, Vec>(s, p, beta, i));
+  store(s, n - 4, last);
 }
 
 }  // namespace
 
 void observer_advance(const ObserverStep& s, int n, const double* p, const double* beta) {
   if (s.tau_f)
-    advance<true>(n, s.dt, p, beta, s.tau_f, s.tau, s.lag, s.p0, s.integral, s.r, s.b);
+    advance<true>(s, n, p, beta);
   else
-    advance<false>(n, s.dt, p, beta, nullptr, s.tau, s.lag, s.p0, s.integral, s.r, s.b);
+    advance<false>(s, n, p, beta);
 }
 
 void observer_terms(const detail::Tree& t, detail::Workspace& w, const double* g0, const double* q,

@@ -11,10 +11,10 @@
 namespace eldyn::recursive {
 
 /// data.p and data.beta at (q, qd) (as recursive::observer_terms) and the observer's period
-/// `step` with step.tau = tau, in one pass; on a model with mimic joints the terms first (in its
-/// coordinates), then the period. Checks q, qd and tau (n, finite).
+/// `step` (whose step.tau is tau.data()), in one pass; on a model with mimic joints the terms first
+/// (in its coordinates), then the period. Checks q, qd and tau (n, finite).
 void observer_step(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
-                   const VectorRef& tau, kernels::ObserverStep step);
+                   const VectorRef& tau, const kernels::ObserverStep& step);
 
 /// The observer's period alone, p = M qd and b = g - C^T qd (+ tau_f when step.tau_f is null)
 /// at its end (arrays of n): for an observer whose terms come from elsewhere (another C).
