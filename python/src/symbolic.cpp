@@ -197,7 +197,7 @@ py::dict code_dict(const symbolic::GeneratedCode& code) {
 
 // eldyn.symbolic.codegen: the derivation and the C++ of a model, the GIL released
 py::dict codegen(std::shared_ptr<PyModel> p, const std::string& name, const std::string& source,
-                 bool symbolic_parameters) {
+                 bool symbolic_parameters, bool regressor, bool derivatives) {
   const symbolic::Source s = source_arg(source);
   symbolic::DerivationOptions o;
   o.symbolic_parameters = symbolic_parameters;
@@ -206,9 +206,11 @@ py::dict codegen(std::shared_ptr<PyModel> p, const std::string& name, const std:
   {
     py::gil_scoped_release release;
     const symbolic::Derivation d = symbolic::derive(p->model, o);
-    code = symbolic::generate_cpp(p->model, d, name, s);
+    code = symbolic::generate_cpp(p->model, d, name, s, regressor, derivatives);
   }
-  return code_dict(code);
+  py::dict r = code_dict(code);
+  r["base_parameters"] = code.base_parameters;
+  return r;
 }
 
 // derive and codegen
@@ -218,12 +220,17 @@ void bind_closed_form(py::module_& m) {
         "The closed-form derivation of a model (GiNaC): M, g, c_ijk, C, tau, K, P "
         "(closed_form_dynamics=False: M, g, K, P only; christoffel, C and tau empty).");
   m.def("codegen", &codegen, py::arg("model"), py::arg("name"), py::arg("source") = "cheaper",
-        py::arg("symbolic_parameters") = false,
+        py::arg("symbolic_parameters") = false, py::arg("regressor") = false,
+        py::arg("derivatives") = false,
         "Plain C++ of M, C, g, tau and c_ijk (as `eldyn codegen`): source 'cheaper', "
         "'closed_form' or 'recursive'; symbolic_parameters: the parameters as `const double* p` "
-        "instead of folded in. A dict of name, n, header (NAME.h), source (NAME.cpp), parameters "
-        "(the names of p[i]), functions (name, from, adds, muls, trig, temporaries of the emitted "
-        "code, and the closed_form and recursive counts).");
+        "instead of folded in; regressor: also NAME_regressor and NAME_base_regressor (as "
+        "--regressor); derivatives: also NAME_inverse_dynamics_derivatives and "
+        "NAME_forward_dynamics_derivatives (as --derivatives). A dict of name, n, header "
+        "(NAME.h), source (NAME.cpp), parameters (the names of p[i]), base_parameters (with "
+        "the regressor: each beta_k as a combination of named parameters), functions (name, "
+        "from, adds, muls, trig, temporaries of the emitted code, and the closed_form and "
+        "recursive counts).");
 }
 
 }  // namespace

@@ -123,3 +123,51 @@ def test_controllers_and_trajectories_by_name_are_the_librarys():
     offset = eldyn.control.pd_gravity_offset(model, wrong, kp, q)
     np.testing.assert_allclose(offset, (eldyn.gravity(wrong, q) - eldyn.gravity(model, q)) / kp,
                                rtol=1e-12, atol=0)
+
+
+@pytest.mark.skipif(not eldyn.has_symbolic, reason="built without GiNaC")
+def test_codegen_regressor_and_derivatives_compile_and_agree(tmp_path):
+    """eldyn.codegen(..., regressor=True, derivatives=True): the generated C, compiled and called
+    through ctypes, against eldyn's inverse_dynamics_regressor and rnea_derivatives / aba_derivatives
+    on the two-link arm (the numbers folded in are rounded to 12 digits)."""
+    import ctypes
+    import shutil
+    import subprocess
+    compiler = shutil.which("g++") or shutil.which("c++")
+    if compiler is None:
+        pytest.skip("no C++ compiler")
+    model = eldyn.load(path("models/two_link.urdf"))
+    code = eldyn.codegen(model, "tl", regressor=True, derivatives=True)
+    names = {f["name"] for f in code["functions"]}
+    assert names >= {"tl_regressor", "tl_base_regressor", "tl_inverse_dynamics_derivatives",
+                     "tl_forward_dynamics_derivatives"}
+    assert len(code["base_parameters"]) == 13
+    (tmp_path / "tl.h").write_text(code["header"])
+    (tmp_path / "tl.cpp").write_text(code["source"])
+    lib = tmp_path / "libtl.so"
+    subprocess.run([compiler, "-O1", "-shared", "-fPIC", "-o", str(lib), str(tmp_path / "tl.cpp")],
+                   check=True, cwd=tmp_path)
+    c = ctypes.CDLL(str(lib))
+    n, P = 2, 30
+
+    def call(fn, inputs, shapes):
+        outs = [np.zeros(s) for s in shapes]
+        args = [np.ascontiguousarray(x, dtype=float).ctypes.data_as(ctypes.c_void_p) for x in inputs]
+        args += [o.ctypes.data_as(ctypes.c_void_p) for o in outs]
+        getattr(c, fn)(*args)
+        return outs
+
+    q, qd, qdd = np.array([0.3, -0.7]), np.array([0.5, 0.2]), np.array([1.0, -1.0])
+    (Y,) = call("tl_regressor", [q, qd, qdd], [(P * n,)])
+    np.testing.assert_allclose(Y.reshape(P, n).T, eldyn.inverse_dynamics_regressor(model, q, qd, qdd),
+                               rtol=1e-10, atol=1e-10)
+    dq, dqd = call("tl_inverse_dynamics_derivatives", [q, qd, qdd], [(n, n), (n, n)])
+    want_dq, want_dqd, _ = eldyn.rnea_derivatives(model, q, qd, qdd)
+    np.testing.assert_allclose(dq, want_dq, rtol=1e-10, atol=1e-10)
+    np.testing.assert_allclose(dqd, want_dqd, rtol=1e-10, atol=1e-10)
+    tau = eldyn.rnea(model, q, qd, qdd)
+    fq, fqd, Minv = call("tl_forward_dynamics_derivatives", [q, qd, tau], [(n, n), (n, n), (n, n)])
+    want_fq, want_fqd, want_Minv = eldyn.aba_derivatives(model, q, qd, tau)
+    np.testing.assert_allclose(fq, want_fq, rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(fqd, want_fqd, rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(Minv, want_Minv, rtol=1e-10, atol=1e-10)
