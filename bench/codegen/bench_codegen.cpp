@@ -7,6 +7,11 @@
 //   MCg    generated: NAME_mass_coriolis_gravity, the three in one call (eldyn: as M+C+g)
 //   tau    generated: NAME_inverse_dynamics;          eldyn: rnea
 //   M, C, g, christoffel: each alone (eldyn: crba, coriolis_matrix, gravity, christoffel)
+//   dtau   generated: NAME_inverse_dynamics_derivatives; eldyn:
+//          recursive::inverse_dynamics_derivatives (dtau/dq, dtau/dqd and M)
+//   dqdd   generated: NAME_forward_dynamics_derivatives; eldyn:
+//          recursive::forward_dynamics_derivatives (dqdd/dq, dqdd/dqd and M^-1), at
+//          tau = rnea(q, qd, qdd)
 // impl: "generated" (g++ -O2, as docs/derive.md compiles it: each function cloned for
 // x86-64-v4, -v3 and x86-64, the loader binding the CPU's), "generated_x86" (the same code
 // with -DELDYN_CODEGEN_NO_CLONES: plain x86-64 only), "generated_native" (-O2 -march=native)
@@ -31,7 +36,7 @@ namespace {
 constexpr int kStates = 64;
 
 struct State {
-  Eigen::VectorXd q, qd, qdd;
+  Eigen::VectorXd q, qd, qdd, tau;  // tau = rnea(q, qd, qdd): the forward derivatives' input
 };
 
 // Uniform in [a, b) from the top 53 bits.
@@ -41,6 +46,7 @@ double uniform(std::mt19937_64& rng, double a, double b) {
 
 std::vector<State> make_states(const eldyn::Model& model) {
   std::mt19937_64 rng(20261215);
+  eldyn::Data data(model);
   std::vector<State> states(kStates);
   const int n = model.n();
   for (State& s : states) {
@@ -54,6 +60,8 @@ std::vector<State> make_states(const eldyn::Model& model) {
       s.qd(i) = uniform(rng, -1, 1);
       s.qdd(i) = uniform(rng, -1, 1);
     }
+    eldyn::rnea(model, data, s.q, s.qd, s.qdd);
+    s.tau = data.tau;
   }
   return states;
 }
@@ -77,6 +85,7 @@ struct Robot {
   std::vector<State> states;
   std::vector<double> M, C, g, tau, c;  // the generated functions' outputs
   std::vector<double> M3, C3, g3;       // mass_coriolis_gravity's
+  std::vector<double> D1, D2, D3;       // the derivatives' (n x n each)
   explicit Robot(const GeneratedRobot& r)
       : gen(&r), model(eldyn::load_model(r.model)), data(model), states(make_states(model)) {
     const size_t n = static_cast<size_t>(model.n());
@@ -88,6 +97,9 @@ struct Robot {
     g3.resize(n);
     tau.resize(n);
     c.resize(n * n * n);
+    D1.resize(n * n);
+    D2.resize(n * n);
+    D3.resize(n * n);
   }
 };
 
@@ -129,6 +141,28 @@ bool check(Robot& r, const GeneratedFunctions& f, const char* impl) {
   return worst <= 1e-9;
 }
 
+// max relative difference of the generated derivatives from eldyn's over the states
+bool check_derivatives(Robot& r, const GeneratedFunctions& f, const char* impl) {
+  const int n = r.model.n();
+  double e_dtau = 0, e_dqdd = 0;
+  for (const State& s : r.states) {
+    f.inverse_dynamics_derivatives(s.q.data(), s.qd.data(), s.qdd.data(), r.D1.data(), r.D2.data());
+    eldyn::recursive::inverse_dynamics_derivatives(r.model, r.data, s.q, s.qd, s.qdd);
+    e_dtau = std::max({e_dtau, relative(row_major(r.D1, n), r.data.dtau_dq),
+                       relative(row_major(r.D2, n), r.data.dtau_dqd)});
+    f.forward_dynamics_derivatives(s.q.data(), s.qd.data(), s.tau.data(), r.D1.data(), r.D2.data(),
+                                   r.D3.data());
+    eldyn::recursive::forward_dynamics_derivatives(r.model, r.data, s.q, s.qd, s.tau);
+    e_dqdd = std::max({e_dqdd, relative(row_major(r.D1, n), r.data.dqdd_dq),
+                       relative(row_major(r.D2, n), r.data.dqdd_dqd),
+                       relative(row_major(r.D3, n), r.data.Minv)});
+  }
+  const double worst = std::max(e_dtau, e_dqdd);
+  std::printf("check %-10s %-17s max relative difference from eldyn: dtau %.1e dqdd %.1e%s\n",
+              r.gen->name, impl, e_dtau, e_dqdd, worst > 1e-9 ? "  MISMATCH" : "");
+  return worst <= 1e-9;
+}
+
 void add(const std::string& name, std::function<void(int)> call) {
   benchmark::RegisterBenchmark(name.c_str(), [call](benchmark::State& st) {
     int i = 0;
@@ -159,6 +193,14 @@ void register_generated(Robot* r, const GeneratedFunctions& f, const std::string
       [r, f, &S](int i) { f.coriolis_matrix(S[i].q.data(), S[i].qd.data(), r->C.data()); });
   add(p + "g/" + impl, [r, f, &S](int i) { f.gravity(S[i].q.data(), r->g.data()); });
   add(p + "christoffel/" + impl, [r, f, &S](int i) { f.christoffel(S[i].q.data(), r->c.data()); });
+  add(p + "dtau/" + impl, [r, f, &S](int i) {
+    f.inverse_dynamics_derivatives(S[i].q.data(), S[i].qd.data(), S[i].qdd.data(), r->D1.data(),
+                                   r->D2.data());
+  });
+  add(p + "dqdd/" + impl, [r, f, &S](int i) {
+    f.forward_dynamics_derivatives(S[i].q.data(), S[i].qd.data(), S[i].tau.data(), r->D1.data(),
+                                   r->D2.data(), r->D3.data());
+  });
 }
 
 void register_eldyn(Robot* r) {
@@ -178,6 +220,12 @@ void register_eldyn(Robot* r) {
   add(p + "g/eldyn", [&m, &d, &S](int i) { eldyn::recursive::gravity(m, d, S[i].q); });
   add(p + "christoffel/eldyn",
       [&m, &d, &S](int i) { eldyn::recursive::christoffel(m, d, S[i].q); });
+  add(p + "dtau/eldyn", [&m, &d, &S](int i) {
+    eldyn::recursive::inverse_dynamics_derivatives(m, d, S[i].q, S[i].qd, S[i].qdd);
+  });
+  add(p + "dqdd/eldyn", [&m, &d, &S](int i) {
+    eldyn::recursive::forward_dynamics_derivatives(m, d, S[i].q, S[i].qd, S[i].tau);
+  });
 }
 
 }  // namespace
@@ -193,6 +241,9 @@ int main(int argc, char** argv) {
     ok = check(*r, gr.plain, "generated") && ok;
     ok = check(*r, gr.x86, "generated_x86") && ok;
     ok = check(*r, gr.native, "generated_native") && ok;
+    ok = check_derivatives(*r, gr.plain, "generated") && ok;
+    ok = check_derivatives(*r, gr.x86, "generated_x86") && ok;
+    ok = check_derivatives(*r, gr.native, "generated_native") && ok;
     register_generated(r, gr.plain, "generated");
     register_generated(r, gr.x86, "generated_x86");
     register_generated(r, gr.native, "generated_native");

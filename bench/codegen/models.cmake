@@ -1,5 +1,5 @@
 # bench_codegen: the generated code of each robot, written at build time by
-# bench_codegen_write (the library's generator, as `eldyn codegen` runs it) and compiled three
+# bench_codegen_write (the library's generator, as `eldyn codegen --derivatives` runs it) and compiled three
 # times: NAME with -O2 (docs/derive.md's flags: each function cloned for x86-64-v4, -v3 and
 # plain x86-64, the loader picking), NAME_x86 with -O2 -DELDYN_CODEGEN_NO_CLONES (plain x86-64
 # only) and NAME_native with -O2 -march=native.
@@ -39,7 +39,7 @@ foreach(i RANGE 0 ${last} 2)
   set_source_files_properties(${gen_dir}/${robot}_native.cpp PROPERTIES COMPILE_OPTIONS "-O2;-march=native")
   set(fns "")
   foreach(name ${robot} ${robot}_x86 ${robot}_native)
-    string(APPEND fns "     {${name}_mass_matrix, ${name}_coriolis_matrix, ${name}_gravity, ${name}_inverse_dynamics, ${name}_christoffel, ${name}_mass_coriolis_gravity},\n")
+    string(APPEND fns "     {${name}_mass_matrix, ${name}_coriolis_matrix, ${name}_gravity, ${name}_inverse_dynamics, ${name}_christoffel, ${name}_mass_coriolis_gravity, ${name}_inverse_dynamics_derivatives, ${name}_forward_dynamics_derivatives},\n")
   endforeach()
   string(APPEND table "    {\"${robot}\", \"${file}\",\n${fns}    },\n")
 endforeach()
@@ -53,6 +53,8 @@ struct GeneratedFunctions {
   void (*inverse_dynamics)(const double*, const double*, const double*, double*);
   void (*christoffel)(const double*, double*);
   void (*mass_coriolis_gravity)(const double*, const double*, double*, double*, double*);
+  void (*inverse_dynamics_derivatives)(const double*, const double*, const double*, double*, double*);
+  void (*forward_dynamics_derivatives)(const double*, const double*, const double*, double*, double*, double*);
 };
 struct GeneratedRobot {
   const char* name;

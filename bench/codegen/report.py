@@ -22,6 +22,10 @@ ROWS = [  # (op, what, eldyn's op, generated functions)
     ("C", "C (/ `coriolis_matrix`)", "C", ["coriolis_matrix"]),
     ("g", "g (/ `gravity`)", "g", ["gravity"]),
     ("christoffel", "c_ijk (/ `christoffel`)", "christoffel", ["christoffel"]),
+    ("dtau", "∂τ/∂q, ∂τ/∂q̇ (/ `inverse_dynamics_derivatives`)", "dtau",
+     ["inverse_dynamics_derivatives"]),
+    ("dqdd", "∂q̈/∂q, ∂q̈/∂q̇, M⁻¹ (/ `forward_dynamics_derivatives`)", "dqdd",
+     ["forward_dynamics_derivatives"]),
 ]
 
 

@@ -1,4 +1,5 @@
-// bench_codegen's build step: the generated code of one model, as `eldyn codegen` writes it.
+// bench_codegen's build step: the generated code of one model, as `eldyn codegen --derivatives`
+// writes it.
 //   bench_codegen_write MODEL DIR NAME  ->  DIR/NAME.h, DIR/NAME.cpp, DIR/NAME.json
 // NAME.json: the operation counts of each function ({"mass_matrix": {"adds", "muls", "trig",
 // "temporaries"}, ...}) and the time the derivation and generation took.
@@ -20,7 +21,9 @@ int main(int argc, char** argv) try {
   const auto start = std::chrono::steady_clock::now();
   const eldyn::Model model = eldyn::load_model(model_file);
   const eldyn::symbolic::Derivation d = eldyn::symbolic::derive(model);
-  const eldyn::symbolic::GeneratedCode code = eldyn::symbolic::generate_cpp(model, d, name);
+  const eldyn::symbolic::GeneratedCode code =
+      eldyn::symbolic::generate_cpp(model, d, name, eldyn::symbolic::Source::cheaper,
+                                    /*regressor=*/false, /*derivatives=*/true);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ofstream(dir + "/" + name + ".h") << code.header;
