@@ -84,9 +84,12 @@ if(ELDYN_BUILD_APPS)
     list(REMOVE_ITEM ELDYN_APP_SOURCES ${PROJECT_SOURCE_DIR}/apps/eldyn/codegen.cpp)
   endif()
   list(REMOVE_ITEM ELDYN_APP_SOURCES ${PROJECT_SOURCE_DIR}/apps/eldyn/main.cpp)
+  # the browser viewer (viewer/, docs/view.md): its page's script bundled when Node.js is there
+  add_subdirectory(viewer)
   # the subcommands and run(), shared by the tool and the command-line fuzz target (fuzz/)
   add_library(eldyn_cli_core OBJECT ${ELDYN_APP_SOURCES})
-  target_link_libraries(eldyn_cli_core PUBLIC eldyn CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_link_libraries(eldyn_cli_core PUBLIC eldyn eldyn_view CLI11::CLI11
+                                              nlohmann_json::nlohmann_json)
   if(ELDYN_BUILD_SYMBOLIC)
     target_link_libraries(eldyn_cli_core PUBLIC eldyn_symbolic)
     target_compile_definitions(eldyn_cli_core PRIVATE ELDYN_HAVE_SYMBOLIC=1)

@@ -133,3 +133,16 @@ if(ELDYN_CAN_RUN_AVX2)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/consumer)
 endif()
+
+# the viewer's page in a real browser (viewer/test/browser.mjs: Debian's Chromium driven by
+# Playwright): where the viewer is bundled; the script skips itself (exit code 77) without
+# Chromium or playwright-core. Its pages and screenshots go into build/view/.
+if(TARGET eldyn_cli AND ELDYN_NODE AND ELDYN_VIEWER_MISSING STREQUAL "")
+  add_test(NAME View.Browser
+           COMMAND ${ELDYN_NODE} ${PROJECT_SOURCE_DIR}/viewer/test/browser.mjs
+                   $<TARGET_FILE:eldyn_cli> ${CMAKE_CURRENT_SOURCE_DIR}/data
+                   ${PROJECT_SOURCE_DIR}/models ${PROJECT_BINARY_DIR}/view)
+  set_tests_properties(View.Browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+else()
+  message(STATUS "eldyn: the viewer's browser test is left out (no viewer in this build)")
+endif()

@@ -67,6 +67,7 @@ int run(int argc, char** argv) {
   add_task(app, status);
   add_simulate(app, status);
   add_expand(app, status);
+  add_view(app, status);
 #ifdef ELDYN_HAVE_SYMBOLIC
   add_derive(app, status);
   add_codegen(app, status);

@@ -22,6 +22,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "view.hpp"
+
 namespace eldyn::cli {
 namespace {
 
@@ -235,18 +237,25 @@ struct Outputs {
   simulation::Sample last;    ///< the last sample, which the plot always shows
   ExtraColumns last_extra;    ///< its task, J^T F and observer columns
   bool last_plotted = false;  ///< it is in the plot's copy already
+  std::string csv_path;       ///< the CSV: --out's, or the scratch copy for --view
 };
 
 // the CSV files, their headers written
 void open_outputs(const SimulateOptions& o, const Plan& p, const Model& model, Outputs& out) {
-  if (!o.out.empty()) {
-    out.csv = std::make_unique<CsvWriter>(o.out, "--out");
+  // --view without --out: the page's run from a CSV in a scratch directory
+  out.csv_path = o.out;
+  if (o.out.empty() && !o.view.empty()) {
+    out.tmp = std::make_unique<TempDir>();
+    out.csv_path = out.tmp->file("run.csv");
+  }
+  if (!out.csv_path.empty()) {
+    out.csv = std::make_unique<CsvWriter>(out.csv_path, o.out.empty() ? "--view" : "--out");
     out.csv->header(out.columns.header(model.joint_names()));
   }
   const long samples = static_cast<long>(std::ceil(p.sim.duration / p.sim.dt - 1e-9)) + 1;
   out.stride = std::max(1L, (samples + kPlotRows - 1) / kPlotRows);
   if (!o.plot.empty()) {
-    out.tmp = std::make_unique<TempDir>();
+    if (!out.tmp) out.tmp = std::make_unique<TempDir>();
     out.plot_csv = std::make_unique<CsvWriter>(out.tmp->file("plot.csv"), "--plot");
     out.plot_csv->header(out.columns.header(model.joint_names()));
   }
@@ -327,6 +336,11 @@ int run(const CLI::App& sub, const SimulateOptions& o) {
     require_gnuplot();
     require_writable("--plot", o.plot);
   }
+  // the viewer and the page's directory too
+  if (!o.view.empty()) {
+    if (!view::available()) throw std::invalid_argument(view::unavailable_reason());
+    require_writable("--view", o.view);
+  }
   Model model = load(o.model);
   // --friction none (or --no-friction) removes it from the plant and the controller
   if (!p.sim.friction) model = without_friction(model);
@@ -346,6 +360,7 @@ int run(const CLI::App& sub, const SimulateOptions& o) {
   open_outputs(o, p, model, out);
   const Result r = run_loop(p, model, controller_model, controller.get(), trajectory.get(), out);
   if (!o.plot.empty()) draw_figure(o, p, model, r, out);
+  if (!o.view.empty()) write_view(o.model, model, out.csv_path, o.view);
   // an integration that no longer follows the dynamics is said so (the results are still given)
   if (r.stats.balance > kBalanceWarning * r.stats.scale())
     std::cerr << "warning: the power balance is off by "
@@ -460,10 +475,13 @@ void add_integration_options(CLI::App& sub, SimulateOptions& o) {
       ->type_name("V");
 }
 
-// --out, --plot, --json
+// --out, --plot, --view, --json
 void add_output_options(CLI::App& sub, SimulateOptions& o) {
   sub.add_option("--out", o.out, "write the run as CSV to FILE")->type_name("FILE");
   sub.add_option("--plot", o.plot, "draw the run with gnuplot into FILE (PNG)")->type_name("FILE");
+  sub.add_option("--view", o.view,
+                 "write the page of eldyn view for the run into FILE (HTML; docs/view.md)")
+      ->type_name("FILE");
   sub.add_flag("--json", o.json, "print the summary as JSON");
 }
 

@@ -27,7 +27,7 @@ struct SimulateOptions {
   std::string q0, qd0, model_error = "0", seed = "0";  ///< qd0 empty: 0 (a file's qd_d(0))
   std::string friction_velocity, stribeck_ratio, stribeck_velocity, max_step;
   std::string omega = "10", kp, kd, lambda, gamma;
-  std::string out, plot;
+  std::string out, plot, view;  ///< --out CSV, --plot PNG, --view HTML
   bool no_saturation = false, json = false, no_friction = false;
   // interaction (simulate_interaction.cpp): the task of osc, impedance, task-passivity, the
   // external wrenches and the momentum observer
