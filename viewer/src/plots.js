@@ -10,7 +10,7 @@ const kColors = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b
 
 // the series of one group: references dashed in the colour of the joint they belong to
 function series(columns, group) {
-  const out = [{}];
+  const out = [{ label: 't, s' }];
   group.columns.forEach((c, k) => {
     const colour = kColors[(c.color ?? k) % kColors.length];
     out.push({ label: columns[c.index], stroke: colour, width: 1.2, dash: c.dashed ? [5, 4] : [] });
@@ -26,6 +26,7 @@ function cursorPlugin(state) {
         const x = u.valToPos(state.t, 'x', true);
         const ctx = u.ctx;
         ctx.save();
+        ctx.setLineDash([]);
         ctx.strokeStyle = '#000';
         ctx.lineWidth = 1.5;
         ctx.beginPath();
@@ -50,7 +51,7 @@ export function addPlots(container, run, times) {
     const data = [times, ...group.columns.map((c) => values[c.index])];
     const opts = {
       title: group.title, width, height: 170, plugins: [cursorPlugin(state)],
-      series: series(run.columns, group), legend: { show: group.columns.length <= 16 },
+      series: series(run.columns, group), legend: { show: group.columns.length <= 16, live: false },
       scales: { x: { time: false } }, cursor: { drag: { x: false, y: false } },
     };
     return new uPlot(opts, data, div);

@@ -12,7 +12,7 @@ export function createView(container, L) {
   // the camera: z up, looking at the robot from the front right
   const camera = new THREE.PerspectiveCamera(40, 1, L * 0.01, L * 100);
   camera.up.set(0, 0, 1);
-  camera.position.set(2.2 * L, -2.6 * L, 1.6 * L);
+  camera.position.set(1.5 * L, -1.8 * L, 1.1 * L);
   const scene = new THREE.Scene();
   scene.add(new THREE.HemisphereLight(0xffffff, 0x777788, 1.6));
   const sun = new THREE.DirectionalLight(0xffffff, 1.8);
@@ -20,7 +20,7 @@ export function createView(container, L) {
   scene.add(sun);
 
   const controls = new OrbitControls(camera, renderer.domElement);
-  controls.target.set(0, 0, 0.4 * L);
+  controls.target.set(0, 0, 0.35 * L);
   controls.update();
 
   // a render at the next frame when anything asks for one
