@@ -36,6 +36,12 @@ if(TARGET eldyn_symbolic)
   target_link_libraries(_eldyn PRIVATE eldyn_symbolic)
   target_compile_definitions(_eldyn PRIVATE ELDYN_HAVE_SYMBOLIC=1)
 endif()
+# eldyn.view: the viewer's page writer (viewer/), built with the command-line tool
+if(TARGET eldyn_view)
+  target_sources(_eldyn PRIVATE src/view.cpp)
+  target_link_libraries(_eldyn PRIVATE eldyn_view)
+  target_compile_definitions(_eldyn PRIVATE ELDYN_HAVE_VIEW=1)
+endif()
 target_compile_options(_eldyn PRIVATE -Wall -Wextra -Wno-psabi)
 # the extension lands in the package directory; it finds libeldyn beside it once installed and
 # in the build tree (build RPATH) before

@@ -41,6 +41,7 @@ if has_symbolic:
     from ._eldyn.symbolic import codegen, derive
 
 from . import batch  # noqa: E402  (after the C++ core)
+from .view import View, view  # noqa: E402
 
 __version__ = "0.1.0"
 

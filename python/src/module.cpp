@@ -19,4 +19,7 @@ PYBIND11_MODULE(_eldyn, m) {
   ep::bind_builder(m);
   ep::bind_identities(m);
   ep::bind_symbolic(m);
+#ifdef ELDYN_HAVE_VIEW
+  ep::bind_view(m);
+#endif
 }
