@@ -69,7 +69,8 @@ Json page_data(const std::string& html_path) {
 eldyn::Pose pose_at(const std::vector<double>& p, size_t o) {
   eldyn::Pose X = eldyn::Pose::Identity();
   X.translation() = Eigen::Vector3d(p[o], p[o + 1], p[o + 2]);
-  X.linear() = Eigen::Quaterniond(p[o + 6], p[o + 3], p[o + 4], p[o + 5]).normalized().toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(p[o + 6], p[o + 3], p[o + 4], p[o + 5]).normalized().toRotationMatrix();
   return X;
 }
 
@@ -101,7 +102,8 @@ TEST_F(CliView, SlidersChainEldynsJointTransformsToItsForwardKinematics) {
     eldyn::forward_kinematics(m, data, q);
     std::vector<eldyn::Pose> world(nb);
     for (int b = 0; b < nb; ++b) {
-      const eldyn::Pose X = pose_at(local, (b * steps + s[sl.at("body_coordinate")[b].get<int>()]) * 7);
+      const eldyn::Pose X =
+          pose_at(local, (b * steps + s[sl.at("body_coordinate")[b].get<int>()]) * 7);
       world[b] = m.parent(b) < 0 ? X : eldyn::Pose(world[m.parent(b)] * X);
       expect_near(world[b], data.X_world[b], "body " + std::to_string(b));
     }
@@ -116,7 +118,8 @@ TEST_F(CliView, RunPageHoldsTheCsvQExactlyAndEldynsPosesAtEachSample) {
   const Outcome r = run({"view", model("ur5.urdf"), "--run", csv, "--out", out});
   ASSERT_EQ(r.code, 0) << r.err;
   const Json run_data = page_data(out).at("run");
-  const std::vector<double> t = block<double>(run_data.at("t")), q = block<double>(run_data.at("q"));
+  const std::vector<double> t = block<double>(run_data.at("t")),
+                            q = block<double>(run_data.at("q"));
   const std::vector<double> poses = block<float>(run_data.at("poses"));
   const eldyn::Model m = eldyn::load_model(model("ur5.urdf"));
   const int n = m.n(), nb = m.num_bodies();
@@ -139,7 +142,8 @@ TEST_F(CliView, RunPageHoldsTheCsvQExactlyAndEldynsPosesAtEachSample) {
       EXPECT_EQ(qk[i], q[k * n + i]);
     }
     eldyn::forward_kinematics(m, data, qk);
-    for (int b = 0; b < nb; ++b) expect_near(pose_at(poses, (k * nb + b) * 7), data.X_world[b], "sample");
+    for (int b = 0; b < nb; ++b)
+      expect_near(pose_at(poses, (k * nb + b) * 7), data.X_world[b], "sample");
   }
   EXPECT_FALSE(run_data.at("groups").empty());
 }
@@ -164,7 +168,8 @@ TEST_F(CliView, Ur5MeshesAreEmbeddedOnTheirBodies) {
 
 TEST_F(CliView, DhTableAndMjcfGetGeometry) {
   const std::string out = scratch_path("dh.html");
-  ASSERT_EQ(run({"view", model("puma560.yaml"), "--allow-nonphysical", "--quiet", "--out", out}).code, 0);
+  ASSERT_EQ(
+      run({"view", model("puma560.yaml"), "--allow-nonphysical", "--quiet", "--out", out}).code, 0);
   const Json dh = page_data(out);
   EXPECT_GE(dh.at("visuals").size(), 6u);
   for (const Json& v : dh.at("visuals")) EXPECT_EQ(v.at("type"), "cylinder");
@@ -174,7 +179,8 @@ TEST_F(CliView, DhTableAndMjcfGetGeometry) {
   ASSERT_EQ(r.code, 0) << r.err;
   std::vector<std::string> types;
   for (const Json& v : page_data(out).at("visuals")) types.push_back(v.at("type"));
-  EXPECT_EQ(std::count(types.begin(), types.end(), "box"), 1) << page_data(out).at("visuals").dump();
+  EXPECT_EQ(std::count(types.begin(), types.end(), "box"), 1)
+      << page_data(out).at("visuals").dump();
 }
 
 TEST_F(CliView, SimulateViewWritesThePageOfItsRun) {
@@ -189,7 +195,8 @@ TEST_F(CliView, SimulateViewWritesThePageOfItsRun) {
 std::string mesh_urdf(const std::string& name, const std::string& uri) {
   return scratch_file(name, R"(<robot name="m"><link name="base"/><link name="arm">
   <inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
-  <visual><geometry><mesh filename=")" + uri + R"("/></geometry></visual></link>
+  <visual><geometry><mesh filename=")" +
+                                uri + R"("/></geometry></visual></link>
   <joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
   <limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>)");
 }
@@ -208,7 +215,8 @@ TEST_F(CliView, BadMeshUnknownPackageAndMismatchedRunAreOneLineExitTwo) {
   expect_error(run({"view", missing, "--out", out}), missing, "no such file");
   const std::string unknown = mesh_urdf("unknown_pkg.urdf", "package://nopkg/arm.stl");
   expect_error(run({"view", unknown, "--out", out}), unknown, "unknown package 'nopkg'");
-  const Outcome bad_dir = run({"view", unknown, "--package", "nopkg=/nonexistent/dir", "--out", out});
+  const Outcome bad_dir =
+      run({"view", unknown, "--package", "nopkg=/nonexistent/dir", "--out", out});
   EXPECT_EQ(bad_dir.code, 2);
   EXPECT_EQ(lines(bad_dir.err), 1) << bad_dir.err;
   // a run whose q columns are another robot's

@@ -1,13 +1,14 @@
 // eldyn view MODEL [--run RUN.csv] [--out view.html] [--package NAME=DIR]... [--no-meshes]: one
 // self-contained HTML page showing the robot (its visual geometry at the poses eldyn's forward
 // kinematics gives), and a run with its curves (viewer/, docs/view.md).
+#include "view.hpp"
+
 #include <eldyn/io/xacro.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "common.hpp"
-#include "view.hpp"
 
 namespace eldyn::cli {
 namespace {

@@ -1,9 +1,10 @@
 // eldyn._eldyn._view_page: the page of `eldyn view` (viewer/cpp/view.hpp) for a Python model,
 // which eldyn.view (python/eldyn/view.py) writes or shows in a notebook.
+#include "view.hpp"
+
 #include <pybind11/stl.h>
 
 #include "common.hpp"
-#include "view.hpp"
 
 namespace eldyn::python {
 

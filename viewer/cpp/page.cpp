@@ -36,8 +36,10 @@ Json visual_json(const Visual& v) {
 Json mesh_json(const Mesh& m) {
   Json j;
   j["name"] = m.name, j["format"] = m.format;
-  if (m.format == "raw") j["vertices"] = m.vertices, j["faces"] = m.faces;
-  else j["data"] = m.data;
+  if (m.format == "raw")
+    j["vertices"] = m.vertices, j["faces"] = m.faces;
+  else
+    j["data"] = m.data;
   return j;
 }
 
@@ -46,28 +48,33 @@ Json page_json(const Model& model, const std::string& path, const Options& optio
                const Run* run) {
   const Geometry g = geometry(model, path, options);
   Json j;
-  j["format"] = 1, j["name"] = model.name(), j["source"] = std::filesystem::path(path).filename().string();
+  j["format"] = 1, j["name"] = model.name(),
+  j["source"] = std::filesystem::path(path).filename().string();
   j["convention"] = model.convention(), j["root"] = model.root_name();
   j["joints"] = model.joint_names(), j["length_scale"] = length_scale(model);
   j["bodies"] = detail::bodies_json(model);
   j["visuals"] = Json::array(), j["meshes"] = Json::array();
   for (const Visual& v : g.visuals) j["visuals"].push_back(visual_json(v));
   for (const Mesh& m : g.meshes) j["meshes"].push_back(mesh_json(m));
-  if (run) j["run"] = detail::run_json(model, *run);
-  else j["sliders"] = detail::sliders_json(model, kSliderSteps);
+  if (run)
+    j["run"] = detail::run_json(model, *run);
+  else
+    j["sliders"] = detail::sliders_json(model, kSliderSteps);
   return j;
 }
 
 // JSON safe inside <script>: no "</" that could close the element
 std::string script_safe(std::string s) {
-  for (size_t i = s.find("</"); i != std::string::npos; i = s.find("</", i + 3)) s.replace(i, 2, "<\\/");
+  for (size_t i = s.find("</"); i != std::string::npos; i = s.find("</", i + 3))
+    s.replace(i, 2, "<\\/");
   return s;
 }
 
 // a name safe as HTML text
 std::string html_text(const std::string& s) {
   std::string out;
-  for (char c : s) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  for (char c : s)
+    out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
   return out;
 }
 
@@ -76,13 +83,14 @@ std::string html_text(const std::string& s) {
 std::string page(const Model& model, const std::string& model_path, const Options& options,
                  const Run* run) {
   if (!available()) throw std::invalid_argument(unavailable_reason());
-  const std::string data =
-      script_safe(page_json(model, model_path, options, run).dump(-1, ' ', false, Json::error_handler_t::replace));
+  const std::string data = script_safe(page_json(model, model_path, options, run)
+                                           .dump(-1, ' ', false, Json::error_handler_t::replace));
   return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
          "<meta name=\"generator\" content=\"eldyn view\">\n<title>" +
-         html_text(model.name()) + " - eldyn view</title>\n</head>\n<body>\n"
-         "<script type=\"application/json\" id=\"eldyn-data\">" + data +
-         "</script>\n<script>" + bundle() + "</script>\n</body>\n</html>\n";
+         html_text(model.name()) +
+         " - eldyn view</title>\n</head>\n<body>\n"
+         "<script type=\"application/json\" id=\"eldyn-data\">" +
+         data + "</script>\n<script>" + bundle() + "</script>\n</body>\n</html>\n";
 }
 
 }  // namespace eldyn::view

@@ -55,8 +55,9 @@ bool place(Json& groups, const std::vector<std::string>& joints, const std::stri
     const bool is_dashed = dashed >= 0 || (named != chart.names.end() && column.size() > 2 &&
                                            column.substr(column.size() - 2) == "_d");
     if (solid < 0 && dashed < 0 && named == chart.names.end()) continue;
-    const int colour = solid >= 0 ? solid : dashed >= 0 ? dashed
-                       : static_cast<int>((named - chart.names.begin()) % 3);
+    const int colour = solid >= 0    ? solid
+                       : dashed >= 0 ? dashed
+                                     : static_cast<int>((named - chart.names.begin()) % 3);
     groups[g]["columns"].push_back(entry(c, colour, is_dashed));
     return true;
   }
@@ -75,10 +76,12 @@ void add_curves(Json& j, const Model& model, const Run& run) {
   for (size_t c = 0; c < run.columns.size(); ++c) {
     // each column as float32 in base64 (t too: the charts' x values are the exact t)
     std::vector<float> v(run.values[c].begin(), run.values[c].end());
-    curves.push_back(static_cast<int>(c) == run.t ? "" : base64(v.data(), v.size() * sizeof(float)));
+    curves.push_back(static_cast<int>(c) == run.t ? ""
+                                                  : base64(v.data(), v.size() * sizeof(float)));
     if (static_cast<int>(c) == run.t) continue;
     if (!place(groups, joints, run.columns[c], c))
-      groups.back()["columns"].push_back(entry(c, static_cast<int>(groups.back()["columns"].size()), false));
+      groups.back()["columns"].push_back(
+          entry(c, static_cast<int>(groups.back()["columns"].size()), false));
   }
   // the charts that have curves
   Json used = Json::array();

@@ -14,8 +14,8 @@ using Json = nlohmann::ordered_json;
 template <class T>
 void append_pose(std::vector<T>& out, const Pose& X) {
   const Eigen::Quaterniond Q(X.rotation());
-  for (double v : {X.translation().x(), X.translation().y(), X.translation().z(), Q.x(), Q.y(),
-                   Q.z(), Q.w()})
+  for (double v :
+       {X.translation().x(), X.translation().y(), X.translation().z(), Q.x(), Q.y(), Q.z(), Q.w()})
     out.push_back(static_cast<T>(v));
 }
 
@@ -38,7 +38,8 @@ Json sliders_json(const Model& model, int steps);
 Json run_json(const Model& model, const Run& run);
 
 /// The columns of the run as curves (float32 each, base64) and their charts: positions against
-/// their references, velocities, torques, energies, the Lyapunov function, the rest (page_curves.cpp).
+/// their references, velocities, torques, energies, the Lyapunov function, the rest
+/// (page_curves.cpp).
 void add_curves(Json& j, const Model& model, const Run& run);
 
 }  // namespace eldyn::view::detail

@@ -85,7 +85,8 @@ Json run_json(const Model& model, const Run& run) {
       qk[i] = run.values[static_cast<size_t>(run.q[static_cast<size_t>(i)])][k];
     q.insert(q.end(), qk.data(), qk.data() + qk.size());
     forward_kinematics(model, data, qk);
-    for (int b = 0; b < model.num_bodies(); ++b) append_pose(poses, Pose(data.X_world[static_cast<size_t>(b)]));
+    for (int b = 0; b < model.num_bodies(); ++b)
+      append_pose(poses, Pose(data.X_world[static_cast<size_t>(b)]));
   }
   Json j;
   j["file"] = run.path, j["samples"] = samples;

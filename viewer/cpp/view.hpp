@@ -19,14 +19,14 @@ namespace eldyn::view {
 
 /// One piece of visual geometry, fixed to a body (or the root, body -1).
 struct Visual {
-  int body = -1;                                  ///< eldyn body, -1 = root
-  Pose pose = Pose::Identity();                   ///< the shape's frame in the body frame
-  std::string type;                               ///< box, cylinder, sphere, capsule, ellipsoid, mesh
-  std::vector<double> size;                       ///< box: 3 full sides; cylinder, capsule: radius,
-                                                  ///< length; sphere: radius; ellipsoid: 3 radii
-  int mesh = -1;                                  ///< index in Geometry::meshes (type mesh)
+  int body = -1;                 ///< eldyn body, -1 = root
+  Pose pose = Pose::Identity();  ///< the shape's frame in the body frame
+  std::string type;              ///< box, cylinder, sphere, capsule, ellipsoid, mesh
+  std::vector<double> size;      ///< box: 3 full sides; cylinder, capsule: radius,
+                                 ///< length; sphere: radius; ellipsoid: 3 radii
+  int mesh = -1;                 ///< index in Geometry::meshes (type mesh)
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();  ///< of a mesh
-  std::optional<Eigen::Vector4d> color;           ///< rgba; none: the mesh's own
+  std::optional<Eigen::Vector4d> color;             ///< rgba; none: the mesh's own
 };
 
 /// A mesh file embedded in the page: its bytes in base64 (stl, dae, obj), or MuJoCo's compiled
@@ -45,7 +45,8 @@ struct Geometry {
 struct Options {
   std::map<std::string, std::string> packages;  ///< package://NAME/... -> DIR (--package)
   bool meshes = true;                           ///< false: mesh visuals left out (--no-meshes)
-  std::string urdf_text;  ///< the URDF the model was read from (an expanded .xacro); empty: the file
+  std::string
+      urdf_text;  ///< the URDF the model was read from (an expanded .xacro); empty: the file
 };
 
 /// A run: the CSV's columns (by name) and values, column by column (columns x samples).
@@ -53,8 +54,8 @@ struct Run {
   std::string path;
   std::vector<std::string> columns;
   std::vector<std::vector<double>> values;
-  int t = -1;           ///< the column of t
-  std::vector<int> q;   ///< (n) the column of q_<joint> for each coordinate
+  int t = -1;          ///< the column of t
+  std::vector<int> q;  ///< (n) the column of q_<joint> for each coordinate
 };
 
 /// The URDF's <visual> elements of the links the model keeps, on their eldyn bodies

@@ -17,7 +17,8 @@ void segment(Geometry& g, int body, const Eigen::Vector3d& a, const Eigen::Vecto
   Visual v;
   v.body = body, v.type = "cylinder", v.size = {r, d.norm()}, v.color = colour;
   v.pose.translation() = (a + b) / 2;
-  v.pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
+  v.pose.linear() =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
   g.visuals.push_back(v);
 }
 
@@ -31,7 +32,8 @@ double length_scale(const Model& model) {
   forward_kinematics(model, data, Eigen::VectorXd::Zero(model.n()));
   double L = 0.2;
   for (const Frame& f : model.frames()) {
-    const Pose X = f.body < 0 ? Pose(f.pose) : Pose(data.X_world[static_cast<size_t>(f.body)] * Pose(f.pose));
+    const Pose X =
+        f.body < 0 ? Pose(f.pose) : Pose(data.X_world[static_cast<size_t>(f.body)] * Pose(f.pose));
     L = std::max(L, X.translation().norm());
   }
   return L;
@@ -49,7 +51,8 @@ Geometry link_geometry(const Model& model) {
   }
   // frames welded to a body away from its origin (tools, DH frames)
   for (const Frame& f : model.frames())
-    if (f.body >= 0) segment(g, f.body, Eigen::Vector3d::Zero(), f.pose.translation(), 0.6 * r, kLink);
+    if (f.body >= 0)
+      segment(g, f.body, Eigen::Vector3d::Zero(), f.pose.translation(), 0.6 * r, kLink);
   return g;
 }
 

@@ -30,13 +30,26 @@ int body_frame(const Model& model, const mjModel& m, int b) {
 bool geom_shape(const mjModel& m, int i, Visual& v) {
   const mjtNum* s = m.geom_size + 3 * i;
   switch (m.geom_type[i]) {
-    case mjGEOM_SPHERE: v.type = "sphere", v.size = {s[0]}; return true;
-    case mjGEOM_CAPSULE: v.type = "capsule", v.size = {s[0], 2 * s[1]}; return true;
-    case mjGEOM_CYLINDER: v.type = "cylinder", v.size = {s[0], 2 * s[1]}; return true;
-    case mjGEOM_ELLIPSOID: v.type = "ellipsoid", v.size = {s[0], s[1], s[2]}; return true;
-    case mjGEOM_BOX: v.type = "box", v.size = {2 * s[0], 2 * s[1], 2 * s[2]}; return true;
-    case mjGEOM_MESH: v.type = "mesh"; return m.geom_dataid[i] >= 0;
-    default: return false;
+    case mjGEOM_SPHERE:
+      v.type = "sphere", v.size = {s[0]};
+      return true;
+    case mjGEOM_CAPSULE:
+      v.type = "capsule", v.size = {s[0], 2 * s[1]};
+      return true;
+    case mjGEOM_CYLINDER:
+      v.type = "cylinder", v.size = {s[0], 2 * s[1]};
+      return true;
+    case mjGEOM_ELLIPSOID:
+      v.type = "ellipsoid", v.size = {s[0], s[1], s[2]};
+      return true;
+    case mjGEOM_BOX:
+      v.type = "box", v.size = {2 * s[0], 2 * s[1], 2 * s[2]};
+      return true;
+    case mjGEOM_MESH:
+      v.type = "mesh";
+      return m.geom_dataid[i] >= 0;
+    default:
+      return false;
   }
 }
 
@@ -72,7 +85,7 @@ Geometry mjcf_geometry(const Model& model, const std::string& path, const Option
   Geometry g;
   char error[1000] = "";
   std::unique_ptr<mjModel, void (*)(mjModel*)> m(mj_loadXML(path.c_str(), nullptr, error, 1000),
-                                                  mj_deleteModel);
+                                                 mj_deleteModel);
   if (!m) return g;
   std::vector<int> mesh_index(static_cast<size_t>(m->nmesh), -1);
   for (int i = 0; i < m->ngeom; ++i) {
@@ -83,7 +96,9 @@ Geometry mjcf_geometry(const Model& model, const std::string& path, const Option
       if (!options.meshes) continue;
       // each compiled mesh embedded once
       int& k = mesh_index[static_cast<size_t>(m->geom_dataid[i])];
-      if (k < 0) k = static_cast<int>(g.meshes.size()), g.meshes.push_back(compiled_mesh(*m, m->geom_dataid[i]));
+      if (k < 0)
+        k = static_cast<int>(g.meshes.size()),
+        g.meshes.push_back(compiled_mesh(*m, m->geom_dataid[i]));
       v.mesh = k;
     }
     const Frame* frame = f >= 0 ? &model.frames()[static_cast<size_t>(f)] : nullptr;

@@ -42,8 +42,8 @@ fs::path mesh_file(const std::string& uri, const fs::path& file, const Options& 
     const std::string name = rest.substr(0, rest.find('/'));
     const auto dir = package_dir(name, file, options);
     if (!dir)
-      throw std::invalid_argument(file.string() + ": mesh '" + uri + "': unknown package '" +
-                                  name + "' (give --package " + name + "=DIR)");
+      throw std::invalid_argument(file.string() + ": mesh '" + uri + "': unknown package '" + name +
+                                  "' (give --package " + name + "=DIR)");
     return *dir / rest.substr(std::min(rest.size(), name.size() + 1));
   }
   if (uri.rfind(local, 0) == 0) return uri.substr(local.size());
@@ -53,7 +53,8 @@ fs::path mesh_file(const std::string& uri, const fs::path& file, const Options& 
 // "stl", "dae" or "obj" from the extension (any case); else an error
 std::string mesh_format(const std::string& uri, const fs::path& file) {
   std::string ext = fs::path(uri).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext == ".stl" || ext == ".dae" || ext == ".obj") return ext.substr(1);
   throw std::invalid_argument(file.string() + ": mesh '" + uri +
                               "': not an STL, Collada (.dae) or OBJ file");
