@@ -3,6 +3,7 @@
 // body's joint transform X_parent,body = X_world,parent^-1 X_world,body on a grid of its
 // coordinate, which the page chains down the tree.
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "page_detail.hpp"

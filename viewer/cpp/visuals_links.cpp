@@ -3,6 +3,7 @@
 // and from a body's frame to each frame welded to it (a tool), and each joint as a short, wider
 // cylinder along its axis through its body frame's origin.
 #include <Eigen/Geometry>
+#include <algorithm>
 
 #include "view.hpp"
 
