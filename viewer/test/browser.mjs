@@ -46,9 +46,11 @@ function tool(args) {
   return execFileSync(eldyn, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
 }
 
-// the share of the 3-D view's pixels that are not the background, and their luminance spread
+// the share of the 3-D view's pixels that are not the background, and their luminance spread,
+// with the ground grid hidden (the robot alone)
 async function pixelStatistics(page) {
   return page.evaluate(() => {
+    window.eldynView.toggles.grid(false);
     window.eldynView.render();
     const src = document.querySelector('#eldyn-canvas canvas');
     const c = document.createElement('canvas');
@@ -63,6 +65,7 @@ async function pixelStatistics(page) {
       sum += y, sum2 += y * y;
       if (Math.abs(px[i] - 244) + Math.abs(px[i + 1] - 245) + Math.abs(px[i + 2] - 247) > 30) differ++;
     }
+    window.eldynView.toggles.grid(true);
     return { foreground: differ / n, spread: Math.sqrt(Math.max(0, sum2 / n - (sum / n) ** 2)) };
   });
 }
