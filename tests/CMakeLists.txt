@@ -134,6 +134,22 @@ if(ELDYN_CAN_RUN_AVX2)
                    ${CMAKE_CURRENT_BINARY_DIR}/consumer)
 endif()
 
+# `eldyn view` (tests/view/): the page's data against the library and the tool's messages, in
+# an executable of its own that runs the tool (the viewer is tested without relinking the suite)
+if(TARGET eldyn_cli)
+  add_executable(eldyn_view_tests view/test_cli_view.cpp)
+  target_include_directories(eldyn_view_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(eldyn_view_tests PRIVATE eldyn GTest::gtest_main
+                        nlohmann_json::nlohmann_json)
+  target_compile_options(eldyn_view_tests PRIVATE -Wall -Wextra)
+  target_compile_definitions(eldyn_view_tests PRIVATE
+    ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    ELDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    ELDYN_CLI="$<TARGET_FILE:eldyn_cli>")
+  add_dependencies(eldyn_view_tests eldyn_cli)
+  gtest_discover_tests(eldyn_view_tests DISCOVERY_TIMEOUT 60)
+endif()
+
 # the viewer's page in a real browser (viewer/test/browser.mjs: Debian's Chromium driven by
 # Playwright): where the viewer is bundled; the script skips itself (exit code 77) without
 # Chromium or playwright-core. Its pages and screenshots go into build/view/.

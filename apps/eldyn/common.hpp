@@ -36,7 +36,6 @@ void add_identify(CLI::App& app, int& status);    // identify.cpp
 void add_excite(CLI::App& app, int& status);      // excite.cpp
 void add_task(CLI::App& app, int& status);        // task.cpp
 void add_expand(CLI::App& app, int& status);      // expand.cpp
-void add_view(CLI::App& app, int& status);        // view.cpp
 
 // A result that cannot be printed (NaN, Inf) is an eldyn::NumericalError: exit code 1, never a
 // printed NaN.
@@ -57,12 +56,6 @@ struct ModelOptions {
 /// Registers MODEL, --root, --tip, --lock, --gravity, --allow-nonphysical, --quiet, --package
 /// and --xacro-arg on `sub`.
 void add_model_options(CLI::App& sub, ModelOptions& opts);
-
-/// Writes the page of `eldyn view` for `model` (read with `opts`) to `out`: the model, and the
-/// run of `run_csv` when it is not empty; mesh visuals unless `meshes` is false (view.cpp).
-/// Throws std::invalid_argument "<file>: <problem>" (a mesh, a package, the run's columns).
-void write_view(const ModelOptions& opts, const Model& model, const std::string& run_csv,
-                const std::string& out, bool meshes = true);
 
 /// Registers --package NAME=DIR and --xacro-arg NAME=VALUE (both repeatable) on `sub`.
 void add_xacro_options(CLI::App& sub, std::vector<std::string>& packages,

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common.hpp"
+#include "view_command.hpp"
 
 namespace eldyn::cli {
 namespace {

@@ -23,6 +23,7 @@
 #include <stdexcept>
 
 #include "view.hpp"
+#include "view_command.hpp"
 
 namespace eldyn::cli {
 namespace {

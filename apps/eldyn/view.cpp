@@ -8,7 +8,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "common.hpp"
+#include "view_command.hpp"
 
 namespace eldyn::cli {
 namespace {

@@ -125,7 +125,6 @@ void bind_task_control(py::module_& m);    // task_control.cpp: its task-space c
 void bind_simulation(py::module_& m);      // simulation.cpp: eldyn.simulate
 void bind_builder(py::module_& m);         // builder.cpp: eldyn.ModelBuilder
 void bind_identities(py::module_& m);      // identities.cpp: eldyn.identities
-void bind_view(py::module_& m);            // view.cpp: eldyn.view's page (with the tool)
 void bind_symbolic(py::module_& m);        // symbolic.cpp: eldyn.symbolic, eldyn.has_symbolic
 
 }  // namespace eldyn::python

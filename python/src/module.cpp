@@ -2,6 +2,12 @@
 // the order that registers every type before the functions that take it.
 #include "common.hpp"
 
+#ifdef ELDYN_HAVE_VIEW
+namespace eldyn::python {
+void bind_view(py::module_& m);  // view.cpp: eldyn.view's page (built with the tool)
+}
+#endif
+
 PYBIND11_MODULE(_eldyn, m) {
   namespace ep = eldyn::python;
   m.doc() = "eldyn: the Euler-Lagrange dynamics of robot manipulators (C++ core).";

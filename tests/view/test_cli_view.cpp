@@ -1,7 +1,7 @@
 // `eldyn view` and `simulate --view`, run as a process: the page's data against the library
 // (every pose the page shows is eldyn's forward kinematics; the run's q the CSV's, exactly),
 // its geometry (meshes embedded, a DH table's links, MJCF geoms), and each error in one line
-// with exit code 2. The page in a browser: tests/view/view.test.mjs (Playwright).
+// with exit code 2. The page in a browser: viewer/test/browser.mjs (Playwright).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
