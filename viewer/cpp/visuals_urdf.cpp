@@ -3,6 +3,7 @@
 // the body they hang from), so a visual sits at pose(link frame) * <visual><origin> in its body.
 // Meshes are resolved (package://NAME/... by --package NAME=DIR or an enclosing directory named
 // NAME; file:// and relative paths next to the file) and embedded in base64.
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
@@ -130,6 +131,15 @@ std::string urdf_text(const std::string& path, const Options& options) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// urdfdom's model of the text, its complaints silenced (eldyn's reader reported the model's)
+urdf::ModelInterfaceSharedPtr parse_quietly(const std::string& text) {
+  const console_bridge::LogLevel level = console_bridge::getLogLevel();
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  urdf::ModelInterfaceSharedPtr robot = urdf::parseURDF(text);
+  console_bridge::setLogLevel(level);
+  return robot;
+}
+
 // the frame of a link, or -1 when the model left the link out (above --root, off the --tip paths)
 int link_frame(const Model& model, const std::string& name) {
   const auto& frames = model.frames();
@@ -143,7 +153,7 @@ int link_frame(const Model& model, const std::string& name) {
 Geometry urdf_geometry(const Model& model, const std::string& path, const Options& options) {
   Geometry g;
   // urdfdom refuses what eldyn's reader mends (docs/formats.md): then no visuals, links drawn
-  const urdf::ModelInterfaceSharedPtr robot = urdf::parseURDF(urdf_text(path, options));
+  const urdf::ModelInterfaceSharedPtr robot = parse_quietly(urdf_text(path, options));
   if (!robot) return g;
   std::vector<urdf::LinkSharedPtr> links;
   robot->getLinks(links);
