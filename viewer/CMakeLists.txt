@@ -6,12 +6,13 @@
 option(ELDYN_BUILD_VIEWER "Bundle the browser viewer of eldyn view (needs Node.js and viewer/'s npm modules)" ON)
 set(ELDYN_VIEWER_MISSING "")
 find_program(ELDYN_NODE NAMES node nodejs)
-set(esbuild ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/esbuild/bin/esbuild)
 if(NOT ELDYN_BUILD_VIEWER)
   set(ELDYN_VIEWER_MISSING "it was configured with -DELDYN_BUILD_VIEWER=OFF")
 elseif(NOT ELDYN_NODE)
   set(ELDYN_VIEWER_MISSING "Node.js was not found when it was configured")
-elseif(NOT EXISTS ${esbuild} OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/three)
+elseif(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/esbuild OR
+       NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/three OR
+       NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/uplot)
   set(ELDYN_VIEWER_MISSING "viewer/node_modules is missing: run npm ci in viewer/")
 endif()
 
@@ -19,16 +20,15 @@ set(ELDYN_VIEWER_BUNDLE "" PARENT_SCOPE)
 file(GLOB view_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/*.cpp)
 list(REMOVE_ITEM view_sources ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bundle_missing.cpp)
 if(ELDYN_VIEWER_MISSING STREQUAL "")
-  # src/*.js -> viewer.js (esbuild, minified, the CSS as text) -> viewer_bundle.cpp
+  # src/*.js -> viewer.js (bundle.mjs: esbuild, minified, the CSS as text) -> viewer_bundle.cpp
   file(GLOB js_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.js
        ${CMAKE_CURRENT_SOURCE_DIR}/src/*.css)
   set(bundle_js ${CMAKE_CURRENT_BINARY_DIR}/viewer.js)
   set(bundle_cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_bundle.cpp)
   add_custom_command(OUTPUT ${bundle_js}
-    COMMAND ${ELDYN_NODE} ${esbuild} src/main.js --bundle --minify --format=iife
-            --loader:.css=text --log-level=warning --outfile=${bundle_js}
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-    DEPENDS ${js_sources} ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
+    COMMAND ${ELDYN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/bundle.mjs ${bundle_js}
+    DEPENDS ${js_sources} ${CMAKE_CURRENT_SOURCE_DIR}/bundle.mjs
+            ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
     COMMENT "Bundling the viewer's script (esbuild)")
   add_custom_command(OUTPUT ${bundle_cpp}
     COMMAND ${ELDYN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/embed.mjs ${bundle_js} ${bundle_cpp}
