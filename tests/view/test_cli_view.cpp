@@ -177,10 +177,10 @@ TEST_F(CliView, DhTableAndMjcfGetGeometry) {
   const Outcome r = run({"view", mjcf, "--quiet", "--out", out});
   if (r.code == 2 && r.err.find("MJCF") != std::string::npos) GTEST_SKIP() << r.err;
   ASSERT_EQ(r.code, 0) << r.err;
+  const Json mj = page_data(out);
   std::vector<std::string> types;
-  for (const Json& v : page_data(out).at("visuals")) types.push_back(v.at("type"));
-  EXPECT_EQ(std::count(types.begin(), types.end(), "box"), 1)
-      << page_data(out).at("visuals").dump();
+  for (const Json& v : mj.at("visuals")) types.push_back(v.at("type").get<std::string>());
+  EXPECT_EQ(std::count(types.begin(), types.end(), "box"), 1) << mj.at("visuals").dump();
 }
 
 TEST_F(CliView, SimulateViewWritesThePageOfItsRun) {

@@ -1,8 +1,9 @@
 // Decoding of the page's data: base64 blocks into typed arrays, poses into matrices.
 import * as THREE from 'three';
 
-// bytes of a base64 string (no padding issues: atob)
+// bytes of a base64 string (the browser's own decoder where it has one, else atob)
 export function bytes(b64) {
+  if (Uint8Array.fromBase64) return Uint8Array.fromBase64(b64);
   const s = atob(b64);
   const out = new Uint8Array(s.length);
   for (let i = 0; i < s.length; ++i) out[i] = s.charCodeAt(i);

@@ -152,6 +152,8 @@ function start() {
   // a pose of body i as the page shows it (column-major 4 x 4)
   api.bodyMatrix = (i) => groups[i + 1].matrix.toArray();
   api.render = () => view.renderNow();
+  // milliseconds from the start of the navigation to a drawn page
+  api.readyMs = performance.now();
   api.ready = true;
   window.eldynView = api;
 }

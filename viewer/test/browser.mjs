@@ -90,13 +90,14 @@ async function open(html, name) {
   await page.goto(pathToFileURL(html).href);
   await page.waitForFunction(() => window.eldynView && window.eldynView.ready, null, { timeout: 60000 });
   const ms = Date.now() - t0;
+  const readyMs = await page.evaluate(() => window.eldynView.readyMs);
   await page.waitForTimeout(300);
   check(errors.length === 0, `${name}: no console error ${errors.length ? JSON.stringify(errors.slice(0, 3)) : ''}`);
   check(requests.length === 0, `${name}: no network request ${requests.length ? requests.slice(0, 3) : ''}`);
   const stats = await pixelStatistics(page);
   check(stats.foreground > 0.01 && stats.spread > 3,
         `${name}: the 3-D view is not blank (${(100 * stats.foreground).toFixed(1)} % of pixels drawn, luminance spread ${stats.spread.toFixed(1)})`);
-  return { page, context, ms };
+  return { page, context, ms, readyMs };
 }
 
 // a screenshot of the whole page into OUT_DIR
@@ -139,14 +140,15 @@ const ur5 = join(dataDir, 'example-robot-data/robots/ur_description/urdf/ur5_rob
 {
   const html = join(outDir, 'view_ur5.html');
   tool(['view', ur5, '--out', html]);
-  const { page, context, ms } = await open(html, 'UR5 with meshes');
+  const { page, context, ms, readyMs } = await open(html, 'UR5 with meshes');
   const visuals = await page.evaluate(() => window.eldynView.visuals);
   check(visuals === 7, `UR5: 7 mesh visuals (${visuals})`);
   await page.evaluate(() => { const v = window.eldynView; v.setStep(1, 380); v.setStep(2, 620); });
   await shot(page, 'view_ur5.png');
   await page.evaluate(() => { const t = window.eldynView.toggles; t.frames(true); t.axes(true); t.com(true); t.boxes(true); });
   await shot(page, 'view_ur5_overlays.png');
-  console.log(`     load ${ms} ms, ${statSync(html).size} bytes`);
+  console.log(`     MEASURED UR5 with meshes: ${(statSync(html).size / 1e6).toFixed(2)} MB, loaded in ${ms} ms ` +
+              `(${readyMs.toFixed(0)} ms by the page's clock)`);
   await context.close();
 }
 
@@ -179,11 +181,12 @@ for (const [name, file, extra] of [['MJCF features.xml', join(dataDir, 'mjcf/fea
         '--dt', '0.001', '--out', csv, '--view', html]);
   const size = statSync(html).size;
   check(size < 10e6, `Panda 10 s at 1 kHz: the page is under 10 MB (${(size / 1e6).toFixed(2)} MB)`);
-  const { page, context, ms } = await open(html, 'Panda 10 s run');
+  const { page, context, ms, readyMs } = await open(html, 'Panda 10 s run');
   await checkRun(page, csv, 'Panda 10 s run');
   const samples = await page.evaluate(() => window.eldynView.samples);
   console.log(`     MEASURED Panda 10 s run: ${samples} samples, ${(size / 1e6).toFixed(2)} MB, ` +
-              `loaded (file:// to viewer ready) in ${ms} ms`);
+              `loaded in ${ms} ms (goto to viewer ready; ${readyMs.toFixed(0)} ms from the ` +
+              'navigation start by the page\'s clock)');
   await shot(page, 'view_panda10.png');
   await context.close();
 }
