@@ -10,7 +10,7 @@ bool available() {
 
 std::string unavailable_reason() {
   return std::string("eldyn view: this eldyn was built without the viewer (") +
-         ELDYN_VIEWER_MISSING + "; scripts/install-deps installs it, then rebuild)";
+         ELDYN_VIEWER_MISSING + ")";
 }
 
 const char* bundle() {
