@@ -7,7 +7,7 @@
 // Usage: node browser.mjs ELDYN TEST_DATA_DIR MODELS_DIR OUT_DIR [CHROMIUM]
 // Exit code 0: passed; 1: failed; 77: skipped (no Chromium or no playwright-core).
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdirSync, readFileSync, statSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 
@@ -159,6 +159,28 @@ for (const [name, file, extra] of [['MJCF features.xml', join(dataDir, 'mjcf/fea
   tool(['view', file, '--quiet', ...extra, '--out', html]);
   const { page, context } = await open(html, name);
   await shot(page, html.replace(/\.html$/, '.png').split('/').pop());
+  await context.close();
+}
+
+// STL and OBJ meshes, found through --package: the UR5's collision STL on one link, a small OBJ
+// (a tetrahedron, written here) on the next
+{
+  const obj = join(outDir, 'view_tetra.obj');
+  writeFileSync(obj, 'v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n');
+  const inertial = '<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>';
+  const urdf = join(outDir, 'view_stl_obj.urdf');
+  writeFileSync(urdf, `<robot name="stl_obj"><link name="base"><visual><geometry>
+    <mesh filename="package://erd/robots/ur_description/meshes/ur5/collision/base.stl"/></geometry>
+    <material name="blue"><color rgba="0.2 0.4 0.8 1"/></material></visual></link>
+    <link name="arm">${inertial}<visual><origin xyz="0 0 0.2"/><geometry><mesh filename="view_tetra.obj" scale="2 2 2"/></geometry></visual></link>
+    <joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>`);
+  const html = join(outDir, 'view_stl_obj.html');
+  tool(['view', urdf, '--package', `erd=${join(dataDir, 'example-robot-data')}`, '--out', html]);
+  const { page, context } = await open(html, 'STL and OBJ meshes');
+  const visuals = await page.evaluate(() => window.eldynView.visuals);
+  check(visuals === 2, `STL and OBJ meshes: 2 visuals (${visuals})`);
+  await shot(page, 'view_stl_obj.png');
   await context.close();
 }
 
