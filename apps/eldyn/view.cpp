@@ -47,6 +47,12 @@ void add_view(CLI::App& app, int& status) {
   CLI::App* sub = app.add_subcommand(
       "view", "write one self-contained HTML page showing the robot (and a run) in a browser");
   add_model_options(*sub, o->model);
+  // --package also finds a URDF's package://NAME/... meshes
+  sub->get_option("--package")
+      ->description(
+          "package://NAME/... meshes (and $(find NAME) of a .xacro) are in DIR "
+          "(repeatable; default: the nearest directory above the file named NAME or "
+          "whose package.xml names it)");
   sub->add_option("--run", o->run,
                   "a run CSV (simulate --out, or any CSV with t and q_<joint> columns): play it, "
                   "with its curves")
