@@ -16,13 +16,14 @@ namespace eldyn::view {
 #if ELDYN_HAVE_MUJOCO
 namespace {
 
-// the frame named as MuJoCo body b (the world: the root), -2 when the model left it out
+// the frame named as MuJoCo body b (the world's is the root's, `world`), -2 when the model left
+// it out (above --root, off the --tip paths)
 int body_frame(const Model& model, const mjModel& m, int b) {
   const char* name = mj_id2name(&m, mjOBJ_BODY, b);
   const std::string s = name ? name : "";
   for (size_t i = 0; i < model.frames().size(); ++i)
     if (model.frames()[i].name == s) return static_cast<int>(i);
-  return b == 0 ? -1 : -2;
+  return -2;
 }
 
 // type and size of geom i in the page's terms (full box sides, cylinder and capsule length);
