@@ -9,11 +9,11 @@ find_program(ELDYN_NODE NAMES node nodejs)
 if(NOT ELDYN_BUILD_VIEWER)
   set(ELDYN_VIEWER_MISSING "it was configured with -DELDYN_BUILD_VIEWER=OFF")
 elseif(NOT ELDYN_NODE)
-  set(ELDYN_VIEWER_MISSING "Node.js was not found when it was configured; scripts/install-deps installs it, then scripts/build configures again")
+  set(ELDYN_VIEWER_MISSING "Node.js was not found when it was configured, scripts/install-deps installs it, then scripts/build configures again")
 elseif(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/esbuild OR
        NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/three OR
        NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/uplot)
-  set(ELDYN_VIEWER_MISSING "viewer/node_modules is missing; npm ci in viewer/ (scripts/install-deps runs it), then configure again (scripts/build)")
+  set(ELDYN_VIEWER_MISSING "viewer/node_modules is missing, npm ci in viewer/ (scripts/install-deps runs it), then configure again (scripts/build)")
 endif()
 
 set(ELDYN_VIEWER_BUNDLE "" PARENT_SCOPE)
