@@ -141,8 +141,9 @@ def missing(block):
 
 @pytest.fixture(scope="session")
 def sources():
-    """A copy of the source tree (without .git and the build trees), made once: what a block
-    writes below the repository root's folders changes the copy, never the tree."""
+    """A copy of the source tree (without .git, the build trees and viewer/node_modules, which
+    only the build reads), made once: what a block writes below the repository root's folders
+    changes the copy, never the tree."""
     with tempfile.TemporaryDirectory(prefix="eldyn-docs-tree-") as copy:
         for entry in os.listdir(SOURCE):
             if entry == ".git" or entry.startswith("build"):
@@ -150,7 +151,7 @@ def sources():
             source, target = os.path.join(SOURCE, entry), os.path.join(copy, entry)
             if os.path.isdir(source):
                 shutil.copytree(source, target, symlinks=True,
-                                ignore=shutil.ignore_patterns("__pycache__"))
+                                ignore=shutil.ignore_patterns("__pycache__", "node_modules"))
             else:
                 shutil.copy2(source, target)
         yield copy
