@@ -147,6 +147,7 @@ void add_limit_rows(Table& t, const Plan& p, const Model& model, const Result& r
   if (rep.stopped) t.add_row({"stopped", rep.message + " (--limits stop)"});
   if (!o.out.empty()) t.add_row({"csv", o.out + " (" + std::to_string(r.rows) + " rows)"});
   if (!o.plot.empty()) t.add_row({"plot", o.plot});
+  if (!o.view.empty()) t.add_row({"view", o.view});
 }
 
 // PD + gravity with a wrong g^: the offset it settles at against the prediction
@@ -322,6 +323,7 @@ std::string json_summary(const Plan& p, const Model& model, const Result& r,
   j["message"] = rep.message;
   j["csv"] = o.out.empty() ? nullptr : nlohmann::ordered_json(o.out);
   j["plot"] = o.plot.empty() ? nullptr : nlohmann::ordered_json(o.plot);
+  j["view"] = o.view.empty() ? nullptr : nlohmann::ordered_json(o.view);
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
