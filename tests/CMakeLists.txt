@@ -117,6 +117,7 @@ foreach(v IN LISTS ELDYN_VARIANTS)
 endforeach()
 add_subdirectory(kdl)  # eldyn_kdl_tests: cross-check against Orocos KDL, when it is found (ELDYN_TEST_KDL)
 add_subdirectory(mujoco)  # eldyn_mjcf_tests: the MJCF loader against MuJoCo, when the library reads MJCF
+add_subdirectory(oracle)  # eldyn_corpus_oracle: any file against KDL / MuJoCo (scripts/corpus-sweep)
 add_subdirectory(docs)  # Docs.blocks: the code blocks of README.md and docs/*.md run as written
 
 # a user's program against the installed library (find_package), built with plain flags, with

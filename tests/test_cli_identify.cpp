@@ -80,6 +80,26 @@ TEST_F(IdentifyCli, PhysicalWritesAConsistentUrdfWithTheParametersPrinted) {
   }
 }
 
+TEST_F(IdentifyCli, OutOfAXacroModelIsTheUrdfItExpandsToWithTheIdentifiedParameters) {
+  // the xacro text has macros where the URDF has links: --out writes the expanded URDF
+  const std::string file = std::string(ELDYN_TEST_DATA_DIR) +
+                           "/xacro/ur_2019/ur_description/urdf/ur5_robot.urdf.xacro";
+  const eldyn::Model ur5 = eldyn::load_model(file);
+  const std::string log = write_log(ur5, "ur5_xacro_train.csv", 300, 7301, 0.02);
+  const std::string out = scratch_path("ur5_xacro_ident.urdf");
+  const Outcome r =
+      run({"identify", file, "--data", log, "--method", "physical", "--out", out, "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string written = slurp(out);
+  EXPECT_EQ(written.find("xacro:"), std::string::npos);
+  const std::vector<double> printed = nlohmann::json::parse(r.out)["pi"];
+  const Eigen::VectorXd pi = Eigen::Map<const Eigen::VectorXd>(printed.data(), printed.size());
+  const eldyn::Model ident = eldyn::load_urdf(out);
+  EXPECT_EQ(ident.joint_names(), ur5.joint_names());
+  EXPECT_TRUE(eldyn::testing::agree("ur5_xacro_ident.urdf", "pi", eldyn::parameters(ident), pi,
+                                    pi.norm(), 1e-12));
+}
+
 TEST_F(IdentifyCli, OutRefusesAnInconsistentFitAndAModelThatIsNotAUrdf) {
   // torques of the arm with every parameter negated: ols fits them, with negative masses
   const std::string file = model("two_link.urdf");

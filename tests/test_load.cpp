@@ -15,8 +15,8 @@ namespace {
 const std::string models = ELDYN_MODELS_DIR;
 const std::string data = ELDYN_TEST_DATA_DIR;
 const std::string formats_read =
-    "eldyn reads URDF (.urdf, .xml with <robot>), MJCF (.xml with <mujoco>, .mjcf) and DH "
-    "tables in YAML (.yaml, .yml)";
+    "eldyn reads URDF (.urdf, .xml with <robot>, and xacro: .xacro), MJCF (.xml with <mujoco>, "
+    ".mjcf) and DH tables in YAML (.yaml, .yml)";
 
 using eldyn::testing::cli::scratch_file;
 using eldyn::testing::cli::slurp;

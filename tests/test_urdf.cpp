@@ -461,6 +461,35 @@ TEST(UrdfLenient, ARobotWithoutANameIsNamedAfterTheFile) {
   expect_same_mass_matrix(m, load(kLenientArm));
 }
 
+TEST(UrdfHoldingXacro, IsRefusedWithTheAdviceToReadItAsXacroWhenItIsNotUrdfAsWritten) {
+  // a xacro file named .urdf: urdfdom cannot read ${...} as a number
+  const std::string xml =
+      replaced(replaced(kLenientArm, "<link name=\"base\"/>",
+                        "<link name=\"base\"/>\n  <xacro:property name=\"h\" value=\"0.1\"/>"),
+               "xyz=\"0 0.1 0.1\"", "xyz=\"0 0.1 ${h}\"");
+  const std::string e = error_of([&] { load(xml); });
+  expect_contains(e, {"test.urdf: not a valid URDF: ",
+                      "; the file holds xacro (<xacro:property> at line 2): name it .xacro, or "
+                      "expand it (expand_xacro)"});
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+}
+
+TEST(UrdfHoldingXacro, LoadsWithAWarningWhenItIsUrdfAllTheSame) {
+  // published URDFs with a leftover macro call (talos: <xacro:gripper_virtual_transmission>):
+  // urdfdom ignores the element, as ROS's readers do
+  const eldyn::Model clean = load(kLenientArm);
+  const eldyn::Model m =
+      load(replaced(kLenientArm, "</robot>", "<xacro:leftover name=\"x\"/></robot>"));
+  expect_contains(warnings_of(m), {"test.urdf: holds xacro elements, which a URDF reader ignores "
+                                   "(the first: <xacro:leftover> at line 8); if it is a xacro "
+                                   "file, name it .xacro, or expand it (expand_xacro)"});
+  expect_same_mass_matrix(m, clean);
+  // in a comment it is no element
+  EXPECT_TRUE(load(replaced(kLenientArm, "</robot>", "<!-- <xacro:leftover/> --></robot>"))
+                  .warnings()
+                  .empty());
+}
+
 TEST(UrdfErrors, DeepNestingIsRefusedBeforeTheParser) {
   // 50 000 nested elements overflowed the stack of the recursive XML parser
   std::string xml = "<robot name=\"deep\">";

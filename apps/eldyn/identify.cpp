@@ -7,7 +7,10 @@
 #include "identify.hpp"
 
 #include <eldyn/identification.hpp>
+#include <cctype>
 #include <eldyn/io/urdf.hpp>
+#include <eldyn/io/xacro.hpp>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -122,8 +125,16 @@ void write_identified_urdf(const Model& prior, const identification::Result& r,
                                 "physical model (" + r.inconsistency +
                                 "); identify with --method physical");
   const Model identified = prior.with_parameters(r.pi);
-  const std::string urdf =
-      write_urdf_with_parameters(identified, read_text(o.model.path), o.model.path);
+  // a .xacro model: its parameters written into the URDF it expands to (the xacro text has
+  // macros where the URDF has links)
+  const std::string& path = o.model.path;
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool xacro = ext == ".xacro";
+  const std::string original =
+      xacro ? expand_xacro(path, parse_xacro_options(o.model.packages, o.model.xacro_args))
+            : read_text(path);
+  const std::string urdf = write_urdf_with_parameters(identified, original, path);
   std::ofstream out(o.out, std::ios::binary);
   out << urdf;
   if (!out) throw ModelError(o.out + ": cannot write the identified URDF");

@@ -79,11 +79,20 @@ rnea_derivatives = recursive.inverse_dynamics_derivatives
 aba_derivatives = recursive.forward_dynamics_derivatives
 
 _LOAD_KEYS = ("root", "tips", "locked_joints", "gravity", "allow_nonphysical_inertia",
-              "ignore_friction", "include_rotor_inertia", "include_friction")
+              "ignore_friction", "include_rotor_inertia", "include_friction", "packages",
+              "xacro_args")
+
+
+def _strings(name, d):
+    """A {str: str} dict of packages or xacro arguments (a path is a str)."""
+    if not isinstance(d, dict):
+        raise TypeError("%s: expected a dict {name: value}, got %s" % (name, type(d).__name__))
+    return {str(k): _os.fspath(v) if isinstance(v, _os.PathLike) else str(v)
+            for k, v in d.items()}
 
 
 def _options(root, tips, locked_joints, gravity, allow_nonphysical_inertia, ignore_friction,
-             include_rotor_inertia, include_friction):
+             include_rotor_inertia, include_friction, packages=None, xacro_args=None):
     """The loader options that were given, as plain Python values (what pickling sends)."""
     given = dict(root=root, tips=None if tips is None else [str(t) for t in tips],
                  locked_joints=None if locked_joints is None else
@@ -91,27 +100,33 @@ def _options(root, tips, locked_joints, gravity, allow_nonphysical_inertia, igno
                  gravity=None if gravity is None else [float(x) for x in gravity],
                  allow_nonphysical_inertia=allow_nonphysical_inertia,
                  ignore_friction=ignore_friction, include_rotor_inertia=include_rotor_inertia,
-                 include_friction=include_friction)
+                 include_friction=include_friction,
+                 packages=None if packages is None else _strings("packages", packages),
+                 xacro_args=None if xacro_args is None else _strings("xacro_args", xacro_args))
     return {k: v for k, v in given.items() if v is not None}
 
 
 def load(path, *, root=None, tips=None, locked_joints=None, gravity=None,
          allow_nonphysical_inertia=None, ignore_friction=None, include_rotor_inertia=None,
-         include_friction=None):
-    """Loads a robot model from a file: URDF (.urdf, .xml with <robot>), MJCF (.mjcf, .xml with
-    <mujoco>) or a standard / modified DH table (.yaml, .yml).
+         include_friction=None, packages=None, xacro_args=None):
+    """Loads a robot model from a file: URDF (.urdf, .xml with <robot>), xacro (.xacro, expanded
+    to URDF), MJCF (.mjcf, .xml with <mujoco>) or a standard / modified DH table (.yaml, .yml).
 
-    root, tips (URDF): the root link and the tip links of the chains kept.
+    root, tips (URDF, MJCF): the root link (body) and the tip links (bodies) of the chains kept.
     locked_joints (URDF, MJCF): {joint name: position (rad or m)} held fixed.
     gravity: (3,) g0 in the root frame, m/s^2 (default (0, 0, -9.81), or the MJCF's).
     allow_nonphysical_inertia: accept inertias that violate the physical conditions (a warning).
     ignore_friction: drop the joints' friction.
     include_rotor_inertia, include_friction (DH): read or ignore the motor data.
+    packages (xacro): {package name: directory}, what $(find NAME) is (default: the directory
+        above the file whose package.xml names it).
+    xacro_args (xacro): {argument name: value}, what $(arg NAME) is, over the file's defaults.
 
     Returns a Model. Raises ModelError (a ValueError) naming the file and the element.
     """
     opts = _options(root, tips, locked_joints, gravity, allow_nonphysical_inertia,
-                    ignore_friction, include_rotor_inertia, include_friction)
+                    ignore_friction, include_rotor_inertia, include_friction, packages,
+                    xacro_args)
     return _eldyn._load(_os.fspath(path), opts)
 
 

@@ -1,6 +1,8 @@
 // Loading models into eldyn._eldyn: files by format and text in a named format (what pickling
 // rebuilds from), the loader options of a Python call, and what this build supports (MJCF, the
 // kernel variants).
+#include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -65,6 +67,12 @@ Loading loader_options(const py::dict& o, const std::string& format) {
     urdf.locked_joints = option(o, "locked_joints").cast<std::map<std::string, double>>();
     l.load.mjcf.locked_joints = urdf.locked_joints;
   }
+  // $(find NAME) and $(arg NAME) of a .xacro file (unused by the other formats, as on the
+  // command line)
+  if (!option(o, "packages").is_none())
+    l.load.xacro.packages = option(o, "packages").cast<std::map<std::string, std::string>>();
+  if (!option(o, "xacro_args").is_none())
+    l.load.xacro.args = option(o, "xacro_args").cast<std::map<std::string, std::string>>();
   // root, tips and locked joints: URDF and MJCF
   l.load.check(format_of(format), "");
   // gravity: the URDF loader's option, set after loading for the others
@@ -100,12 +108,29 @@ Model load_text(const std::string& text, const std::string& format, const std::s
   return m;
 }
 
+// a .xacro file (by its extension, as load_model tells it)
+bool is_xacro(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".xacro";
+}
+
 // the model of a file (the C++ file loaders, so that messages and includes are theirs), with its
-// text for pickling
+// text for pickling: for a .xacro file the URDF it expands to (a worker has neither its includes
+// nor its packages), without the xacro options
 PyModel load_file(const std::string& path, const py::dict& o) {
   const std::string format = to_string(model_format(path));
   if (format == "unknown") load_model(path);  // throws the loader's ModelError
   const Loading l = loader_options(o, format);
+  if (is_xacro(path)) {
+    const std::string urdf = expand_xacro(path, l.load.xacro);
+    Model m = load_urdf_string(urdf, l.load.urdf, path);
+    py::dict kept;
+    for (const auto& [key, value] : o)
+      if (key.cast<std::string>() != "packages" && key.cast<std::string>() != "xacro_args")
+        kept[key] = value;
+    return PyModel(std::move(m), format, urdf, kept);
+  }
   Model m = format == "dh_yaml" ? load_dh_yaml(path, l.dh) : load_model(path, l.load);
   if (l.gravity_after) m = m.with_gravity(*l.gravity_after);
   return PyModel(std::move(m), format, read_text(path), o);

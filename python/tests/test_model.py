@@ -1,11 +1,14 @@
 """The Model's names, limits, friction and gravity against the files they come from."""
+import os
+import pickle
+import shutil
 import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
 
 import eldyn
-from conftest import path
+from conftest import DATA, path
 
 
 def test_panda_names_limits_gravity():
@@ -100,3 +103,32 @@ def test_a_kinematics_only_file_gives_its_kinematics_and_refuses_its_dynamics():
     assert abs(J[0, 1] - (-0.5 * np.sin(0.5))) < 1e-15 and abs(J[2, 1] - (-0.5 * np.cos(0.5))) < 1e-15
     with pytest.raises(eldyn.ModelError, match="the file has no mass data"):
         eldyn.crba(model, q)
+
+
+def test_a_xacro_file_with_packages_and_arguments(tmp_path):
+    # the 2019 UR5 outside its package: $(find ur_description) needs packages=
+    package = os.path.join(DATA, "xacro", "ur_2019", "ur_description")
+    inside = os.path.join(package, "urdf", "ur5_robot.urdf.xacro")
+    outside = tmp_path / "ur5_robot.urdf.xacro"
+    shutil.copy(inside, outside)
+    with pytest.raises(eldyn.ModelError, match=r"\$\(find ur_description\): package not given"):
+        eldyn.load(outside)
+    model = eldyn.load(outside, packages={"ur_description": package})
+    reference = eldyn.load(inside)
+    q = np.linspace(-1.0, 1.0, 6)
+    assert model.joint_names == reference.joint_names
+    assert np.array_equal(eldyn.crba(model, q), eldyn.crba(reference, q))
+    # pickled as the URDF it expands to: a worker needs neither the includes nor the package
+    again = pickle.loads(pickle.dumps(model))
+    assert np.array_equal(eldyn.crba(again, q), eldyn.crba(model, q))
+    # $(arg NAME): the file's default, or xacro_args
+    arm = tmp_path / "arm.xacro"
+    arm.write_text(
+        '<robot name="arm" xmlns:xacro="http://www.ros.org/wiki/xacro">'
+        '<xacro:arg name="m" default="1"/><link name="base"/>'
+        '<link name="l1"><inertial><mass value="$(arg m)"/>'
+        '<inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>'
+        '<joint name="j1" type="continuous"><parent link="base"/><child link="l1"/>'
+        '<axis xyz="0 0 1"/></joint></robot>')
+    assert list(eldyn.load(arm).masses) == [1.0]
+    assert list(eldyn.load(arm, xacro_args={"m": "2.5"}).masses) == [2.5]

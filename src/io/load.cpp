@@ -10,8 +10,8 @@ namespace eldyn {
 namespace {
 
 const char* const kFormatsRead =
-    "eldyn reads URDF (.urdf, .xml with <robot>), MJCF (.xml with <mujoco>, .mjcf) and DH tables "
-    "in YAML (.yaml, .yml)";
+    "eldyn reads URDF (.urdf, .xml with <robot>, and xacro: .xacro), MJCF (.xml with <mujoco>, "
+    ".mjcf) and DH tables in YAML (.yaml, .yml)";
 
 // The extension of `path`, lower case, with its dot.
 std::string extension(const std::string& path) {

@@ -178,6 +178,26 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
   return model;
 }
 
+// The first xacro element below `e` (comments are not elements): "<xacro:if> at line 12", or ""
+// when the file holds none. URDF readers ignore such elements; a .urdf that holds them is often
+// a xacro file under another name.
+std::string first_xacro_element(const TiXmlElement* e) {
+  if (!e) return "";
+  for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (c->ValueStr().rfind("xacro:", 0) == 0)
+      return "<" + c->ValueStr() + "> at line " + std::to_string(c->Row());
+    const std::string inner = first_xacro_element(c);
+    if (!inner.empty()) return inner;
+  }
+  return "";
+}
+
+// What a URDF that holds xacro elements should be: read as xacro.
+std::string as_xacro_advice(Vocabulary vocabulary) {
+  return vocabulary == Vocabulary::command_line ? "name it .xacro, or expand it (eldyn expand FILE)"
+                                                : "name it .xacro, or expand it (expand_xacro)";
+}
+
 // Position of each <joint> element of <robot> in the file.
 std::map<std::string, int> joint_file_order(const TiXmlElement* robot) {
   std::map<std::string, int> order;
@@ -481,9 +501,26 @@ Model load_urdf_string(const std::string& xml, const UrdfOptions& options,
     doc.Accept(&printer);
     mended = printer.CStr();
   }
+  // a file that holds xacro and is not URDF as written: the message says to read it as xacro;
+  // one that is URDF all the same loads (urdfdom ignores the elements, as ROS's readers do),
+  // with a warning, as published files with leftover xacro calls do
+  const std::string xacro = first_xacro_element(robot);
+  const std::string xacro_note =
+      xacro.empty() ? ""
+                    : "; the file holds xacro (" + xacro + "): " +
+                          as_xacro_advice(options.build.vocabulary);
   if (problems.empty()) problems = structure_problems(robot);
-  if (!problems.empty()) throw ModelError(source + ": " + join(problems));
-  const urdf::ModelInterfaceSharedPtr m = parse(mended.empty() ? xml : mended, source);
+  if (!problems.empty()) throw ModelError(source + ": " + join(problems) + xacro_note);
+  const urdf::ModelInterfaceSharedPtr m = [&] {
+    try {
+      return parse(mended.empty() ? xml : mended, source);
+    } catch (const ModelError& e) {
+      throw ModelError(e.what() + xacro_note);
+    }
+  }();
+  if (!xacro.empty())
+    warnings.push_back("holds xacro elements, which a URDF reader ignores (the first: " + xacro +
+                       "); if it is a xacro file, " + as_xacro_advice(options.build.vocabulary));
   const CycleBreaker breaker{*m};
   check_option_names(*m, options, source);
   const std::string root = options.root.empty() ? m->getRoot()->name : options.root;

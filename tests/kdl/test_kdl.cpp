@@ -95,74 +95,12 @@ std::string find_model(const std::string& file) {
 // ---------------------------------------------------------------------------------------------
 // URDF -> KDL, after ROS kdl_parser (kdl_parser.cpp: toKdl, addChildrenToTree).
 
-using eldyn_kdl::link_inertia;
-using eldyn_kdl::to_kdl;
-
-struct KdlModel {
-  KDL::Chain chain;
-  std::vector<std::string> joint_names;  // movable joints, chain order
-  std::vector<double> lower, upper;      // sampling range of each joint
-  std::vector<std::string> lumped;       // "child -> path link" for every welded off-path link
-};
+using eldyn_kdl::KdlModel;
 
 KdlModel build_kdl(const std::string& path, const std::string& root, const std::string& tip) {
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(path);
   if (!urdf) throw std::runtime_error(path + ": urdfdom could not parse it");
-  if (!urdf->getLink(tip)) throw std::runtime_error(path + ": no link '" + tip + "'");
-
-  // The links on the path root..tip.
-  std::set<std::string> on_path;
-  for (urdf::LinkConstSharedPtr l = urdf->getLink(tip); l; l = l->getParent()) {
-    on_path.insert(l->name);
-    if (l->name == root) break;
-  }
-  if (!on_path.count(root)) throw std::runtime_error(path + ": '" + root + "' is not above tip");
-
-  KdlModel out;
-  // Everything welded (fixed joints only) below `link`, in link's frame, skipping path links.
-  std::function<KDL::RigidBodyInertia(const urdf::Link&, const std::string&)> welded =
-      [&](const urdf::Link& link, const std::string& into) {
-        KDL::RigidBodyInertia sum = KDL::RigidBodyInertia::Zero();
-        for (const urdf::LinkSharedPtr& child : link.child_links) {
-          const urdf::Joint& joint = *child->parent_joint;
-          if (on_path.count(child->name) || joint.type != urdf::Joint::FIXED) continue;
-          out.lumped.push_back(child->name + " -> " + into);
-          sum = sum + to_kdl(joint.parent_to_joint_origin_transform) *
-                          (link_inertia(*child) + welded(*child, into));
-        }
-        return sum;
-      };
-
-  // kdl_parser's tree: one segment per link below the root, its frame = the link frame,
-  // its inertia the link's; path links carry their welded off-path links too.
-  KDL::Tree tree(urdf->getRoot()->name);
-  std::function<void(const urdf::Link&)> add_children = [&](const urdf::Link& link) {
-    for (const urdf::LinkSharedPtr& child : link.child_links) {
-      const urdf::Joint& joint = *child->parent_joint;
-      KDL::RigidBodyInertia I = link_inertia(*child);
-      if (on_path.count(child->name)) I = I + welded(*child, child->name);
-      if (!tree.addSegment(KDL::Segment(child->name, to_kdl(joint),
-                                        to_kdl(joint.parent_to_joint_origin_transform), I),
-                           link.name))
-        throw std::runtime_error(path + ": KDL::Tree::addSegment failed for " + child->name);
-      add_children(*child);
-    }
-  };
-  add_children(*urdf->getRoot());
-  if (!tree.getChain(root, tip, out.chain))
-    throw std::runtime_error(path + ": KDL::Tree::getChain(" + root + ", " + tip + ") failed");
-
-  for (const KDL::Segment& seg : out.chain.segments) {
-    if (seg.getJoint().getType() == KDL::Joint::None) continue;
-    const std::string& name = seg.getJoint().getName();
-    const urdf::JointConstSharedPtr joint = urdf->getJoint(name);
-    out.joint_names.push_back(name);
-    const bool limited = joint->type != urdf::Joint::CONTINUOUS && joint->limits &&
-                         joint->limits->lower < joint->limits->upper;
-    out.lower.push_back(limited ? joint->limits->lower : -kPi);
-    out.upper.push_back(limited ? joint->limits->upper : kPi);
-  }
-  return out;
+  return eldyn_kdl::build_kdl_chain(*urdf, root, tip, path);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -9,8 +9,14 @@
 #include <kdl/joint.hpp>
 #include <kdl/rigidbodyinertia.hpp>
 #include <kdl/rotationalinertia.hpp>
+#include <functional>
+#include <kdl/chain.hpp>
+#include <kdl/segment.hpp>
+#include <kdl/tree.hpp>
+#include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace eldyn_kdl {
 
@@ -63,6 +69,77 @@ inline KDL::RigidBodyInertia to_kdl(const urdf::Inertial& in) {
 
 inline KDL::RigidBodyInertia link_inertia(const urdf::Link& link) {
   return link.inertial ? to_kdl(*link.inertial) : KDL::RigidBodyInertia::Zero();
+}
+
+/// A KDL chain of a URDF and what eldyn needs to compare with it.
+struct KdlModel {
+  KDL::Chain chain;
+  std::vector<std::string> joint_names;  // movable joints, chain order
+  std::vector<double> lower, upper;      // sampling range of each joint
+  std::vector<std::string> lumped;       // "child -> path link" for every welded off-path link
+};
+
+/// The KDL chain root..tip of a URDF, cut out of kdl_parser's tree, each path link carrying the
+/// links welded to it off the path (fixed joints only), as eldyn's UrdfOptions::tips lumps them;
+/// the sampling range of each joint. `path` names the file in the messages.
+inline KdlModel build_kdl_chain(const urdf::ModelInterface& model, const std::string& root,
+                                const std::string& tip, const std::string& path) {
+  const urdf::ModelInterface* urdf = &model;
+  if (!urdf->getLink(tip)) throw std::runtime_error(path + ": no link '" + tip + "'");
+
+  // The links on the path root..tip.
+  std::set<std::string> on_path;
+  for (urdf::LinkConstSharedPtr l = urdf->getLink(tip); l; l = l->getParent()) {
+    on_path.insert(l->name);
+    if (l->name == root) break;
+  }
+  if (!on_path.count(root)) throw std::runtime_error(path + ": '" + root + "' is not above tip");
+
+  KdlModel out;
+  // Everything welded (fixed joints only) below `link`, in link's frame, skipping path links.
+  std::function<KDL::RigidBodyInertia(const urdf::Link&, const std::string&)> welded =
+      [&](const urdf::Link& link, const std::string& into) {
+        KDL::RigidBodyInertia sum = KDL::RigidBodyInertia::Zero();
+        for (const urdf::LinkSharedPtr& child : link.child_links) {
+          const urdf::Joint& joint = *child->parent_joint;
+          if (on_path.count(child->name) || joint.type != urdf::Joint::FIXED) continue;
+          out.lumped.push_back(child->name + " -> " + into);
+          sum = sum + to_kdl(joint.parent_to_joint_origin_transform) *
+                          (link_inertia(*child) + welded(*child, into));
+        }
+        return sum;
+      };
+
+  // kdl_parser's tree: one segment per link below the root, its frame = the link frame,
+  // its inertia the link's; path links carry their welded off-path links too.
+  KDL::Tree tree(urdf->getRoot()->name);
+  std::function<void(const urdf::Link&)> add_children = [&](const urdf::Link& link) {
+    for (const urdf::LinkSharedPtr& child : link.child_links) {
+      const urdf::Joint& joint = *child->parent_joint;
+      KDL::RigidBodyInertia I = link_inertia(*child);
+      if (on_path.count(child->name)) I = I + welded(*child, child->name);
+      if (!tree.addSegment(KDL::Segment(child->name, to_kdl(joint),
+                                        to_kdl(joint.parent_to_joint_origin_transform), I),
+                           link.name))
+        throw std::runtime_error(path + ": KDL::Tree::addSegment failed for " + child->name);
+      add_children(*child);
+    }
+  };
+  add_children(*urdf->getRoot());
+  if (!tree.getChain(root, tip, out.chain))
+    throw std::runtime_error(path + ": KDL::Tree::getChain(" + root + ", " + tip + ") failed");
+
+  for (const KDL::Segment& seg : out.chain.segments) {
+    if (seg.getJoint().getType() == KDL::Joint::None) continue;
+    const std::string& name = seg.getJoint().getName();
+    const urdf::JointConstSharedPtr joint = urdf->getJoint(name);
+    out.joint_names.push_back(name);
+    const bool limited = joint->type != urdf::Joint::CONTINUOUS && joint->limits &&
+                         joint->limits->lower < joint->limits->upper;
+    out.lower.push_back(limited ? joint->limits->lower : -3.14159265358979323846);
+    out.upper.push_back(limited ? joint->limits->upper : 3.14159265358979323846);
+  }
+  return out;
 }
 
 }  // namespace eldyn_kdl

@@ -1,0 +1,25 @@
+# eldyn_corpus_oracle: eldyn's M, g and tau of any robot file against Orocos KDL (URDF, xacro)
+# and MuJoCo (MJCF), for scripts/corpus-sweep --oracle. Built when either library is found (the
+# KDL test's and the MJCF tests' conditions); it is a tool, not a test.
+set(ELDYN_ORACLE_WITH_KDL OFF)
+if(ELDYN_TEST_KDL AND ELDYN_OROCOS_KDL_LIBRARY)
+  set(ELDYN_ORACLE_WITH_KDL ON)
+endif()
+if(NOT ELDYN_ORACLE_WITH_KDL AND NOT ELDYN_HAVE_MUJOCO)
+  return()
+endif()
+add_executable(eldyn_corpus_oracle ${CMAKE_CURRENT_SOURCE_DIR}/corpus_oracle.cpp)
+target_link_libraries(eldyn_corpus_oracle PRIVATE eldyn)
+target_compile_options(eldyn_corpus_oracle PRIVATE -Wall -Wextra)
+if(ELDYN_ORACLE_WITH_KDL)
+  target_include_directories(eldyn_corpus_oracle SYSTEM PRIVATE
+    ${ELDYN_OROCOS_KDL_INCLUDE_DIR} ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(eldyn_corpus_oracle PRIVATE ${ELDYN_OROCOS_KDL_LIBRARY}
+                        urdfdom::urdfdom_model)
+  target_compile_definitions(eldyn_corpus_oracle PRIVATE ELDYN_ORACLE_KDL=1)
+endif()
+if(ELDYN_HAVE_MUJOCO)
+  target_include_directories(eldyn_corpus_oracle SYSTEM PRIVATE ${ELDYN_MUJOCO_INCLUDE_DIR})
+  target_link_libraries(eldyn_corpus_oracle PRIVATE ${ELDYN_MUJOCO_LIBRARY} tinyxml2::tinyxml2)
+  target_compile_definitions(eldyn_corpus_oracle PRIVATE ELDYN_ORACLE_MUJOCO=1)
+endif()
