@@ -39,6 +39,7 @@ bool finite(const Pose& X) {
 // rounding (accepted on request); both empty when physical. `length`: the model's length scale.
 struct InertiaVerdict {
   std::string fatal, nonphysical;
+  double violation = 0;  ///< by how much (kg m^2) the failed condition fails
 };
 
 InertiaVerdict check_inertia(const RigidInertia& I, double length) {
@@ -55,12 +56,16 @@ InertiaVerdict check_inertia(const RigidInertia& I, double length) {
   const double tol =
       kInertiaTolerance * std::max(l.cwiseAbs().sum(), I.mass * length * length) + 1e-300;
   if (l[0] < -tol)
-    return {"", "inertia tensor is not positive semi-definite (principal moments " + fmt(l[0]) +
-                    ", " + fmt(l[1]) + ", " + fmt(l[2]) + ")"};
+    return {"",
+            "inertia tensor is not positive semi-definite (principal moments " + fmt(l[0]) + ", " +
+                fmt(l[1]) + ", " + fmt(l[2]) + ")",
+            -l[0]};
   if (l[0] + l[1] < l[2] - tol)
-    return {"", "inertia tensor violates the triangle inequality (principal moments " + fmt(l[0]) +
-                    " + " + fmt(l[1]) + " < " + fmt(l[2]) + ")"};
-  if (I.mass == 0 && scale > 0) return {"", "mass is 0 but the inertia tensor is not"};
+    return {"",
+            "inertia tensor violates the triangle inequality (principal moments " + fmt(l[0]) +
+                " + " + fmt(l[1]) + " < " + fmt(l[2]) + ")",
+            l[2] - l[0] - l[1]};
+  if (I.mass == 0 && scale > 0) return {"", "mass is 0 but the inertia tensor is not", l[2]};
   return {};
 }
 
@@ -196,6 +201,17 @@ ModelBuilder& ModelBuilder::add_warning(std::string warning) {
   return *this;
 }
 
+double ModelBuilder::inertia_scale(double length) const {
+  // the largest link inertia: its principal moments' sum or m L^2 (finite ones)
+  double S = 0;
+  for (const LinkSpec& link : links_) {
+    const RigidInertia& I = link.inertia;
+    const double s = std::max(I.inertia.trace(), I.mass * length * length);
+    if (std::isfinite(s)) S = std::max(S, s);
+  }
+  return S;
+}
+
 double ModelBuilder::length_scale() const {
   // the largest joint offset or centre-of-mass distance (finite ones)
   double L = 0;
@@ -224,7 +240,7 @@ Model ModelBuilder::build(const BuildOptions& options) const {
   size_t nonphysical = 0;  // of the problems: a non-physical inertia (finite) still lets M be
                            // checked, so its problems come with M's
   const std::vector<std::vector<int>> children =
-      check_links(options, length, model.warnings_, problems, nonphysical);
+      check_links(options, {length, inertia_scale(length)}, model.warnings_, problems, nonphysical);
   place_links(children, options, model, problems);
   if (problems.size() > nonphysical) throw ModelError(lines(problems));
   if (model.num_bodies() == 0) throw ModelError(source_ + ": the model has no moving joint");
@@ -252,7 +268,8 @@ void ModelBuilder::check_root(Model& model, double length) const {
     model.root_note_ = "root link '" + root_ + "': " + problem + " (ignored: the root is fixed)";
 }
 
-std::vector<std::vector<int>> ModelBuilder::check_links(const BuildOptions& options, double length,
+std::vector<std::vector<int>> ModelBuilder::check_links(const BuildOptions& options,
+                                                        const Scales& scales,
                                                         std::vector<std::string>& warnings,
                                                         std::vector<std::string>& problems,
                                                         size_t& nonphysical) const {
@@ -275,7 +292,7 @@ std::vector<std::vector<int>> ModelBuilder::check_links(const BuildOptions& opti
       p = it == index.end() ? -1 : it->second;
     }
     if (p >= 0) children[static_cast<size_t>(p)].push_back(static_cast<int>(l));
-    check_link(link, options, length, warnings, problems, nonphysical);
+    check_link(link, options, scales, warnings, problems, nonphysical);
   }
   return children;
 }
@@ -294,8 +311,8 @@ std::map<std::string, int> ModelBuilder::link_index(std::vector<std::string>& pr
   return index;
 }
 
-void ModelBuilder::check_link(const LinkSpec& link, const BuildOptions& options, double length,
-                              std::vector<std::string>& warnings,
+void ModelBuilder::check_link(const LinkSpec& link, const BuildOptions& options,
+                              const Scales& scales, std::vector<std::string>& warnings,
                               std::vector<std::string>& problems, size_t& nonphysical) const {
   // the joint's and the inertia's problems, collected
   const std::string src = source_ + ": ";
@@ -304,10 +321,17 @@ void ModelBuilder::check_link(const LinkSpec& link, const BuildOptions& options,
   } catch (const ModelError& e) {
     problems.push_back(e.what());
   }
-  const InertiaVerdict v = check_inertia(link.inertia, length);
+  const InertiaVerdict v = check_inertia(link.inertia, scales.length);
   if (!v.fatal.empty()) problems.push_back(src + element_of(link) + ": " + v.fatal);
   if (v.nonphysical.empty()) return;
   const std::string msg = src + element_of(link) + ": " + v.nonphysical;
+  // a violation that no computation can see beside the model's inertia (a placeholder tensor of
+  // 1e-8 on a dummy link of a 20 kg arm): accepted, said once
+  if (v.violation < kNegligibleInertia * scales.inertia) {
+    warnings.push_back(msg + " by " + fmt(v.violation) + " kg m^2, negligible beside the model's " +
+                       "inertia (" + fmt(scales.inertia) + " kg m^2): accepted");
+    return;
+  }
   if (!(options.allow_nonphysical_inertia || link.allow_nonphysical_inertia)) {
     problems.push_back(
         msg + " (to accept it knowingly: " + allow_nonphysical_option(options.vocabulary) + ")");

@@ -158,6 +158,24 @@ TEST(UrdfSawyer, TreeHasEightJointsWithHeadPanSecond) {
   EXPECT_FALSE(model.warnings().empty());
 }
 
+TEST(UrdfSawyer, ItsPlaceholderTensorsAreNegligibleAndLoadWithoutAFlag) {
+  // right_hand: 1e-8 kg, all six entries 1e-8 (principal moments 0, 0, 3e-8): the triangle
+  // inequality fails by 3e-8 kg m^2, beside right_l1's 5.3 kg: accepted with a warning
+  const eldyn::Model plain = eldyn::load_urdf(urdfs + "/sawyer.urdf");
+  eldyn::UrdfOptions opt;
+  opt.build.allow_nonphysical_inertia = true;
+  const eldyn::Model allowed = eldyn::load_urdf(urdfs + "/sawyer.urdf", opt);
+  std::string all;
+  for (const std::string& w : plain.warnings()) all += w + "\n";
+  expect_contains(all, {"link 'right_hand': inertia tensor violates the triangle inequality",
+                        "kg m^2, negligible beside the model's inertia (", "kg m^2): accepted"});
+  eldyn::Data a(plain), b(allowed);
+  const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(plain.n(), -1, 1);
+  eldyn::recursive::mass_matrix(plain, a, q);
+  eldyn::recursive::mass_matrix(allowed, b, q);
+  EXPECT_EQ(a.M, b.M);
+}
+
 TEST(UrdfSawyer, RootAndTipSelectTheSevenJointArm) {
   eldyn::UrdfOptions opt;
   opt.root = "right_arm_base_link";

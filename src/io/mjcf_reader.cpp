@@ -186,9 +186,24 @@ class Reader {
                     " is not modelled by eldyn (a tree with linear joint couplings only); "
                     "ignored");
     }
-    if (m_.ntendon > 0)
-      b.add_warning(src_ + ": " + std::to_string(m_.ntendon) +
+    int tendons = 0;  // those that touch a body the model keeps (the tips drop the others)
+    for (int t = 0; t < m_.ntendon; ++t) tendons += touches_kept_body(t) ? 1 : 0;
+    if (tendons > 0)
+      b.add_warning(src_ + ": " + std::to_string(tendons) +
                     " tendon(s) not modelled by eldyn; ignored");
+  }
+  // Does tendon t pass a joint, site or geom of a body the model keeps?
+  bool touches_kept_body(int t) const {
+    for (int w = m_.tendon_adr[t]; w < m_.tendon_adr[t] + m_.tendon_num[t]; ++w) {
+      const int id = m_.wrap_objid[w];
+      int body = -1;
+      if (m_.wrap_type[w] == mjWRAP_JOINT) body = m_.jnt_bodyid[id];
+      if (m_.wrap_type[w] == mjWRAP_SITE) body = m_.site_bodyid[id];
+      if (m_.wrap_type[w] == mjWRAP_SPHERE || m_.wrap_type[w] == mjWRAP_CYLINDER)
+        body = m_.geom_bodyid[id];
+      if (body >= 0 && sel_.keep[static_cast<size_t>(body)]) return true;
+    }
+    return false;
   }
 
   // The JointSpec of MuJoCo joint j, its frame at `placement` (before the joint's reference):

@@ -106,6 +106,10 @@ TEST(MjcfTips, TheFingersOffThePathAreDroppedAsMuJoCoWithoutThem) {
                                        "(body 'left_finger', 0.015 kg)"));
   EXPECT_TRUE(has_warning(arm, panda + ": the tips drop the sub-tree below joint 'finger_joint2' "
                                        "(body 'right_finger', 0.015 kg)"));
+  // the tendon that couples the fingers goes with them: no warning about it
+  for (const std::string& w : arm.warnings()) EXPECT_EQ(w.find("tendon"), std::string::npos) << w;
+  EXPECT_TRUE(has_warning(eldyn::load_mjcf(panda, cut("", {"left_finger"})),
+                          panda + ": 1 tendon(s) not modelled by eldyn; ignored"));
   // the hand, welded to link7, rides on joint7
   EXPECT_NEAR(arm.body(6).inertia.mass, 0.735522 + 0.73, 1e-15);
   MuJoCo mj = MuJoCo::from_text(by_hand(panda, {}, {"tendon", "equality", "actuator", "keyframe"},
