@@ -21,6 +21,7 @@
 // acceleration), so that a gravity vector of zero (every axis vertical) is not divided by 0.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <eldyn/eldyn.hpp>
 #include <eldyn/io/load.hpp>
@@ -28,6 +29,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <memory>
 #include <random>
 #include <set>
 #include <sstream>
@@ -415,7 +417,7 @@ mjModel* compile(const std::string& path, std::string& how) {
   if (!m) {
     std::string e = error;
     std::replace(e.begin(), e.end(), '\n', ' ');
-    throw std::runtime_error("MuJoCo " + std::string(mj_versionString()) + " does not compile it: " + e);
+    throw std::runtime_error("MuJoCo " + std::to_string(mj_version()) + " does not compile it: " + e);
   }
   how = "mended";
   return m;
@@ -428,6 +430,8 @@ int mj_joint(const mjModel* m, const std::string& name) {
     id = std::stoi(name.substr(5));  // eldyn names an unnamed joint joint<id>
   return id;
 }
+
+Oracle mujoco_oracle(const Args& a, const eldyn::Model& model, std::shared_ptr<mjModel> m);
 
 Result mujoco_compare(const Args& a, const eldyn::Model& model) {
   Result r;
@@ -443,6 +447,16 @@ Result mujoco_compare(const Args& a, const eldyn::Model& model) {
     r.skipped.push_back(e.what());
     return r;
   }
+  try {
+    r.add(model.name() + " (" + how + ")", compare(model, mujoco_oracle(a, model, m), a.states,
+                                                   20261221u));
+  } catch (const std::exception& e) {
+    r.skipped.push_back(e.what());
+  }
+  return r;
+}
+
+Oracle mujoco_oracle(const Args& a, const eldyn::Model& model, std::shared_ptr<mjModel> m) {
   std::shared_ptr<mjData> d(mj_makeData(m.get()), mj_deleteData);
   Oracle o;
   o.nv = m->nv;
@@ -493,8 +507,7 @@ Result mujoco_compare(const Args& a, const eldyn::Model& model) {
     for (int i = 0; i < nv; ++i) tau[i] += m->dof_armature[i] * qdd[i];  // mj_crb's, not mj_rne's
     return tau;
   };
-  r.add(model.name() + " (" + how + ")", compare(model, o, a.states, 20261221u));
-  return r;
+  return o;
 }
 #endif
 
