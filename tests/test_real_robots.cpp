@@ -27,7 +27,7 @@ struct RealFile {
 const RealFile kFiles[] = {
     {"erd_anymal_b.urdf", false, false},      {"erd_baxter.urdf", false, false},
     {"erd_bravo7_gripper.urdf", false, true}, {"erd_double_pendulum.urdf", false, false},
-    {"erd_go2.urdf", false, false},           {"erd_hyq_no_sensors.urdf", true, false},
+    {"erd_go2.urdf", false, false},           {"erd_hyq_no_sensors.urdf", false, false},
     {"erd_icub_reduced.urdf", false, false},  {"erd_kinova.urdf", false, false},
     {"erd_panda.urdf", false, false},         {"erd_pr2.urdf", true, false},
     {"erd_romeo.urdf", true, true},           {"erd_solo12.urdf", false, false},
