@@ -69,6 +69,22 @@ InertiaVerdict check_inertia(const RigidInertia& I, double length) {
   return {};
 }
 
+// A violation smaller than this times the model's largest link inertia is negligible: no
+// computation can see it (a 1e-8 placeholder tensor on a dummy link of a 20 kg arm). It is
+// accepted with a warning, without allow_nonphysical_inertia (docs/formats.md, "Inertia").
+constexpr double kNegligibleInertia = 1e-6;
+
+// The model's largest link inertia: max over the links of max(l_1 + l_2 + l_3, m L^2).
+double largest_link_inertia(const std::vector<LinkSpec>& links, double length) {
+  double S = 0;
+  for (const LinkSpec& link : links) {
+    const RigidInertia& I = link.inertia;
+    const double s = std::max(I.inertia.trace(), I.mass * length * length);
+    if (std::isfinite(s)) S = std::max(S, s);
+  }
+  return S;
+}
+
 void check_joint(const std::string& where, const JointSpec& j) {
   if (!finite(j.placement)) throw ModelError(where + ": origin contains a non-finite number");
   const Eigen::Matrix3d& R = j.placement.linear();
@@ -201,17 +217,6 @@ ModelBuilder& ModelBuilder::add_warning(std::string warning) {
   return *this;
 }
 
-double ModelBuilder::inertia_scale(double length) const {
-  // the largest link inertia: its principal moments' sum or m L^2 (finite ones)
-  double S = 0;
-  for (const LinkSpec& link : links_) {
-    const RigidInertia& I = link.inertia;
-    const double s = std::max(I.inertia.trace(), I.mass * length * length);
-    if (std::isfinite(s)) S = std::max(S, s);
-  }
-  return S;
-}
-
 double ModelBuilder::length_scale() const {
   // the largest joint offset or centre-of-mass distance (finite ones)
   double L = 0;
@@ -240,7 +245,7 @@ Model ModelBuilder::build(const BuildOptions& options) const {
   size_t nonphysical = 0;  // of the problems: a non-physical inertia (finite) still lets M be
                            // checked, so its problems come with M's
   const std::vector<std::vector<int>> children =
-      check_links(options, {length, inertia_scale(length)}, model.warnings_, problems, nonphysical);
+      check_links(options, length, model.warnings_, problems, nonphysical);
   place_links(children, options, model, problems);
   if (problems.size() > nonphysical) throw ModelError(lines(problems));
   if (model.num_bodies() == 0) throw ModelError(source_ + ": the model has no moving joint");
@@ -268,8 +273,7 @@ void ModelBuilder::check_root(Model& model, double length) const {
     model.root_note_ = "root link '" + root_ + "': " + problem + " (ignored: the root is fixed)";
 }
 
-std::vector<std::vector<int>> ModelBuilder::check_links(const BuildOptions& options,
-                                                        const Scales& scales,
+std::vector<std::vector<int>> ModelBuilder::check_links(const BuildOptions& options, double length,
                                                         std::vector<std::string>& warnings,
                                                         std::vector<std::string>& problems,
                                                         size_t& nonphysical) const {
@@ -292,7 +296,7 @@ std::vector<std::vector<int>> ModelBuilder::check_links(const BuildOptions& opti
       p = it == index.end() ? -1 : it->second;
     }
     if (p >= 0) children[static_cast<size_t>(p)].push_back(static_cast<int>(l));
-    check_link(link, options, scales, warnings, problems, nonphysical);
+    check_link(link, options, length, warnings, problems, nonphysical);
   }
   return children;
 }
@@ -311,8 +315,8 @@ std::map<std::string, int> ModelBuilder::link_index(std::vector<std::string>& pr
   return index;
 }
 
-void ModelBuilder::check_link(const LinkSpec& link, const BuildOptions& options,
-                              const Scales& scales, std::vector<std::string>& warnings,
+void ModelBuilder::check_link(const LinkSpec& link, const BuildOptions& options, double length,
+                              std::vector<std::string>& warnings,
                               std::vector<std::string>& problems, size_t& nonphysical) const {
   // the joint's and the inertia's problems, collected
   const std::string src = source_ + ": ";
@@ -321,15 +325,16 @@ void ModelBuilder::check_link(const LinkSpec& link, const BuildOptions& options,
   } catch (const ModelError& e) {
     problems.push_back(e.what());
   }
-  const InertiaVerdict v = check_inertia(link.inertia, scales.length);
+  const InertiaVerdict v = check_inertia(link.inertia, length);
   if (!v.fatal.empty()) problems.push_back(src + element_of(link) + ": " + v.fatal);
   if (v.nonphysical.empty()) return;
   const std::string msg = src + element_of(link) + ": " + v.nonphysical;
   // a violation that no computation can see beside the model's inertia (a placeholder tensor of
   // 1e-8 on a dummy link of a 20 kg arm): accepted, said once
-  if (v.violation < kNegligibleInertia * scales.inertia) {
+  const double model_inertia = largest_link_inertia(links_, length);
+  if (v.violation < kNegligibleInertia * model_inertia) {
     warnings.push_back(msg + " by " + fmt(v.violation) + " kg m^2, negligible beside the model's " +
-                       "inertia (" + fmt(scales.inertia) + " kg m^2): accepted");
+                       "inertia (" + fmt(model_inertia) + " kg m^2): accepted");
     return;
   }
   if (!(options.allow_nonphysical_inertia || link.allow_nonphysical_inertia)) {

@@ -28,9 +28,7 @@
 // Rounding is not a violation: a principal-moment condition (l_min >= 0, l_a + l_b >= l_c) that
 // fails by less than kInertiaTolerance * max(l_1 + l_2 + l_3, m L^2) holds, with L the model's
 // length scale (the largest distance between a joint and its parent or a centre of mass and
-// its joint). A link of 2 kg written as ixx = izz = 0, iyy = 4e-18 is a rod, not an error. A
-// violation below kNegligibleInertia times the model's largest link inertia changes no
-// computation either: it is accepted with a warning (Sawyer's 1e-8 placeholder tensors).
+// its joint). A link of 2 kg written as ixx = izz = 0, iyy = 4e-18 is a rod, not an error.
 //
 // Mimic joints: JointSpec::mimic names the master; chains are multiplied out (q_a = m_a q_b +
 // o_a, q_b = m_b q_c + o_b: q_a = m_a m_b q_c + m_a o_b + o_a). The coordinates are the
@@ -76,10 +74,6 @@ struct LinkSpec {
 /// The relative tolerance on the inertia conditions (see above): violations smaller than this
 /// are rounding.
 inline constexpr double kInertiaTolerance = 1e-9;
-/// A violation smaller than this times the model's largest link inertia (max over the links of
-/// max(l_1 + l_2 + l_3, m L^2)) is negligible: accepted with a warning, without
-/// allow_nonphysical_inertia (a 1e-8 placeholder tensor on a dummy link of a 20 kg arm).
-inline constexpr double kNegligibleInertia = 1e-6;
 
 /// How messages name the options that fix a problem.
 enum class Vocabulary {
@@ -124,16 +118,12 @@ class ELDYN_API ModelBuilder {
  private:
   // the steps of build()
   void check_root(Model& model, double length) const;
-  struct Scales {
-    double length;   ///< length_scale()
-    double inertia;  ///< inertia_scale()
-  };
-  std::vector<std::vector<int>> check_links(const BuildOptions& options, const Scales& scales,
+  std::vector<std::vector<int>> check_links(const BuildOptions& options, double length,
                                             std::vector<std::string>& warnings,
                                             std::vector<std::string>& problems,
                                             size_t& nonphysical) const;
   std::map<std::string, int> link_index(std::vector<std::string>& problems) const;
-  void check_link(const LinkSpec& link, const BuildOptions& options, const Scales& scales,
+  void check_link(const LinkSpec& link, const BuildOptions& options, double length,
                   std::vector<std::string>& warnings, std::vector<std::string>& problems,
                   size_t& nonphysical) const;
   void place_links(const std::vector<std::vector<int>>& children, const BuildOptions& options,
@@ -143,7 +133,6 @@ class ELDYN_API ModelBuilder {
   void check_nonsingular(const Model& model, const BuildOptions& options,
                          std::vector<std::string>& problems) const;
   double length_scale() const;
-  double inertia_scale(double length) const;
 
   std::string name_, root_, source_ = "<code>", convention_ = "code";
   Eigen::Vector3d gravity_{0, 0, -9.81};
