@@ -248,7 +248,13 @@ Model ModelBuilder::build(const BuildOptions& options) const {
       check_links(options, length, model.warnings_, problems, nonphysical);
   place_links(children, options, model, problems);
   if (problems.size() > nonphysical) throw ModelError(lines(problems));
-  if (model.num_bodies() == 0) throw ModelError(source_ + ": the model has no moving joint");
+  if (model.num_bodies() == 0)
+    throw ModelError(source_ + ": the model has no moving joint: " +
+                     (links_.empty() ? std::string("it has no joint")
+                                     : "its " + std::to_string(links_.size()) +
+                                           " joint(s) are fixed or locked") +
+                     ", so nothing moves relative to the root '" + root_ +
+                     "' (a rigid body: eldyn computes the dynamics of a robot's joints)");
   const int nb = model.num_bodies();
   model.tree_ = std::make_shared<const detail::Tree>(detail::build_tree(model.bodies_));
   // support: k supports i when k is i or an ancestor of i

@@ -148,7 +148,12 @@ TEST_F(CliReal, FloatingJointSaysHowToLoadTheRobotWithItsRootFixed) {
       run({"info", std::string(ELDYN_TEST_DATA_DIR) + "/bad/floating.urdf", "--root", "base"});
   // the floating joint is above the new root: base alone has no moving joint
   EXPECT_EQ(ok.code, 2);
-  EXPECT_NE(ok.err.find("the model has no moving joint"), std::string::npos) << ok.err;
+  EXPECT_NE(ok.err.find("the model has no moving joint: "), std::string::npos) << ok.err;
+  EXPECT_NE(ok.err.find("nothing moves relative to the root 'base' (a rigid body: eldyn computes "
+                        "the dynamics of a robot's joints)"),
+            std::string::npos)
+      << ok.err;
+  EXPECT_EQ(lines(ok.err), 1) << ok.err;
 }
 
 }  // namespace

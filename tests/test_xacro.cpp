@@ -352,6 +352,11 @@ TEST(XacroInclude, FindResolvedByTheOptionsOrByAPackageXmlAbove) {
   o.vocabulary = eldyn::Vocabulary::command_line;
   expect_contains(failure(body, o),
                   {"$(find my_robot): package not given; pass --package my_robot=DIR"});
+  // package://PKG/rest is $(find PKG)/rest (example-robot-data's hector quadrotor includes so)
+  const std::string url =
+      scratch_file("xacro_pkg/my_robot/urdf/url.xacro",
+                   head + "<xacro:include filename='package://my_robot/urdf/arm.xacro'/></robot>");
+  EXPECT_NE(eldyn::expand_xacro(url).find("<arm/>"), std::string::npos);
 }
 
 TEST(XacroYaml, DictionariesListsUnitsAndPyYamlTypes) {

@@ -543,7 +543,15 @@ void Expander::open_namespace(const std::string& n, Frame& f, Frame& g) {
 // <xacro:include filename ns optional>: the file's content in place of the element
 void Expander::include(const XNode& in, XNode& out, Frame& f) {
   const XAttribute& file = required(in, "filename");
-  const std::string path = from_current_file(str_at(file.value, f, in, file.line));
+  std::string name = str_at(file.value, f, in, file.line);
+  // package://PKG/rest, the resource URL meshes use (example-robot-data writes its includes so):
+  // $(find PKG)/rest
+  if (starts_with(name, "package://")) {
+    const std::string url = name.substr(10);
+    const size_t slash = url.find('/');
+    name = package(url.substr(0, slash)) + (slash == std::string::npos ? "" : url.substr(slash));
+  }
+  const std::string path = from_current_file(name);
   if (path.find_first_of("*?[") != std::string::npos)
     throw Unsupported("xacro:include of a glob pattern (" + path + ") is not supported");
   const XAttribute* optional = in.attribute("optional");
