@@ -75,48 +75,66 @@ class Reader {
   }
 
   // A free joint: of a floating robot, whose body the root makes fixed; or of a loose body
-  // beside a robot, which the robot's tips leave out.
+  // beside a robot, which the robot's tips leave out (or, beside a floating robot, its root).
   std::string free_joint_message(int j) const {
     const bool cli = options_.build.vocabulary == Vocabulary::command_line;
     const std::string body = body_name(m_.jnt_bodyid[j]);
     const std::string what = src_ + ": " + joint_label(j) + " is a free joint (a free-flying ";
-    const std::vector<std::string> tips = robot_tips(m_.jnt_bodyid[j]);
-    if (tips.empty())
+    const Beside beside = robots_beside(m_.jnt_bodyid[j]);
+    if (beside.is_base || (beside.tips.empty() && beside.bases.empty()))
       return what +
              "base): eldyn models fixed-base robots; to load the tree below it with its body "
              "fixed, make '" +
              body + "' the root (" + (cli ? "--root " + body : "MjcfOptions::root") + ")";
     std::string flags;
-    for (const std::string& t : tips)
+    for (const std::string& t : beside.tips)
       flags += (flags.empty() ? "" : cli ? " " : ", ") + (cli ? "--tip " + t : t);
-    return what +
-           "body beside the robot): eldyn models fixed-base robots; to leave it out, keep the "
-           "robot from its root to its tips (" +
-           (cli ? flags : "MjcfOptions::tips = {" + flags + "}") + ")";
+    std::string ways;
+    if (!flags.empty())
+      ways = "keep the robot from its root to its tips (" +
+             (cli ? flags : "MjcfOptions::tips = {" + flags + "}") + ")";
+    if (!beside.bases.empty()) {
+      const std::string& base = beside.bases.front();
+      ways += std::string(ways.empty() ? "" : "; or ") +
+              "load the free-flying robot with its base '" + base + "' fixed (" +
+              (cli ? "--root " + base : "MjcfOptions::root") + ")";
+    }
+    return what + "body beside the robot): eldyn models fixed-base robots; to leave it out, " +
+           ways;
   }
 
-  // The tips of the robot beside the free body `free`: the deepest bodies with a hinge or a
-  // slide outside its sub-tree; none when its own sub-tree has one (it is the robot's base).
-  std::vector<std::string> robot_tips(int free) const {
-    const auto moves = [&](int b) {
+  // What is beside the free body `free`: whether it is itself a robot's base (a body below it
+  // has a hinge or a slide), the tips of the robots fixed to the world (the deepest bodies with a
+  // hinge or a slide, no free joint above them), the bases of the free-flying robots.
+  struct Beside {
+    bool is_base = false;
+    std::vector<std::string> tips, bases;
+  };
+  Beside robots_beside(int free) const {
+    const auto has = [&](int b, int type) {
       for (int j = m_.body_jntadr[b]; j < m_.body_jntadr[b] + m_.body_jntnum[b]; ++j)
-        if (m_.jnt_type[j] == mjJNT_HINGE || m_.jnt_type[j] == mjJNT_SLIDE) return true;
+        if (m_.jnt_type[j] == type) return true;
       return false;
     };
+    const auto moves = [&](int b) { return has(b, mjJNT_HINGE) || has(b, mjJNT_SLIDE); };
     // moving_below[b]: a body below b moves (the bodies come after their parents)
     std::vector<bool> moving_below(static_cast<size_t>(m_.nbody), false);
     for (int b = m_.nbody - 1; b > 0; --b)
       if (moves(b) || moving_below[static_cast<size_t>(b)])
         moving_below[static_cast<size_t>(m_.body_parentid[b])] = true;
-    if (moving_below[static_cast<size_t>(free)]) return {};
-    std::vector<std::string> tips;
+    Beside out;
+    out.is_base = moving_below[static_cast<size_t>(free)];
+    if (out.is_base) return out;
     for (int b = 1; b < m_.nbody; ++b) {
-      int top = b;
-      while (m_.body_parentid[top] != 0) top = m_.body_parentid[top];
-      if (top != free && moves(b) && !moving_below[static_cast<size_t>(b)])
-        tips.push_back(body_name(b));
+      int floating = -1;  // the free body above b (or b), if any
+      for (int a = b; a != 0; a = m_.body_parentid[a])
+        if (has(a, mjJNT_FREE)) floating = a;
+      if (floating == free) continue;
+      if (floating == b && moving_below[static_cast<size_t>(b)]) out.bases.push_back(body_name(b));
+      if (floating < 0 && moves(b) && !moving_below[static_cast<size_t>(b)])
+        out.tips.push_back(body_name(b));
     }
-    return tips;
+    return out;
   }
 
   // Locked joints exist, and are hinges or slides.

@@ -247,6 +247,32 @@ TEST(MjcfFreeJoints, AFreeBodyBesideTheRobotNamesTheTipsThatLeaveItOut) {
             "'cube', 0.064 kg)");
 }
 
+TEST(MjcfFreeJoints, BesideAFloatingRobotTheTipsLeaveOutItsBaseAndTheRootIsTheOtherWay) {
+  // honi_robot's scene: a fixed arm, a mobile base on a free joint, loose items; the tips named
+  // are the fixed arm's only (tips below the free base would not be below the world's root)
+  const std::string scene = R"(<mujoco><worldbody>
+    <body name="item" pos="1 0 0"><freejoint/><geom type="box" size="0.02 0.02 0.02"/></body>
+    <body name="arm"><joint name="j1"/><geom size="0.1" mass="1" pos="0.2 0 0"/>
+      <body name="hand" pos="0.4 0 0"><joint name="j2"/><geom size="0.1" mass="1"/></body></body>
+    <body name="base" pos="0 2 0.2"><freejoint/><geom size="0.1" mass="5"/>
+      <body name="wheel" pos="0.2 0 0"><joint name="w"/><geom size="0.1" mass="1"/></body></body>
+  </worldbody></mujoco>)";
+  MjcfOptions cli;
+  cli.build.vocabulary = eldyn::Vocabulary::command_line;
+  EXPECT_EQ(error_of([&] { eldyn::load_mjcf_string(scene, cli, "scene.xml"); }),
+            "scene.xml: joint 0 (unnamed) of body 'item' is a free joint (a free-flying body "
+            "beside the robot): eldyn models fixed-base robots; to leave it out, keep the robot "
+            "from its root to its tips (--tip hand); or load the free-flying robot with its base "
+            "'base' fixed (--root base)");
+  cli.tips = {"hand"};
+  EXPECT_EQ(eldyn::load_mjcf_string(scene, cli, "scene.xml").joint_names(),
+            (std::vector<std::string>{"j1", "j2"}));
+  cli.tips.clear();
+  cli.root = "base";
+  EXPECT_EQ(eldyn::load_mjcf_string(scene, cli, "scene.xml").joint_names(),
+            (std::vector<std::string>{"w"}));
+}
+
 TEST(MjcfFreeJoints, AFreeJointCannotBeLocked) {
   MjcfOptions o;
   o.root = "torso";
