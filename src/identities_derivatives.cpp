@@ -1,6 +1,7 @@
 // The derivatives of the dynamics as error measures (identities.hpp): dtau/dqd = 2C + diag(b)
 // on one path, dtau/dq and dqdd/dq against five-point differences of that path's tau and qdd,
 // and the recursive path's derivatives against the textbook path's.
+#include <algorithm>
 #include <cmath>
 #include <eldyn/error.hpp>
 #include <eldyn/identities.hpp>
@@ -67,7 +68,7 @@ void forward_derivatives_on(const Model& model, Data& data, const StateRef& s, c
 
 // the n x n matrix of df/dq_k, column k the five-point difference along q_k
 template <class F>
-MatrixXd q_differences(F&& f, const VectorRef& q) {
+MatrixXd q_differences(F&& f, const VectorRef& q, double h) {
   MatrixXd D(q.size(), q.size());
   for (Eigen::Index k = 0; k < q.size(); ++k)
     D.col(k) = five_point(
@@ -76,7 +77,7 @@ MatrixXd q_differences(F&& f, const VectorRef& q) {
           y[k] += t;
           return f(y);
         },
-        derivative_step);
+        h);
   return D;
 }
 
@@ -84,6 +85,30 @@ MatrixXd q_differences(F&& f, const VectorRef& q) {
 double difference(const MatrixXd& a, const MatrixXd& b, double scale) {
   if (!a.allFinite() || !b.allFinite() || std::isnan(scale)) return kNaN;
   return relative(max_abs(a - b), scale);
+}
+
+// The steps of the differences along q_k: derivative_step, then an eighth of it, twice, where
+// the difference has not converged. A near-singular M (iCub's fingers of 1e-5 kg m^2 beside its
+// arms: lambda_min / S_M = 1e-5) makes qdd vary over a few mrad, and the five-point truncation
+// error h^4 f^(5) / 30 at 1e-3 reached 8e-4 of the scale though the derivative is right (the
+// recursive and the textbook derivatives agree to 4e-14 there); at 1.6e-5 the difference's
+// rounding error, ~eps cond(M) |qdd| / h, is still ~1e-12 of the scale.
+constexpr double kSteps[] = {derivative_step, derivative_step / 8, derivative_step / 64};
+constexpr double kConverged = 1e-9;  // a difference this close needs no smaller step
+
+// The error of the best-converged difference of f along each q_k against D: the smallest over
+// the steps (a wrong D is off by much more than the truncation error at every step); NaN if any
+// difference is not finite.
+template <class F>
+double difference_to(F&& f, const VectorRef& q, const MatrixXd& D, double scale) {
+  double best = kInfinity;
+  for (const double h : kSteps) {
+    const double e = difference(q_differences(f, q, h), D, scale);
+    if (std::isnan(e)) return kNaN;
+    best = std::min(best, e);
+    if (best <= kConverged) break;
+  }
+  return best;
 }
 
 // the larger of two errors, NaN if either is
@@ -110,9 +135,9 @@ double inverse_dynamics_derivative_error(const Model& model, Data& data, const S
   inverse_derivatives_on(model, data, s, path);
   const MatrixXd D = data.dtau_dq;
   // dtau/dq_k by differences of tau(q + t e_k)
-  const MatrixXd fd = q_differences(
-      [&](const VectorXd& q) { return tau_on(model, data, q, s.qd, s.qdd, path); }, s.q);
-  return difference(fd, D, max_abs(D) + k.tau);
+  return difference_to(
+      [&](const VectorXd& q) { return tau_on(model, data, q, s.qd, s.qdd, path); }, s.q, D,
+      max_abs(D) + k.tau);
 }
 
 double forward_dynamics_derivative_error(const Model& model, Data& data, const State& state,
@@ -124,10 +149,10 @@ double forward_dynamics_derivative_error(const Model& model, Data& data, const S
   // at the tau of the state's qdd
   forward_derivatives_on(model, data, s, x.tau, path);
   const MatrixXd D = data.dqdd_dq;
-  const MatrixXd fd = q_differences(
-      [&](const VectorXd& q) { return qdd_on(model, data, q, s.qd, x.tau, path); }, s.q);
   const double s_qdd = (k.M * s.qdd.lpNorm<Eigen::Infinity>() + k.tau) / k.lambda_min;
-  return difference(fd, D, max_abs(D) + s_qdd);
+  return difference_to(
+      [&](const VectorXd& q) { return qdd_on(model, data, q, s.qd, x.tau, path); }, s.q, D,
+      max_abs(D) + s_qdd);
 }
 
 Measurement inverse_derivatives_paths_difference(const Model& model, Data& data,

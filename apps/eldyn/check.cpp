@@ -158,7 +158,8 @@ std::string report(const Model& model, const CheckOptions& o, const std::vector<
      << "\n"
      << "tolerances are relative; FD = 4th-order 5-point central difference, step 1e-4/max(1, "
         "max|qd|) for M along qd, 1e-3/max(1, max|qd|, max|qdd|) for E along q(t), 1e-3 for tau "
-        "and qdd along each q_k\n\n"
+        "and qdd along each q_k (then 1.25e-4 and 1.56e-5 where the difference has not "
+        "converged: a near-singular M)\n\n"
      << t.str("") << "\n"
      << path_legend(model, props, worst, at_qdd) << expected
      << (failed ? std::to_string(failed) + " of " + std::to_string(checks) + " checks FAILED"
