@@ -137,6 +137,19 @@ TEST_F(CliReal, EveryProblemOfAFileOnItsOwnLineWithTheFlagsThatFixIt) {
   EXPECT_EQ(c.code, 0) << c.out << c.err;
 }
 
+TEST_F(CliReal, CheckPassesOnANearlySingularMassMatrix) {
+  // iCub: fingers of 1e-5 kg m^2 beside its arms, lambda_min(M) / S_M ~ 1e-5 at some states;
+  // at seed 3, sample 0, the difference of qdd with step 1e-3 was off by 8e-4 of the scale
+  // (truncation), though the derivative was right (recursive = textbook to 4e-14)
+  const Outcome r = run({"check", real + "erd_icub_reduced.urdf", "--seed", "3", "--quiet"});
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("all 19 checks passed"), std::string::npos) << r.out;
+  const size_t row = r.out.find("dqdd/dq against qdd (5-point FD)");
+  ASSERT_NE(row, std::string::npos) << r.out;
+  const std::string line = r.out.substr(row, r.out.find('\n', row) - row);
+  EXPECT_NE(line.find("PASS"), std::string::npos) << line;
+}
+
 TEST_F(CliReal, FloatingJointSaysHowToLoadTheRobotWithItsRootFixed) {
   const Outcome r = run({"info", std::string(ELDYN_TEST_DATA_DIR) + "/bad/floating.urdf"});
   EXPECT_EQ(r.code, 2);
