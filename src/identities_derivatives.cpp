@@ -135,9 +135,8 @@ double inverse_dynamics_derivative_error(const Model& model, Data& data, const S
   inverse_derivatives_on(model, data, s, path);
   const MatrixXd D = data.dtau_dq;
   // dtau/dq_k by differences of tau(q + t e_k)
-  return difference_to(
-      [&](const VectorXd& q) { return tau_on(model, data, q, s.qd, s.qdd, path); }, s.q, D,
-      max_abs(D) + k.tau);
+  return difference_to([&](const VectorXd& q) { return tau_on(model, data, q, s.qd, s.qdd, path); },
+                       s.q, D, max_abs(D) + k.tau);
 }
 
 double forward_dynamics_derivative_error(const Model& model, Data& data, const State& state,
@@ -150,9 +149,8 @@ double forward_dynamics_derivative_error(const Model& model, Data& data, const S
   forward_derivatives_on(model, data, s, x.tau, path);
   const MatrixXd D = data.dqdd_dq;
   const double s_qdd = (k.M * s.qdd.lpNorm<Eigen::Infinity>() + k.tau) / k.lambda_min;
-  return difference_to(
-      [&](const VectorXd& q) { return qdd_on(model, data, q, s.qd, x.tau, path); }, s.q, D,
-      max_abs(D) + s_qdd);
+  return difference_to([&](const VectorXd& q) { return qdd_on(model, data, q, s.qd, x.tau, path); },
+                       s.q, D, max_abs(D) + s_qdd);
 }
 
 Measurement inverse_derivatives_paths_difference(const Model& model, Data& data,

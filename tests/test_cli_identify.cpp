@@ -82,8 +82,8 @@ TEST_F(IdentifyCli, PhysicalWritesAConsistentUrdfWithTheParametersPrinted) {
 
 TEST_F(IdentifyCli, OutOfAXacroModelIsTheUrdfItExpandsToWithTheIdentifiedParameters) {
   // the xacro text has macros where the URDF has links: --out writes the expanded URDF
-  const std::string file = std::string(ELDYN_TEST_DATA_DIR) +
-                           "/xacro/ur_2019/ur_description/urdf/ur5_robot.urdf.xacro";
+  const std::string file =
+      std::string(ELDYN_TEST_DATA_DIR) + "/xacro/ur_2019/ur_description/urdf/ur5_robot.urdf.xacro";
   const eldyn::Model ur5 = eldyn::load_model(file);
   const std::string log = write_log(ur5, "ur5_xacro_train.csv", 300, 7301, 0.02);
   const std::string out = scratch_path("ur5_xacro_ident.urdf");

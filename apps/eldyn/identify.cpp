@@ -6,8 +6,8 @@
 // (identification.hpp), the identified URDF (io/urdf.hpp) and the figure (identify_plot.cpp).
 #include "identify.hpp"
 
-#include <eldyn/identification.hpp>
 #include <cctype>
+#include <eldyn/identification.hpp>
 #include <eldyn/io/urdf.hpp>
 #include <eldyn/io/xacro.hpp>
 #include <filesystem>

@@ -506,9 +506,9 @@ Model load_urdf_string(const std::string& xml, const UrdfOptions& options,
   // with a warning, as published files with leftover xacro calls do
   const std::string xacro = first_xacro_element(robot);
   const std::string xacro_note =
-      xacro.empty() ? ""
-                    : "; the file holds xacro (" + xacro + "): " +
-                          as_xacro_advice(options.build.vocabulary);
+      xacro.empty()
+          ? ""
+          : "; the file holds xacro (" + xacro + "): " + as_xacro_advice(options.build.vocabulary);
   if (problems.empty()) problems = structure_problems(robot);
   if (!problems.empty()) throw ModelError(source + ": " + join(problems) + xacro_note);
   const urdf::ModelInterfaceSharedPtr m = [&] {

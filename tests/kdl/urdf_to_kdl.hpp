@@ -5,12 +5,12 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <functional>
+#include <kdl/chain.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/joint.hpp>
 #include <kdl/rigidbodyinertia.hpp>
 #include <kdl/rotationalinertia.hpp>
-#include <functional>
-#include <kdl/chain.hpp>
 #include <kdl/segment.hpp>
 #include <kdl/tree.hpp>
 #include <set>

@@ -69,7 +69,8 @@ struct Args {
 std::pair<std::string, std::string> split_assignment(const std::string& flag,
                                                      const std::string& value) {
   const size_t eq = value.find('=');
-  if (eq == std::string::npos) throw std::runtime_error(flag + " " + value + ": expected NAME=VALUE");
+  if (eq == std::string::npos)
+    throw std::runtime_error(flag + " " + value + ": expected NAME=VALUE");
   return {value.substr(0, eq), value.substr(eq + 1)};
 }
 
@@ -134,7 +135,7 @@ eldyn::LoadOptions load_options(const Args& a, const std::string& root,
 /// An oracle's dynamics in its own coordinates (nq positions, nv velocities), and where each of
 /// eldyn's bodies' joints is in them.
 struct Oracle {
-  Eigen::VectorXd qpos0;                 ///< the oracle's state where eldyn does not move it
+  Eigen::VectorXd qpos0;  ///< the oracle's state where eldyn does not move it
   int nv = 0;
   std::vector<int> qpos_index, dof_index;  ///< per eldyn body
   std::function<Eigen::MatrixXd(const Eigen::VectorXd&)> mass_matrix;
@@ -241,8 +242,7 @@ struct Result {
     std::ostringstream out;
     out << "{\"compared\": " << compared << ", \"max_rel_diff\": " << max_rel_diff
         << ", \"worst\": " << json_string(worst) << ", \"skipped\": [";
-    for (size_t i = 0; i < skipped.size(); ++i)
-      out << (i ? ", " : "") << json_string(skipped[i]);
+    for (size_t i = 0; i < skipped.size(); ++i) out << (i ? ", " : "") << json_string(skipped[i]);
     out << "]}";
     return out.str();
   }
@@ -253,8 +253,8 @@ struct Result {
 
 #if ELDYN_ORACLE_KDL
 std::string urdf_text(const Args& a) {
-  if (eldyn::model_format(a.file) == eldyn::ModelFormat::urdf &&
-      a.file.size() > 6 && a.file.substr(a.file.size() - 6) == ".xacro") {
+  if (eldyn::model_format(a.file) == eldyn::ModelFormat::urdf && a.file.size() > 6 &&
+      a.file.substr(a.file.size() - 6) == ".xacro") {
     eldyn::XacroOptions x;
     x.packages = a.packages;
     x.args = a.xacro_args;
@@ -347,9 +347,9 @@ Result kdl_compare(const Args& a, const eldyn::Model& full) {
 // What a newer MuJoCo reads and 2.2.2 does not, none of it a mass, an inertia, a joint or a
 // body's pose: actuator gains, gravity compensation (a passive force, not in mj_rne), force
 // ranges, plugins.
-const std::set<std::string> kNewAttributes = {"kv",          "dampratio",        "inheritrange",
-                                              "actuatorfrcrange", "actuatorgravcomp", "gravcomp",
-                                              "actuatorfrclimited"};
+const std::set<std::string> kNewAttributes = {
+    "kv",       "dampratio",         "inheritrange", "actuatorfrcrange", "actuatorgravcomp",
+    "gravcomp", "actuatorfrclimited"};
 const std::set<std::string> kNewElements = {"extension", "plugin"};
 
 void strip(tinyxml2::XMLElement* e) {
@@ -417,7 +417,8 @@ mjModel* compile(const std::string& path, std::string& how) {
   if (!m) {
     std::string e = error;
     std::replace(e.begin(), e.end(), '\n', ' ');
-    throw std::runtime_error("MuJoCo " + std::to_string(mj_version()) + " does not compile it: " + e);
+    throw std::runtime_error("MuJoCo " + std::to_string(mj_version()) +
+                             " does not compile it: " + e);
   }
   how = "mended";
   return m;
@@ -448,8 +449,8 @@ Result mujoco_compare(const Args& a, const eldyn::Model& model) {
     return r;
   }
   try {
-    r.add(model.name() + " (" + how + ")", compare(model, mujoco_oracle(a, model, m), a.states,
-                                                   20261221u));
+    r.add(model.name() + " (" + how + ")",
+          compare(model, mujoco_oracle(a, model, m), a.states, 20261221u));
   } catch (const std::exception& e) {
     r.skipped.push_back(e.what());
   }
