@@ -98,6 +98,15 @@ TEST_P(ReferenceKdlChain, NonPhysicalInertiaOnlyWhereKnown) {
   }
   EXPECT_FALSE(eldyn::load_urdf(urdf_path(GetParam()), opt).warnings().empty());
   opt.build.allow_nonphysical_inertia = false;
+  if (GetParam() == "sawyer_arm.urdf") {
+    // its violations are 1e-8 placeholder tensors beside 5 kg links: negligible, accepted with
+    // a warning without the option
+    const eldyn::Model m = eldyn::load_urdf(urdf_path(GetParam()), opt);
+    ASSERT_FALSE(m.warnings().empty());
+    EXPECT_NE(m.warnings()[0].find("negligible beside the model's inertia"), std::string::npos)
+        << m.warnings()[0];
+    return;
+  }
   EXPECT_THROW(eldyn::load_urdf(urdf_path(GetParam()), opt), eldyn::ModelError);
 }
 

@@ -419,6 +419,18 @@ TEST(UrdfMissingParent, AnotherIsNamedAndTheRootCanStartBelowIt) {
   EXPECT_EQ(model.body(0).joint_name, "j");
 }
 
+TEST(UrdfMissingParent, ARigidPartIsNotSentToARootWhereNothingMoves) {
+  // baxter's null gripper, a pedestal: no joint below the missing parent moves, so --root
+  // would only lead to "the model has no moving joint"
+  const std::string xml = robot(joint("mount", "fixed", "left_hand", "a", "") + link("a", "") +
+                                joint("tip", "fixed", "a", "b", "") + link("b"));
+  const std::string e = error_of([&] { load(xml); });
+  expect_contains(e, {"test.urdf: joint 'mount': its parent link 'left_hand' is not in the file, "
+                      "and no joint below it moves: the file is a rigid part, with no joint "
+                      "dynamics to compute"});
+  EXPECT_EQ(e.find("root"), std::string::npos) << e;
+}
+
 // What urdfdom refuses although it protects nothing: read, with one warning each, as the file
 // written cleanly
 std::string warnings_of(const eldyn::Model& m) {

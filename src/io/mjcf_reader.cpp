@@ -81,7 +81,11 @@ class Reader {
     const std::string body = body_name(m_.jnt_bodyid[j]);
     const std::string what = src_ + ": " + joint_label(j) + " is a free joint (a free-flying ";
     const Beside beside = robots_beside(m_.jnt_bodyid[j]);
-    if (beside.is_base || (beside.tips.empty() && beside.bases.empty()))
+    if (!beside.is_base && beside.tips.empty() && beside.bases.empty())  // a drone, a box
+      return what +
+             "body), and no body of the file has a hinge or a slide joint: a rigid body, with no "
+             "joint dynamics to compute";
+    if (beside.is_base)
       return what +
              "base): eldyn models fixed-base robots; to load the tree below it with its body "
              "fixed, make '" +

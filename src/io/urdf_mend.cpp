@@ -102,6 +102,31 @@ bool mend_strictness(TiXmlElement* robot, const std::string& source,
   return changed;
 }
 
+namespace {
+
+// Whether a joint that is not fixed hangs below the link `top` (its sub-tree, by the joints'
+// parent and child links).
+bool moves_below(const TiXmlElement* robot, const std::string& top) {
+  std::set<std::string> below = {top};
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+         j = j->NextSiblingElement("joint")) {
+      const TiXmlElement* pe = j->FirstChildElement("parent");
+      const TiXmlElement* ce = j->FirstChildElement("child");
+      const char* parent = pe ? pe->Attribute("link") : nullptr;
+      const char* child = ce ? ce->Attribute("link") : nullptr;
+      if (!parent || !child || !below.count(parent)) continue;
+      const char* type = j->Attribute("type");
+      if (type && std::string(type) != "fixed") return true;
+      grew = below.insert(child).second || grew;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 bool mend_missing_parents(TiXmlElement* robot, const UrdfOptions& options,
                           std::vector<std::string>& warnings, std::vector<std::string>& problems) {
   if (!robot) return false;
@@ -123,6 +148,11 @@ bool mend_missing_parents(TiXmlElement* robot, const UrdfOptions& options,
       dropped.push_back(j);  // the tree starts at its child
     } else if (std::string(parent) == "world") {
       add_world = true;
+    } else if (!moves_below(robot, child)) {
+      // a rigid part (a gripper's base, a pedestal): a new root would leave nothing that moves
+      problems.push_back("joint '" + name + "': its parent link '" + parent +
+                         "' is not in the file, and no joint below it moves: the file is a rigid "
+                         "part, with no joint dynamics to compute");
     } else {
       problems.push_back("joint '" + name + "': its parent link '" + parent +
                          "' is not in the file; to load the tree below it, make its child '" +

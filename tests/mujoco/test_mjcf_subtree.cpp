@@ -273,6 +273,19 @@ TEST(MjcfFreeJoints, BesideAFloatingRobotTheTipsLeaveOutItsBaseAndTheRootIsTheOt
             (std::vector<std::string>{"w"}));
 }
 
+TEST(MjcfFreeJoints, ARigidBodyAloneIsNotSentToARoot) {
+  // bitcraze_crazyflie_2, skydio_x2: a drone, one free body without joints
+  const std::string drone = R"(<mujoco><worldbody>
+    <body name="x2" pos="0 0 0.3"><freejoint/><geom size="0.1" mass="1"/></body>
+  </worldbody></mujoco>)";
+  MjcfOptions cli;
+  cli.build.vocabulary = eldyn::Vocabulary::command_line;
+  EXPECT_EQ(error_of([&] { eldyn::load_mjcf_string(drone, cli, "x2.xml"); }),
+            "x2.xml: joint 0 (unnamed) of body 'x2' is a free joint (a free-flying body), and no "
+            "body of the file has a hinge or a slide joint: a rigid body, with no joint "
+            "dynamics to compute");
+}
+
 TEST(MjcfFreeJoints, AFreeJointCannotBeLocked) {
   MjcfOptions o;
   o.root = "torso";
