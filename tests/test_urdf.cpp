@@ -481,6 +481,10 @@ TEST(UrdfLenient, ALineBreakInsideANumberListIsASpace) {
                                    "space"});
   expect_same_mass_matrix(m, clean);
   EXPECT_EQ(m.body(0).placement.translation(), clean.body(0).placement.translation());
+  // a single number followed by a line break (Unitree's Dex2-5 hand: ixz="-3.261e-11\n")
+  const eldyn::Model one = load(replaced(kLenientArm, "ixy=\"0\"", "ixy=\"0\n\""));
+  expect_contains(warnings_of(one), {"attribute 'ixy' of <inertia> of link 'l1'"});
+  expect_same_mass_matrix(one, clean);
 }
 
 TEST(UrdfLenient, ARobotWithoutANameIsNamedAfterTheFile) {

@@ -76,6 +76,10 @@ bool flatten_attributes(TiXmlElement* e, Tally& t) {
     if (v.find_first_of("\n\r\t") == std::string::npos) continue;
     for (char& c : v)
       if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+    // and no space at either end: urdfdom reads "3e-11 " (a number, then a line break: Unitree's
+    // Dex2-5 hand) as no number
+    const size_t first = v.find_first_not_of(' '), last = v.find_last_not_of(' ');
+    v = first == std::string::npos ? "" : v.substr(first, last - first + 1);
     a->SetValue(v);
     t.add("attribute '" + std::string(a->Name()) + "' of " + place(e) + " (line " +
           std::to_string(e->Row()) + ")");
