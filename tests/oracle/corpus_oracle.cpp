@@ -252,6 +252,30 @@ struct Result {
 // KDL
 
 #if ELDYN_ORACLE_KDL
+// Attribute values as XML normalizes them (a line break or a tab is a space), without spaces at
+// their ends: urdfdom reads "3e-11<newline>" as no number and leaves the link massless, logging
+// an error, where eldyn reads the number (Unitree's Dex2-5 hands).
+std::string normalized_attributes(const std::string& xml) {
+  std::string out;
+  out.reserve(xml.size());
+  for (size_t i = 0; i < xml.size(); ++i) {
+    out += xml[i];
+    if (xml[i] != '"' || i == 0 || xml[i - 1] != '=') continue;
+    const size_t end = xml.find('"', i + 1);
+    if (end == std::string::npos) break;
+    std::string v = xml.substr(i + 1, end - i - 1);
+    if (v.find('<') == std::string::npos) {  // a value, not text between elements
+      for (char& c : v)
+        if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+      const size_t first = v.find_first_not_of(' '), last = v.find_last_not_of(' ');
+      v = first == std::string::npos ? "" : v.substr(first, last - first + 1);
+    }
+    out += v + '"';
+    i = end;
+  }
+  return out;
+}
+
 std::string urdf_text(const Args& a) {
   if (eldyn::model_format(a.file) == eldyn::ModelFormat::urdf && a.file.size() > 6 &&
       a.file.substr(a.file.size() - 6) == ".xacro") {
@@ -315,7 +339,7 @@ Oracle kdl_oracle(const eldyn_kdl::KdlModel& kdl, const eldyn::Model& model,
 /// Every chain from the root to a tip body of the model the flags make.
 Result kdl_compare(const Args& a, const eldyn::Model& full) {
   Result r;
-  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(urdf_text(a));
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(normalized_attributes(urdf_text(a)));
   if (!urdf) {
     r.skipped.push_back("urdfdom does not parse the file");
     return r;
