@@ -39,6 +39,7 @@ bool finite(const Pose& X) {
 // rounding (accepted on request); both empty when physical. `length`: the model's length scale.
 struct InertiaVerdict {
   std::string fatal, nonphysical;
+  double violation = 0;  ///< by how much (kg m^2) the failed condition fails
 };
 
 InertiaVerdict check_inertia(const RigidInertia& I, double length) {
@@ -55,13 +56,33 @@ InertiaVerdict check_inertia(const RigidInertia& I, double length) {
   const double tol =
       kInertiaTolerance * std::max(l.cwiseAbs().sum(), I.mass * length * length) + 1e-300;
   if (l[0] < -tol)
-    return {"", "inertia tensor is not positive semi-definite (principal moments " + fmt(l[0]) +
-                    ", " + fmt(l[1]) + ", " + fmt(l[2]) + ")"};
+    return {"",
+            "inertia tensor is not positive semi-definite (principal moments " + fmt(l[0]) + ", " +
+                fmt(l[1]) + ", " + fmt(l[2]) + ")",
+            -l[0]};
   if (l[0] + l[1] < l[2] - tol)
-    return {"", "inertia tensor violates the triangle inequality (principal moments " + fmt(l[0]) +
-                    " + " + fmt(l[1]) + " < " + fmt(l[2]) + ")"};
-  if (I.mass == 0 && scale > 0) return {"", "mass is 0 but the inertia tensor is not"};
+    return {"",
+            "inertia tensor violates the triangle inequality (principal moments " + fmt(l[0]) +
+                " + " + fmt(l[1]) + " < " + fmt(l[2]) + ")",
+            l[2] - l[0] - l[1]};
+  if (I.mass == 0 && scale > 0) return {"", "mass is 0 but the inertia tensor is not", l[2]};
   return {};
+}
+
+// A violation smaller than this times the model's largest link inertia is negligible: no
+// computation can see it (a 1e-8 placeholder tensor on a dummy link of a 20 kg arm). It is
+// accepted with a warning, without allow_nonphysical_inertia (docs/formats.md, "Inertia").
+constexpr double kNegligibleInertia = 1e-6;
+
+// The model's largest link inertia: max over the links of max(l_1 + l_2 + l_3, m L^2).
+double largest_link_inertia(const std::vector<LinkSpec>& links, double length) {
+  double S = 0;
+  for (const LinkSpec& link : links) {
+    const RigidInertia& I = link.inertia;
+    const double s = std::max(I.inertia.trace(), I.mass * length * length);
+    if (std::isfinite(s)) S = std::max(S, s);
+  }
+  return S;
 }
 
 void check_joint(const std::string& where, const JointSpec& j) {
@@ -227,7 +248,13 @@ Model ModelBuilder::build(const BuildOptions& options) const {
       check_links(options, length, model.warnings_, problems, nonphysical);
   place_links(children, options, model, problems);
   if (problems.size() > nonphysical) throw ModelError(lines(problems));
-  if (model.num_bodies() == 0) throw ModelError(source_ + ": the model has no moving joint");
+  if (model.num_bodies() == 0)
+    throw ModelError(source_ + ": the model has no moving joint: " +
+                     (links_.empty() ? std::string("it has no joint")
+                                     : "its " + std::to_string(links_.size()) +
+                                           " joint(s) are fixed or locked") +
+                     ", so nothing moves relative to the root '" + root_ +
+                     "' (a rigid body: eldyn computes the dynamics of a robot's joints)");
   const int nb = model.num_bodies();
   model.tree_ = std::make_shared<const detail::Tree>(detail::build_tree(model.bodies_));
   // support: k supports i when k is i or an ancestor of i
@@ -308,6 +335,14 @@ void ModelBuilder::check_link(const LinkSpec& link, const BuildOptions& options,
   if (!v.fatal.empty()) problems.push_back(src + element_of(link) + ": " + v.fatal);
   if (v.nonphysical.empty()) return;
   const std::string msg = src + element_of(link) + ": " + v.nonphysical;
+  // a violation that no computation can see beside the model's inertia (a placeholder tensor of
+  // 1e-8 on a dummy link of a 20 kg arm): accepted, said once
+  const double model_inertia = largest_link_inertia(links_, length);
+  if (v.violation < kNegligibleInertia * model_inertia) {
+    warnings.push_back(msg + " by " + fmt(v.violation) + " kg m^2, negligible beside the model's " +
+                       "inertia (" + fmt(model_inertia) + " kg m^2): accepted");
+    return;
+  }
   if (!(options.allow_nonphysical_inertia || link.allow_nonphysical_inertia)) {
     problems.push_back(
         msg + " (to accept it knowingly: " + allow_nonphysical_option(options.vocabulary) + ")");

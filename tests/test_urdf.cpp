@@ -158,6 +158,24 @@ TEST(UrdfSawyer, TreeHasEightJointsWithHeadPanSecond) {
   EXPECT_FALSE(model.warnings().empty());
 }
 
+TEST(UrdfSawyer, ItsPlaceholderTensorsAreNegligibleAndLoadWithoutAFlag) {
+  // right_hand: 1e-8 kg, all six entries 1e-8 (principal moments 0, 0, 3e-8): the triangle
+  // inequality fails by 3e-8 kg m^2, beside right_l1's 5.3 kg: accepted with a warning
+  const eldyn::Model plain = eldyn::load_urdf(urdfs + "/sawyer.urdf");
+  eldyn::UrdfOptions opt;
+  opt.build.allow_nonphysical_inertia = true;
+  const eldyn::Model allowed = eldyn::load_urdf(urdfs + "/sawyer.urdf", opt);
+  std::string all;
+  for (const std::string& w : plain.warnings()) all += w + "\n";
+  expect_contains(all, {"link 'right_hand': inertia tensor violates the triangle inequality",
+                        "kg m^2, negligible beside the model's inertia (", "kg m^2): accepted"});
+  eldyn::Data a(plain), b(allowed);
+  const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(plain.n(), -1, 1);
+  eldyn::recursive::mass_matrix(plain, a, q);
+  eldyn::recursive::mass_matrix(allowed, b, q);
+  EXPECT_EQ(a.M, b.M);
+}
+
 TEST(UrdfSawyer, RootAndTipSelectTheSevenJointArm) {
   eldyn::UrdfOptions opt;
   opt.root = "right_arm_base_link";
@@ -401,6 +419,18 @@ TEST(UrdfMissingParent, AnotherIsNamedAndTheRootCanStartBelowIt) {
   EXPECT_EQ(model.body(0).joint_name, "j");
 }
 
+TEST(UrdfMissingParent, ARigidPartIsNotSentToARootWhereNothingMoves) {
+  // baxter's null gripper, a pedestal: no joint below the missing parent moves, so --root
+  // would only lead to "the model has no moving joint"
+  const std::string xml = robot(joint("mount", "fixed", "left_hand", "a", "") + link("a", "") +
+                                joint("tip", "fixed", "a", "b", "") + link("b"));
+  const std::string e = error_of([&] { load(xml); });
+  expect_contains(e, {"test.urdf: joint 'mount': its parent link 'left_hand' is not in the file, "
+                      "and no joint below it moves: the file is a rigid part, with no joint "
+                      "dynamics to compute"});
+  EXPECT_EQ(e.find("root"), std::string::npos) << e;
+}
+
 // What urdfdom refuses although it protects nothing: read, with one warning each, as the file
 // written cleanly
 std::string warnings_of(const eldyn::Model& m) {
@@ -451,6 +481,10 @@ TEST(UrdfLenient, ALineBreakInsideANumberListIsASpace) {
                                    "space"});
   expect_same_mass_matrix(m, clean);
   EXPECT_EQ(m.body(0).placement.translation(), clean.body(0).placement.translation());
+  // a single number followed by a line break (Unitree's Dex2-5 hand: ixz="-3.261e-11\n")
+  const eldyn::Model one = load(replaced(kLenientArm, "ixy=\"0\"", "ixy=\"0\n\""));
+  expect_contains(warnings_of(one), {"attribute 'ixy' of <inertia> of link 'l1'"});
+  expect_same_mass_matrix(one, clean);
 }
 
 TEST(UrdfLenient, ARobotWithoutANameIsNamedAfterTheFile) {
@@ -459,6 +493,35 @@ TEST(UrdfLenient, ARobotWithoutANameIsNamedAfterTheFile) {
   EXPECT_EQ(m.name(), "my_arm");
   expect_contains(warnings_of(m), {"my_arm.urdf: <robot> has no name: named 'my_arm'"});
   expect_same_mass_matrix(m, load(kLenientArm));
+}
+
+TEST(UrdfHoldingXacro, IsRefusedWithTheAdviceToReadItAsXacroWhenItIsNotUrdfAsWritten) {
+  // a xacro file named .urdf: urdfdom cannot read ${...} as a number
+  const std::string xml =
+      replaced(replaced(kLenientArm, "<link name=\"base\"/>",
+                        "<link name=\"base\"/>\n  <xacro:property name=\"h\" value=\"0.1\"/>"),
+               "xyz=\"0 0.1 0.1\"", "xyz=\"0 0.1 ${h}\"");
+  const std::string e = error_of([&] { load(xml); });
+  expect_contains(e, {"test.urdf: not a valid URDF: ",
+                      "; the file holds xacro (<xacro:property> at line 2): name it .xacro, or "
+                      "expand it (expand_xacro)"});
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+}
+
+TEST(UrdfHoldingXacro, LoadsWithAWarningWhenItIsUrdfAllTheSame) {
+  // published URDFs with a leftover macro call (talos: <xacro:gripper_virtual_transmission>):
+  // urdfdom ignores the element, as ROS's readers do
+  const eldyn::Model clean = load(kLenientArm);
+  const eldyn::Model m =
+      load(replaced(kLenientArm, "</robot>", "<xacro:leftover name=\"x\"/></robot>"));
+  expect_contains(warnings_of(m), {"test.urdf: holds xacro elements, which a URDF reader ignores "
+                                   "(the first: <xacro:leftover> at line 8); if it is a xacro "
+                                   "file, name it .xacro, or expand it (expand_xacro)"});
+  expect_same_mass_matrix(m, clean);
+  // in a comment it is no element
+  EXPECT_TRUE(load(replaced(kLenientArm, "</robot>", "<!-- <xacro:leftover/> --></robot>"))
+                  .warnings()
+                  .empty());
 }
 
 TEST(UrdfErrors, DeepNestingIsRefusedBeforeTheParser) {

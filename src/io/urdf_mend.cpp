@@ -76,6 +76,10 @@ bool flatten_attributes(TiXmlElement* e, Tally& t) {
     if (v.find_first_of("\n\r\t") == std::string::npos) continue;
     for (char& c : v)
       if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+    // and no space at either end: urdfdom reads "3e-11 " (a number, then a line break: Unitree's
+    // Dex2-5 hand) as no number
+    const size_t first = v.find_first_not_of(' '), last = v.find_last_not_of(' ');
+    v = first == std::string::npos ? "" : v.substr(first, last - first + 1);
     a->SetValue(v);
     t.add("attribute '" + std::string(a->Name()) + "' of " + place(e) + " (line " +
           std::to_string(e->Row()) + ")");
@@ -102,6 +106,31 @@ bool mend_strictness(TiXmlElement* robot, const std::string& source,
   return changed;
 }
 
+namespace {
+
+// Whether a joint that is not fixed hangs below the link `top` (its sub-tree, by the joints'
+// parent and child links).
+bool moves_below(const TiXmlElement* robot, const std::string& top) {
+  std::set<std::string> below = {top};
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+         j = j->NextSiblingElement("joint")) {
+      const TiXmlElement* pe = j->FirstChildElement("parent");
+      const TiXmlElement* ce = j->FirstChildElement("child");
+      const char* parent = pe ? pe->Attribute("link") : nullptr;
+      const char* child = ce ? ce->Attribute("link") : nullptr;
+      if (!parent || !child || !below.count(parent)) continue;
+      const char* type = j->Attribute("type");
+      if (type && std::string(type) != "fixed") return true;
+      grew = below.insert(child).second || grew;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 bool mend_missing_parents(TiXmlElement* robot, const UrdfOptions& options,
                           std::vector<std::string>& warnings, std::vector<std::string>& problems) {
   if (!robot) return false;
@@ -123,6 +152,11 @@ bool mend_missing_parents(TiXmlElement* robot, const UrdfOptions& options,
       dropped.push_back(j);  // the tree starts at its child
     } else if (std::string(parent) == "world") {
       add_world = true;
+    } else if (!moves_below(robot, child)) {
+      // a rigid part (a gripper's base, a pedestal): a new root would leave nothing that moves
+      problems.push_back("joint '" + name + "': its parent link '" + parent +
+                         "' is not in the file, and no joint below it moves: the file is a rigid "
+                         "part, with no joint dynamics to compute");
     } else {
       problems.push_back("joint '" + name + "': its parent link '" + parent +
                          "' is not in the file; to load the tree below it, make its child '" +

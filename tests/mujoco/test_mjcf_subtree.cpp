@@ -106,6 +106,10 @@ TEST(MjcfTips, TheFingersOffThePathAreDroppedAsMuJoCoWithoutThem) {
                                        "(body 'left_finger', 0.015 kg)"));
   EXPECT_TRUE(has_warning(arm, panda + ": the tips drop the sub-tree below joint 'finger_joint2' "
                                        "(body 'right_finger', 0.015 kg)"));
+  // the tendon that couples the fingers goes with them: no warning about it
+  for (const std::string& w : arm.warnings()) EXPECT_EQ(w.find("tendon"), std::string::npos) << w;
+  EXPECT_TRUE(has_warning(eldyn::load_mjcf(panda, cut("", {"left_finger"})),
+                          panda + ": 1 tendon(s) not modelled by eldyn; ignored"));
   // the hand, welded to link7, rides on joint7
   EXPECT_NEAR(arm.body(6).inertia.mass, 0.735522 + 0.73, 1e-15);
   MuJoCo mj = MuJoCo::from_text(by_hand(panda, {}, {"tendon", "equality", "actuator", "keyframe"},
@@ -241,6 +245,45 @@ TEST(MjcfFreeJoints, AFreeBodyBesideTheRobotNamesTheTipsThatLeaveItOut) {
   EXPECT_EQ(m.warnings()[0],
             "scene.xml: the tips drop the sub-tree below joint 'joint3' (body "
             "'cube', 0.064 kg)");
+}
+
+TEST(MjcfFreeJoints, BesideAFloatingRobotTheTipsLeaveOutItsBaseAndTheRootIsTheOtherWay) {
+  // honi_robot's scene: a fixed arm, a mobile base on a free joint, loose items; the tips named
+  // are the fixed arm's only (tips below the free base would not be below the world's root)
+  const std::string scene = R"(<mujoco><worldbody>
+    <body name="item" pos="1 0 0"><freejoint/><geom type="box" size="0.02 0.02 0.02"/></body>
+    <body name="arm"><joint name="j1"/><geom size="0.1" mass="1" pos="0.2 0 0"/>
+      <body name="hand" pos="0.4 0 0"><joint name="j2"/><geom size="0.1" mass="1"/></body></body>
+    <body name="base" pos="0 2 0.2"><freejoint/><geom size="0.1" mass="5"/>
+      <body name="wheel" pos="0.2 0 0"><joint name="w"/><geom size="0.1" mass="1"/></body></body>
+  </worldbody></mujoco>)";
+  MjcfOptions cli;
+  cli.build.vocabulary = eldyn::Vocabulary::command_line;
+  EXPECT_EQ(error_of([&] { eldyn::load_mjcf_string(scene, cli, "scene.xml"); }),
+            "scene.xml: joint 0 (unnamed) of body 'item' is a free joint (a free-flying body "
+            "beside the robot): eldyn models fixed-base robots; to leave it out, keep the robot "
+            "from its root to its tips (--tip hand); or load the free-flying robot with its base "
+            "'base' fixed (--root base)");
+  cli.tips = {"hand"};
+  EXPECT_EQ(eldyn::load_mjcf_string(scene, cli, "scene.xml").joint_names(),
+            (std::vector<std::string>{"j1", "j2"}));
+  cli.tips.clear();
+  cli.root = "base";
+  EXPECT_EQ(eldyn::load_mjcf_string(scene, cli, "scene.xml").joint_names(),
+            (std::vector<std::string>{"w"}));
+}
+
+TEST(MjcfFreeJoints, ARigidBodyAloneIsNotSentToARoot) {
+  // bitcraze_crazyflie_2, skydio_x2: a drone, one free body without joints
+  const std::string drone = R"(<mujoco><worldbody>
+    <body name="x2" pos="0 0 0.3"><freejoint/><geom size="0.1" mass="1"/></body>
+  </worldbody></mujoco>)";
+  MjcfOptions cli;
+  cli.build.vocabulary = eldyn::Vocabulary::command_line;
+  EXPECT_EQ(error_of([&] { eldyn::load_mjcf_string(drone, cli, "x2.xml"); }),
+            "x2.xml: joint 0 (unnamed) of body 'x2' is a free joint (a free-flying body), and no "
+            "body of the file has a hinge or a slide joint: a rigid body, with no joint "
+            "dynamics to compute");
 }
 
 TEST(MjcfFreeJoints, AFreeJointCannotBeLocked) {
