@@ -1,10 +1,10 @@
 // The momentum observer's terms p = M(q) qd and beta = g(q) - C(q, qd)^T qd in one pass over
 // the tree (include/eldyn/recursive/momentum.hpp); a kernel (kernels.hpp). One joint_transforms
-// serves the momentum (momentum.cpp), C^T qd (coriolis.cpp) and gravity (rnea.cpp): gravity as
-// RNEA carries it, the base's upward acceleration, here linear only, and the force that holds
-// each body against it summed over its subtree. Summing instead each subtree's mass and first
-// moment m c and taking g_i = S^T [m c x a_i; m a_i] costs the same (measured: within 1 %, 0.5 %
-// more instructions).
+// serves the momentum (momentum.cpp), C^T qd (coriolis.cpp) and gravity: the base's upward
+// acceleration as RNEA carries it, here linear only, and each subtree's mass m and first moment
+// m c summed up the tree, g_i = S^T [m c x a_i; m a_i] of its z row alone (two products). Summing
+// instead the force I_i [0; a_i] that holds each body, as RNEA does (a force transform per
+// joint), measured 7 more instructions per update on the Panda and 2 % more time.
 #include "../algebra/joint.hpp"
 #include "transforms.hpp"
 
@@ -15,7 +15,11 @@ using namespace packed;
 
 namespace {
 
-// The period's inputs and state at joint i as a V (double, or Vec: joints i..i+3)
+/// Four joints' values in one register: packed::Vec without its alignment attribute, which a
+/// template argument would drop (read and written by memcpy, unaligned)
+typedef double Four __attribute__((vector_size(32)));
+
+// The period's inputs and state at joint i as a V (double, or Four: joints i..i+3)
 template <class V>
 ELDYN_PACKED V at(const double* x, int i) {
   V v;
@@ -27,7 +31,7 @@ ELDYN_PACKED void put(double* x, int i, const V& v) {
   __builtin_memcpy(x + i, &v, sizeof v);
 }
 
-// The end of the period at joint i (V = double) or joints i..i+3 (V = Vec), from the state at
+// The end of the period at joint i (V = double) or joints i..i+3 (V = Four), from the state at
 // its start: the residual r, the integral and b
 template <class V>
 struct End {
@@ -64,8 +68,8 @@ void advance(const ObserverStep& step, int n, const double* p, const double* bet
     for (int i = 0; i < n; ++i) store(s, i, period_end<friction, double>(s, p, beta, i));
     return;
   }
-  const End<Vec> last = period_end<friction, Vec>(s, p, beta, n - 4);
-  for (int i = 0; i < n - 4; i += 4) store(s, i, period_end<friction, Vec>(s, p, beta, i));
+  const End<Four> last = period_end<friction, Four>(s, p, beta, n - 4);
+  for (int i = 0; i < n - 4; i += 4) store(s, i, period_end<friction, Four>(s, p, beta, i));
   store(s, n - 4, last);
 }
 
@@ -92,24 +96,31 @@ void observer_terms(const detail::Tree& t, detail::Workspace& w, const double* g
     joint::add_S_times(t.type[i], qd[i], v);
     w.v[i] = v;
     w.hC[i] = I * v;
-    // a_i = E_i a_p (Xup of a motion without angular part);  f_i = I_i [0; a_i] = [h x a; m a],
-    // the force that holds the body against gravity (its own first)
-    const Vec a = w.a[i].v = rotate(X, parent < 0 ? a0 : w.a[parent].v);
-    w.f[i] = Force{cross(I.h, a), I.m * a};
+    // a_i = E_i a_p (Xup of a motion without angular part);  the subtree's mass m and first
+    // moment h = m c (IC_i's, its rotational inertia unused), the body's own first
+    w.a[i].v = rotate(X, parent < 0 ? a0 : w.a[parent].v);
+    w.IC[i].h = I.h;
+    w.IC[i].m = I.m;
   }
   for (int i = t.n - 1; i >= 0; --i) {
     const Force& h = w.hC[i];
-    const Force& fg = w.f[i];
-    // p_i = S^T hC_i;  beta_i = g_i - (C^T qd)_i = S^T (f_i + v_i x* hC_i), f_i the force that
-    // holds the subtree against gravity
+    const Inertia& sub = w.IC[i];
+    const Vec& a = w.a[i].v;
+    // g_i = S^T [h x a_i; m a_i], the force that holds the subtree against gravity, its z row
+    // alone: (h x a)_z = h_x a_y - h_y a_x (revolute), m a_z (prismatic)
+    const double g =
+        t.type[i] == JointType::revolute ? sub.h[0] * a[1] - sub.h[1] * a[0] : sub.m * a[2];
+    // p_i = S^T hC_i;  beta_i = g_i - (C^T qd)_i = g_i + S^T (v_i x* hC_i)
     p[i] = joint::S_transpose(t.type[i], h);
-    beta[i] = joint::S_transpose(t.type[i], fg + cross(w.v[i], h));
-    // hC_p += Xup_i^T hC_i;  f_p += Xup_i^T f_i
+    beta[i] = g + joint::S_transpose(t.type[i], cross(w.v[i], h));
+    // hC_p += Xup_i^T hC_i;  m_p += m_i, h_p += E_i^T h_i + m_i r_i (the subtree's first moment
+    // about the parent's origin)
     const int parent = t.parent[i];
     if (parent < 0) continue;
     const Transform& X = w.Xup[i];
     w.hC[parent] += apply_transpose(X, h);
-    w.f[parent] += apply_transpose(X, fg);
+    w.IC[parent].h += rotate_back(X, sub.h) + sub.m * X.r;
+    w.IC[parent].m += sub.m;
   }
   // p_i += rotor inertia qd_i
   if (t.has_joint_terms)
