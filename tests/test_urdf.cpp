@@ -495,6 +495,36 @@ TEST(UrdfLenient, ARobotWithoutANameIsNamedAfterTheFile) {
   expect_same_mass_matrix(m, load(kLenientArm));
 }
 
+TEST(UrdfLenient, AJointWithoutTheLimitsUrdfdomRequiresHasNoLimits) {
+  // Drake's pr2_simplified (a prismatic joint without <limit>) and robotiq_tendons (a <limit>
+  // without effort): no limit, as Drake reads them; the dynamics unchanged
+  const eldyn::Model clean = load(kLenientArm);
+  const std::string limit = "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>";
+  for (const char* type : {"revolute", "prismatic"}) {
+    std::string xml = replaced(kLenientArm, limit, "");
+    xml = replaced(xml, "type=\"revolute\"", std::string("type=\"") + type + "\"");
+    const eldyn::Model m = load(xml);
+    expect_contains(warnings_of(m), {"test.urdf: a revolute or prismatic joint without the <limit> "
+                                     "urdfdom requires: joint 'j1' (line 6); read as no limits"});
+    const eldyn::JointLimits& L = m.body(0).limits;
+    EXPECT_FALSE(L.has_position) << type;
+    EXPECT_TRUE(std::isinf(L.lower) && L.lower < 0 && std::isinf(L.upper) && L.upper > 0);
+    EXPECT_TRUE(std::isinf(L.effort) && std::isinf(L.velocity)) << type;
+    if (std::string(type) == "revolute") expect_same_mass_matrix(m, clean);
+  }
+  const eldyn::Model m = load(replaced(kLenientArm, " effort=\"1\"", ""));
+  expect_contains(warnings_of(m), {"test.urdf: a <limit> without the effort or velocity urdfdom "
+                                   "requires: joint 'j1' (line 6); read as no effort or velocity "
+                                   "limit"});
+  const eldyn::JointLimits& L = m.body(0).limits;
+  EXPECT_TRUE(L.has_position);
+  EXPECT_EQ(L.lower, -1);
+  EXPECT_EQ(L.upper, 1);
+  EXPECT_EQ(L.velocity, 1);
+  EXPECT_TRUE(std::isinf(L.effort) && L.effort > 0);
+  expect_same_mass_matrix(m, clean);
+}
+
 TEST(UrdfHoldingXacro, IsRefusedWithTheAdviceToReadItAsXacroWhenItIsNotUrdfAsWritten) {
   // a xacro file named .urdf: urdfdom cannot read ${...} as a number
   const std::string xml =

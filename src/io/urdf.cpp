@@ -14,6 +14,7 @@
 #include <eldyn/io/urdf.hpp>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -347,14 +348,22 @@ JointSpec to_joint(const urdf::ModelInterface& m, const urdf::Joint& j, const Ur
   }
   s.type = j.type == urdf::Joint::PRISMATIC ? JointKind::prismatic : JointKind::revolute;
   // <limit>: position limits for revolute and prismatic, not continuous
+  // (kNoLimit, where mend_strictness completed a limit the file left out: none)
   if (j.limits) {
-    s.limits.has_position = j.type != urdf::Joint::CONTINUOUS;
+    const auto limit = [](double x) {
+      return std::abs(x) == detail::kNoLimit
+                 ? std::copysign(std::numeric_limits<double>::infinity(), x)
+                 : x;
+    };
+    s.limits.has_position =
+        j.type != urdf::Joint::CONTINUOUS &&
+        !(std::isinf(limit(j.limits->lower)) && std::isinf(limit(j.limits->upper)));
     if (s.limits.has_position) {
       s.limits.lower = j.limits->lower;
       s.limits.upper = j.limits->upper;
     }
-    s.limits.velocity = j.limits->velocity;
-    s.limits.effort = j.limits->effort;
+    s.limits.velocity = limit(j.limits->velocity);
+    s.limits.effort = limit(j.limits->effort);
   }
   // <dynamics damping friction>: viscous b, Coulomb +f / -f
   if (j.dynamics) {

@@ -90,6 +90,41 @@ bool flatten_attributes(TiXmlElement* e, Tally& t) {
   return changed;
 }
 
+// a <limit> that urdfdom requires and the file leaves out: a revolute or prismatic joint
+// without one, a <limit> without effort or velocity; completed with kNoLimit (read back as no
+// limit: urdf.cpp)
+bool complete_limits(TiXmlElement* robot, std::vector<std::string>& warnings) {
+  Tally missing, partial;
+  const std::string none = kNoLimitText;
+  for (TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const char* type = j->Attribute("type");
+    if (!type || (std::string(type) != "revolute" && std::string(type) != "prismatic")) continue;
+    const std::string where = "joint '" +
+                              std::string(j->Attribute("name") ? j->Attribute("name") : "?") +
+                              "' (line " + std::to_string(j->Row()) + ")";
+    TiXmlElement* limit = j->FirstChildElement("limit");
+    if (!limit) {
+      TiXmlElement added("limit");
+      for (const char* a : {"lower", "upper", "effort", "velocity"})
+        added.SetAttribute(a, (std::string(a) == "lower" ? "-" : "") + none);
+      j->InsertEndChild(added);
+      missing.add(where);
+      continue;
+    }
+    bool completed = false;
+    for (const char* a : {"effort", "velocity"})
+      if (!limit->Attribute(a)) limit->SetAttribute(a, none), completed = true;
+    if (completed) partial.add(where);
+  }
+  if (missing.count)
+    warnings.push_back("a revolute or prismatic joint without the <limit> urdfdom requires: " +
+                       missing.said() + "; read as no limits");
+  if (partial.count)
+    warnings.push_back("a <limit> without the effort or velocity urdfdom requires: " +
+                       partial.said() + "; read as no effort or velocity limit");
+  return missing.count + partial.count > 0;
+}
+
 }  // namespace
 
 bool mend_strictness(TiXmlElement* robot, const std::string& source,
@@ -97,6 +132,7 @@ bool mend_strictness(TiXmlElement* robot, const std::string& source,
   if (!robot) return false;
   bool changed = name_robot(robot, source, warnings);
   changed = drop_nameless_materials(robot, warnings) || changed;
+  changed = complete_limits(robot, warnings) || changed;
   Tally t;
   if (flatten_attributes(robot, t)) {
     warnings.push_back("a line break or tab inside an attribute value, which urdfdom refuses: " +

@@ -11,11 +11,18 @@ class TiXmlElement;
 
 namespace eldyn::detail {
 
+/// The value mend_strictness gives a limit the file leaves out (the largest double, written
+/// exactly), which the reader takes as no limit (infinite; no position limit when both ends
+/// have it).
+inline constexpr double kNoLimit = 1.7976931348623157e308;
+inline constexpr const char* kNoLimitText = "1.7976931348623157e308";
+
 /// Strictness that protects nothing, mended in `robot` (null: nothing to do): a <robot> without
 /// a name is named after the file `source`; a <material> without a name (in a <visual>, or at
 /// the top level) is removed, as visuals are not read; tabs and line breaks inside an attribute
-/// value become spaces (urdfdom refuses "0 0\n 0.1"). One warning per kind, naming the first
-/// place. Returns whether the XML changed.
+/// value become spaces (urdfdom refuses "0 0\n 0.1"); a revolute or prismatic joint without a
+/// <limit>, or a <limit> without effort or velocity, gets kNoLimit there (no limit, as Drake
+/// reads it). One warning per kind, naming the first place. Returns whether the XML changed.
 bool mend_strictness(TiXmlElement* robot, const std::string& source,
                      std::vector<std::string>& warnings);
 
