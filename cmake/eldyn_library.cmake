@@ -11,7 +11,7 @@
 set(ELDYN_KERNEL_SOURCES
   src/recursive/aba.cpp src/recursive/christoffel.cpp src/recursive/coriolis.cpp
   src/recursive/derivatives.cpp
-  src/recursive/crba.cpp src/recursive/jacobians.cpp src/recursive/minv.cpp
+  src/recursive/crba.cpp src/recursive/dense.cpp src/recursive/jacobians.cpp src/recursive/minv.cpp
   src/recursive/momentum.cpp src/recursive/observer.cpp
   src/recursive/regressor.cpp src/recursive/rnea.cpp src/recursive/table.cpp
   src/recursive/task_space.cpp

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "mimic.hpp"
+#include "recursive/dense.hpp"
 #include "recursive/workspace.hpp"
 
 namespace eldyn {
@@ -98,11 +99,10 @@ void Data::reserve_mass_matrix_derivatives() {
 }
 
 void Data::reserve_mass_matrix_inverse() {
-  const size_t s = static_cast<size_t>(n) * static_cast<size_t>(n);
-  if (work_->F.size() == s) return;
-  check_fits("M^-1 (the articulated-body recursions on n unit torques)", n, 128.0 * n * n);
-  work_->F.resize(s);
-  work_->P.resize(s);
+  const size_t s = kernels::spd_inverse_scratch(static_cast<size_t>(n));
+  if (work_->dense.size() == s) return;
+  check_fits("M^-1 (its Cholesky factor and the factor's inverse)", n, 8.0 * s);
+  work_->dense.resize(s);
 }
 
 void Data::reserve_regressors() {

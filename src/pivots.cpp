@@ -14,12 +14,9 @@ void throw_not_positive_definite(const char* what, const Model& model, int i, do
   throw NumericalError(s.str());
 }
 
-namespace {
-
 // The first pivot of M = L^T D L, tip first, that is not > 0: d_k = A_kk after the joints
 // k+1..n-1 are eliminated, A_ij -= A_ik A_kj / d_k (the error path only: it copies M).
-[[noreturn]] void throw_first_bad_pivot(const char* what, const Model& model,
-                                        const Eigen::MatrixXd& M) {
+void throw_first_bad_pivot(const char* what, const Model& model, const Eigen::MatrixXd& M) {
   Eigen::MatrixXd A = M;
   for (Eigen::Index k = A.rows() - 1; k >= 0; --k) {
     const double d = A(k, k);
@@ -29,8 +26,6 @@ namespace {
   // every pivot > 0 but Cholesky failed: rounding at the edge of definiteness
   throw NumericalError(std::string(what) + ": M(q) is not positive definite at this q");
 }
-
-}  // namespace
 
 void factor_mass_matrix(const char* what, const Model& model, Data& data) {
   data.llt.compute(data.M);

@@ -22,6 +22,11 @@ inline void check_pivots(const char* what, const Model& model, const double* d) 
       throw_not_positive_definite(what, model, i, d[i]);
 }
 
+/// Throws (above) naming the joint of the first pivot of M = L^T D L, tip first, that is not
+/// > 0 (for an M whose Cholesky factorization failed; the error path only: it copies M).
+[[noreturn]] void throw_first_bad_pivot(const char* what, const Model& model,
+                                        const Eigen::MatrixXd& M);
+
 /// data.llt = the Cholesky factor of data.M; when M is not positive definite, throws (above)
 /// naming the joint of the first pivot of M = L^T D L, tip first, that is not > 0.
 void factor_mass_matrix(const char* what, const Model& model, Data& data);

@@ -142,14 +142,26 @@ void forward_dynamics(const Model& model, Data& data, const VectorRef& q, const 
       mimic::recursive::forward_dynamics, Q{q}, Qd{qd}, Checked{"tau", tau}, Wrenches{wrenches});
 }
 
+namespace {
+
+// the error path of M^-1: M again, and the joint of its first pivot that is not > 0
+[[noreturn]] void not_positive_definite(const char* what, const Model& m, Data& d,
+                                        const double* q) {
+  Eigen::MatrixXd M(m.n(), m.n());
+  K().mass_matrix(m.tree(), W(d), q, M.data());
+  detail::throw_first_bad_pivot(what, m, M);
+}
+
+}  // namespace
+
 void mass_matrix_inverse(const Model& model, Data& data, const VectorRef& q) {
-  // M^-1 from ABA's factorization without forming M; coupled joints: mimic.hpp
+  // M^-1 by CRBA and Cholesky; coupled joints: mimic.hpp
   detail::run_or(
       model, data,
       [](const Model& m, Data& d, const auto& q) {
         d.reserve_mass_matrix_inverse();
-        K().mass_matrix_inverse(m.tree(), W(d), q.data(), d.Minv.data());
-        detail::check_pivots("mass matrix inverse", m, W(d).d.data());
+        if (!K().mass_matrix_inverse(m.tree(), W(d), q.data(), d.Minv.data())) [[unlikely]]
+          not_positive_definite("mass matrix inverse", m, d, q.data());
       },
       mimic::recursive::mass_matrix_inverse, Q{q});
 }

@@ -9,11 +9,11 @@
 // so that df_i/dq_k = S_k x* f_i - I_i alpha_k - D_i psi_k and df_i/dqd_k = D_i S_k - 2 I_i psi_k
 // with D_i x = Idot_i x + x x* h_i (Idot_i = dI_i/dt, h_i = I_i v_i). Summed over a subtree,
 // IC, ICdot, hC and the subtree force F (Carpentier & Mansard 2018 find the same terms).
-#include <algorithm>
 #include <cstring>
 #include <eldyn/friction.hpp>
 
 #include "../algebra/joint.hpp"
+#include "dense.hpp"
 #include "transforms.hpp"
 
 namespace eldyn::kernels {
@@ -172,75 +172,6 @@ void add_acceleration_terms(const detail::Tree& t, detail::Workspace& w, const d
   }
 }
 
-// rows [start[r], start[r] + 4) for r < kChunks of one column c = -A b: independent sums, so
-// that the multiply-adds overlap instead of waiting on one another
-template <int kChunks>
-void minus_product_rows(std::size_t n, const double* __restrict A, const double* __restrict b,
-                        double* __restrict c, const std::size_t* start) {
-  Vec acc[kChunks]{};
-  for (std::size_t k = 0; k < n; ++k) {
-    const double* a = A + k * n;
-    for (int r = 0; r < kChunks; ++r) {
-      Vec x;
-      __builtin_memcpy(&x, a + start[r], sizeof x);
-      acc[r] -= x * b[k];
-    }
-  }
-  for (int r = 0; r < kChunks; ++r) __builtin_memcpy(c + start[r], &acc[r], sizeof(Vec));
-}
-
-// C = -A B for n x n column-major A, B: each column by chunks of four rows, the last chunk
-// ending at row n (overlapping its neighbour), up to eight chunks summed together
-void minus_product(std::size_t n, const double* __restrict A, const double* __restrict B,
-                   double* __restrict C) {
-  if (n < 4) {
-    for (std::size_t j = 0; j < n; ++j)
-      for (std::size_t i = 0; i < n; ++i) {
-        double acc = 0;
-        for (std::size_t k = 0; k < n; ++k) acc -= A[k * n + i] * B[k + j * n];
-        C[i + j * n] = acc;
-      }
-    return;
-  }
-  std::size_t start[8];
-  for (std::size_t j = 0; j < n; ++j) {
-    for (std::size_t first = 0; first < n; first += 32) {
-      // the chunks of rows [first, first + 32)
-      int chunks = 0;
-      for (std::size_t i = first; i < std::min(n, first + 32); i += 4)
-        start[chunks++] = std::min(i, n - 4);
-      const double* b = B + j * n;
-      double* c = C + j * n;
-      switch (chunks) {
-        case 1:
-          minus_product_rows<1>(n, A, b, c, start);
-          break;
-        case 2:
-          minus_product_rows<2>(n, A, b, c, start);
-          break;
-        case 3:
-          minus_product_rows<3>(n, A, b, c, start);
-          break;
-        case 4:
-          minus_product_rows<4>(n, A, b, c, start);
-          break;
-        case 5:
-          minus_product_rows<5>(n, A, b, c, start);
-          break;
-        case 6:
-          minus_product_rows<6>(n, A, b, c, start);
-          break;
-        case 7:
-          minus_product_rows<7>(n, A, b, c, start);
-          break;
-        default:
-          minus_product_rows<8>(n, A, b, c, start);
-          break;
-      }
-    }
-  }
-}
-
 }  // namespace
 
 void inverse_dynamics_derivatives(const detail::Tree& t, detail::Workspace& w, const double* g0,
@@ -268,14 +199,15 @@ void inverse_dynamics_derivatives(const detail::Tree& t, detail::Workspace& w, c
   }
 }
 
-void forward_dynamics_derivatives(const detail::Tree& t, detail::Workspace& w, const double* g0,
+bool forward_dynamics_derivatives(const detail::Tree& t, detail::Workspace& w, const double* g0,
                                   const double* q, const double* qd, const double* tau,
-                                  Wrenches wrenches, const double* Minv, double* qdd,
-                                  double* tau_out, double* dtau_dq, double* dtau_dqd, double* M,
-                                  double* dqdd_dq, double* dqdd_dqd) {
+                                  Wrenches wrenches, double* Minv, double* qdd, double* tau_out,
+                                  double* dtau_dq, double* dtau_dqd, double* M, double* dqdd_dq,
+                                  double* dqdd_dqd) {
   const std::size_t n = static_cast<std::size_t>(t.n);
   // the bias b = tau(q, qd, 0) and the derivatives at qdd = 0 (dtau/dqd does not depend on qdd)
   inverse_dynamics_derivatives(t, w, g0, q, qd, nullptr, wrenches, tau_out, dtau_dq, dtau_dqd, M);
+  if (!spd_inverse(n, M, Minv, w.dense.data())) return false;
   // qdd = M^-1 (tau - b)
   for (std::size_t i = 0; i < n; ++i) qdd[i] = 0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -287,6 +219,7 @@ void forward_dynamics_derivatives(const detail::Tree& t, detail::Workspace& w, c
   for (std::size_t i = 0; i < n; ++i) tau_out[i] = tau[i];
   minus_product(n, Minv, dtau_dq, dqdd_dq);
   minus_product(n, Minv, dtau_dqd, dqdd_dqd);
+  return true;
 }
 
 }  // namespace ELDYN_ISA

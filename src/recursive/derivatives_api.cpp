@@ -5,6 +5,7 @@
 #include <eldyn/recursive/mass_matrix_inverse.hpp>
 
 #include "../front_door.hpp"
+#include "../pivots.hpp"
 #include "kernels.hpp"
 
 namespace eldyn::recursive {
@@ -48,16 +49,18 @@ void forward_on_mimic(const Model& model, Data& data, const VectorRef& q, const 
 void forward_dynamics_derivatives(const Model& model, Data& data, const VectorRef& q,
                                   const VectorRef& qd, const VectorRef& tau,
                                   std::span<const ExternalWrench> wrenches) {
-  // M^-1, then the kernel: the derivatives at qdd = 0, qdd = M^-1 (tau - b), the part qdd adds
-  // and the two products; coupled joints: forward_on_mimic
+  // the kernel: the derivatives at qdd = 0 with M, M^-1, qdd = M^-1 (tau - b), the part qdd
+  // adds and the two products; coupled joints: forward_on_mimic
   detail::run_or(
       model, data,
       [](const Model& m, Data& d, const auto& q, const auto& qd, const auto& tau, auto f) {
-        mass_matrix_inverse(m, d, q);
-        kernels::active().forward_dynamics_derivatives(
+        d.reserve_mass_matrix_inverse();
+        const bool positive_definite = kernels::active().forward_dynamics_derivatives(
             m.tree(), detail::workspace(d), m.gravity().data(), q.data(), qd.data(), tau.data(), f,
             d.Minv.data(), d.qdd.data(), d.tau.data(), d.dtau_dq.data(), d.dtau_dqd.data(),
             d.M.data(), d.dqdd_dq.data(), d.dqdd_dqd.data());
+        if (!positive_definite) [[unlikely]]
+          detail::throw_first_bad_pivot("forward dynamics derivatives", m, d.M);
       },
       forward_on_mimic, detail::Q{q}, detail::Qd{qd}, detail::Checked{"tau", tau},
       detail::Wrenches{wrenches});

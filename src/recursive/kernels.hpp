@@ -44,8 +44,8 @@ void observer_advance(const ObserverStep& step, int n, const double* p, const do
 // aba.cpp: qdd = ABA(q, qd, tau + sum J^T F)
 void forward_dynamics(const detail::Tree&, detail::Workspace&, const double* g0, const double* q,
                       const double* qd, const double* tau, Wrenches, double* qdd);
-// minv.cpp: M(q)^-1
-void mass_matrix_inverse(const detail::Tree&, detail::Workspace&, const double* q, double* Minv);
+// minv.cpp: M(q)^-1; false, Minv unset, when M(q) is not positive definite
+bool mass_matrix_inverse(const detail::Tree&, detail::Workspace&, const double* q, double* Minv);
 // coriolis.cpp: C(q, qd);  C(q, qd)^T qd
 void coriolis_matrix(const detail::Tree&, detail::Workspace&, const double* q, const double* qd,
                      double* C);
@@ -73,9 +73,11 @@ void inverse_dynamics_derivatives(const detail::Tree&, detail::Workspace&, const
                                   double* tau, double* dtau_dq, double* dtau_dqd, double* M);
 // ... and of forward dynamics, given M^-1: qdd, tau (= the input), dtau/dq, dtau/dqd and M at
 // that qdd, dqdd/dq, dqdd/dqd
-void forward_dynamics_derivatives(const detail::Tree&, detail::Workspace&, const double* g0,
+// derivatives.cpp, forward: M^-1 too (dense.hpp, from the M of the first pass); false, after M,
+// when M is not positive definite
+bool forward_dynamics_derivatives(const detail::Tree&, detail::Workspace&, const double* g0,
                                   const double* q, const double* qd, const double* tau, Wrenches,
-                                  const double* Minv, double* qdd, double* tau_out, double* dtau_dq,
+                                  double* Minv, double* qdd, double* tau_out, double* dtau_dq,
                                   double* dtau_dqd, double* M, double* dqdd_dq, double* dqdd_dqd);
 
 // task_space.cpp: J M^-1 J^T (6 x 6, rows [v; w], root axes) of the point `offset` (body frame)
@@ -88,19 +90,20 @@ void task_space_inertia_inverse(const detail::Tree&, detail::Workspace&, const d
 // Every kernel, once: the table's members and its initializer (table.cpp) are both made from
 // this list, so an entry cannot name another kernel than its member (a new kernel: its
 // declaration above and its name here).
-#define ELDYN_KERNEL_LIST(X)                                                                 \
-  X(inverse_dynamics)                                                                        \
-  X(gravity)                                                                                 \
-  X(coriolis_forces)                                                                         \
-  X(bias_forces)                                                                             \
-  X(mass_matrix)                                                                             \
-  X(observer_terms)                                                                          \
-  X(observer_advance)                                                                        \
-  X(generalized_momentum)                                                                    \
-  X(forward_dynamics) X(mass_matrix_inverse) X(coriolis_matrix) X(coriolis_transpose_forces) \
-      X(christoffel) X(jacobians) X(inverse_dynamics_regressor) X(slotine_li_regressor)      \
-          X(momentum_regressor) X(energy_regressor) X(inverse_dynamics_derivatives)          \
-              X(forward_dynamics_derivatives) X(task_space_inertia_inverse)
+#define ELDYN_KERNEL_LIST(X)                                                                   \
+  X(inverse_dynamics)                                                                          \
+  X(gravity)                                                                                   \
+  X(coriolis_forces)                                                                           \
+  X(bias_forces)                                                                               \
+  X(mass_matrix)                                                                               \
+  X(observer_terms)                                                                            \
+  X(observer_advance)                                                                          \
+  X(generalized_momentum)                                                                      \
+  X(forward_dynamics)                                                                          \
+  X(mass_matrix_inverse) X(coriolis_matrix) X(coriolis_transpose_forces) X(christoffel)        \
+      X(jacobians) X(inverse_dynamics_regressor) X(slotine_li_regressor) X(momentum_regressor) \
+          X(energy_regressor) X(inverse_dynamics_derivatives) X(forward_dynamics_derivatives)  \
+              X(task_space_inertia_inverse)
 
 /// One variant's kernels, a member per kernel of the same name.
 struct Table {

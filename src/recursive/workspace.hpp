@@ -53,6 +53,9 @@ struct Workspace {
   std::vector<packed::Force> F;
   /// M^-1: accelerations of body i per unit torque at joint j, P[i n + j] (n x n)
   std::vector<packed::Motion> P;
+  /// M^-1 from M (dense.hpp): the Cholesky factor L and U = L^-T, each padded(n) x padded(n)
+  /// (empty until Data::reserve_mass_matrix_inverse)
+  std::vector<double> dense;
 
   /// Christoffel symbols, per ancestor m of one body d: T_m = S_m x S_d, G_m = IC_d S_m,
   /// P_m = S_m x* IC_d S_d, and the ancestors themselves, root first (n each)

@@ -1,0 +1,36 @@
+// Dense linear algebra on the n x n matrices of the recursive kernels (private to the library):
+// the inverse of a symmetric positive definite M and the product -A B, column-major, vectorised
+// along the columns in 4- or 8-lane vectors (dense.cpp, compiled per kernel
+// variant like every kernel).
+#pragma once
+
+#include <cstddef>
+
+#include "../algebra/isa.hpp"
+
+namespace eldyn::kernels {
+inline namespace ELDYN_ISA {
+
+/// The leading dimension of the scratch factors: n rounded up to a multiple of 8 (the widest
+/// vector's lanes).
+constexpr std::size_t padded(std::size_t n) {
+  return (n + 7) & ~std::size_t{7};
+}
+
+/// The scratch spd_inverse needs: two padded(n) x padded(n) matrices.
+constexpr std::size_t spd_inverse_scratch(std::size_t n) {
+  return 2 * padded(n) * padded(n);
+}
+
+/// Minv = M^-1 for a symmetric positive definite n x n M (both triangles; Minv may be M):
+/// M = L L^T (Cholesky, left-looking), U = L^-T, Minv = U U^T, the upper triangle by columns
+/// and the lower one mirrored, so that Minv is exactly symmetric. About n^3 / 2 multiply-adds.
+/// scratch holds spd_inverse_scratch(n) doubles. Returns false, Minv unset, when a pivot of the
+/// factorization is not > 0 (M not positive definite, or not finite).
+bool spd_inverse(std::size_t n, const double* M, double* Minv, double* scratch);
+
+/// C = -A B for n x n A, B (C distinct from both).
+void minus_product(std::size_t n, const double* A, const double* B, double* C);
+
+}  // namespace ELDYN_ISA
+}  // namespace eldyn::kernels
