@@ -99,10 +99,18 @@ void Data::reserve_mass_matrix_derivatives() {
 }
 
 void Data::reserve_mass_matrix_inverse() {
+  // the dense inverse's factors (forward_dynamics_derivatives inverts densely at any n); beyond
+  // kDenseJoints, M^-1's articulated-body recursions' forces and accelerations per unit torque
   const size_t s = kernels::spd_inverse_scratch(static_cast<size_t>(n));
-  if (work_->dense.size() == s) return;
-  check_fits("M^-1 (its Cholesky factor and the factor's inverse)", n, 8.0 * s);
+  const size_t pairs = static_cast<size_t>(n) * static_cast<size_t>(n);
+  const bool recursions = static_cast<size_t>(n) > kernels::kDenseJoints;
+  if (work_->dense.size() == s && (!recursions || work_->F.size() == pairs)) return;
+  check_fits("M^-1 (its factors, or the articulated-body recursions on n unit torques)", n,
+             8.0 * s + (recursions ? 128.0 * n * n : 0.0));
   work_->dense.resize(s);
+  if (!recursions) return;
+  work_->F.resize(pairs);
+  work_->P.resize(pairs);
 }
 
 void Data::reserve_regressors() {

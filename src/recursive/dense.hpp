@@ -17,14 +17,19 @@ constexpr std::size_t padded(std::size_t n) {
   return (n + 7) & ~std::size_t{7};
 }
 
-/// The scratch spd_inverse needs: two padded(n) x padded(n) matrices.
+/// The largest model whose M^-1 kernel (minv.cpp) inverts M densely rather than by the
+/// articulated-body recursions on unit torques, O(n^2), which are faster beyond.
+inline constexpr std::size_t kDenseJoints = 96;
+
+/// The scratch spd_inverse needs: three padded(n) x padded(n) matrices and padded(n) pivots.
 constexpr std::size_t spd_inverse_scratch(std::size_t n) {
-  return 2 * padded(n) * padded(n);
+  return (3 * padded(n) + 1) * padded(n);
 }
 
 /// Minv = M^-1 for a symmetric positive definite n x n M (both triangles; Minv may be M):
-/// M = L L^T (Cholesky, left-looking), U = L^-T, Minv = U U^T, the upper triangle by columns
-/// and the lower one mirrored, so that Minv is exactly symmetric. About n^3 / 2 multiply-adds.
+/// M = Lu D Lu^T (Lu unit lower, left-looking), U = Lu^-T, Minv = U D^-1 U^T, the upper
+/// triangle by columns and the lower one mirrored, so that Minv is exactly symmetric. About
+/// n^3 / 2 multiply-adds.
 /// scratch holds spd_inverse_scratch(n) doubles. Returns false, Minv unset, when a pivot of the
 /// factorization is not > 0 (M not positive definite, or not finite).
 bool spd_inverse(std::size_t n, const double* M, double* Minv, double* scratch);

@@ -48,13 +48,13 @@ struct Workspace {
   std::vector<packed::Inertia> ICdot;  ///< composite inertia rates dIC_i/dt, root frame (n)
   std::vector<packed::Force> hC;       ///< subtree momenta sum I_k v_k (C: root; C^T qd: aligned)
 
-  /// M^-1: articulated forces of body i per unit torque at joint j, F[i n + j] (n x n; empty
-  /// until Data::reserve_mass_matrix_inverse)
+  /// M^-1 beyond kDenseJoints (minv.cpp): articulated forces of body i per unit torque at joint
+  /// j, F[i n + j] (n x n; empty until Data::reserve_mass_matrix_inverse)
   std::vector<packed::Force> F;
   /// M^-1: accelerations of body i per unit torque at joint j, P[i n + j] (n x n)
   std::vector<packed::Motion> P;
-  /// M^-1 from M (dense.hpp): the Cholesky factor L and U = L^-T, each padded(n) x padded(n)
-  /// (empty until Data::reserve_mass_matrix_inverse)
+  /// M^-1 from M (dense.hpp): the factors Lu D, Lu and Lu^-T, padded(n) x padded(n) each, and
+  /// the pivots (spd_inverse_scratch(n); empty until Data::reserve_mass_matrix_inverse)
   std::vector<double> dense;
 
   /// Christoffel symbols, per ancestor m of one body d: T_m = S_m x S_d, G_m = IC_d S_m,
