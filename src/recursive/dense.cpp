@@ -97,11 +97,11 @@ ELDYN_DENSE void with_chunks(std::size_t R, F&& f) {
 // their loads
 constexpr std::size_t kColumns = kRegisters >= 32 ? 4 : kRegisters >= 16 ? 2 : 1;
 
-// c[r] -= sum_{k<j} A[row0 + L r .. row0 + L (r + 1), k] s[k P], r < R (A P x P): even and odd
-// k in two sums when 2 R registers leave room for the loads (half the chain of dependent
-// additions)
+// c[r] -= sum_{k<j} A[row0 + L r .. row0 + L (r + 1), k] s[k ld], r < R (A with leading
+// dimension ld): even and odd k in two sums when 2 R registers leave room for the loads (half
+// the chain of dependent additions)
 template <int L, int R, class V>
-ELDYN_DENSE void subtract_columns(const double* A, std::size_t P, std::size_t row0, std::size_t j,
+ELDYN_DENSE void subtract_columns(const double* A, std::size_t ld, std::size_t row0, std::size_t j,
                                   const double* s, V* c) {
   constexpr int kSums = 2 * R + 4 <= kRegisters ? 2 : 1;
   V sum[kSums][R]{};
@@ -109,49 +109,48 @@ ELDYN_DENSE void subtract_columns(const double* A, std::size_t P, std::size_t ro
   std::size_t k = 0;
   for (; k + kSums <= j; k += kSums)
     for (int u = 0; u < kSums; ++u) {
-      const double* a = A + (k + u) * P + row0;
-      const double b = s[(k + u) * P];
+      const double* a = A + (k + u) * ld + row0;
+      const double b = s[(k + u) * ld];
       for (int r = 0; r < R; ++r) sum[u][r] -= load<L>(a + L * r) * b;
     }
   for (; k < j; ++k)
-    for (int r = 0; r < R; ++r) sum[0][r] -= load<L>(A + k * P + row0 + L * r) * s[k * P];
+    for (int r = 0; r < R; ++r) sum[0][r] -= load<L>(A + k * ld + row0 + L * r) * s[k * ld];
   for (int r = 0; r < R; ++r) c[r] = kSums == 2 ? sum[0][r] + sum[kSums - 1][r] : sum[0][r];
 }
 
 // M = Lu D Lu^T, Lu unit lower: F[:, j] = Lu[:, j] d_j = M[j:, j] - sum_{k<j} F[j:, k] Lu[j, k]
 // and d_j its diagonal entry (no square root on the chain from one pivot to the next), then
-// Lu[:, j] = F[:, j] / d_j. F and Lu are P x P, P = padded(n): M's lower triangle, the other
-// triangle and the padding zero (the padding's pivots 1, for inverse_transpose's groups). False
-// when a d_j is not > 0.
+// Lu[:, j] = F[:, j] / d_j. Column j is computed from its diagonal row down, so that d_j is lane
+// 0 of the first register: F and Lu have P = padded(n) columns of Q = factor_rows(n) rows, the
+// rows from n on zero, and the identity's columns on the padding (pivots 1 that no real column
+// reads, for inverse_transpose's groups); their upper triangles are never read. False when a
+// d_j is not > 0.
 template <int L>
 bool factor(std::size_t n, const double* M, double* F, double* Lu, double* d_inv) {
   using V = typename Lanes<L>::type;
-  const std::size_t P = padded(n);
-  for (std::size_t j = 0; j < P; ++j) {
-    for (std::size_t i = 0; i < P; ++i)
-      F[i + j * P] = i >= j && i < n && j < n ? M[i + j * n] : 0.0;
-    // Lu's rows that the columns below do not write
-    const std::size_t written = j < n ? j & ~std::size_t{L - 1} : P;
-    for (std::size_t i = 0; i < written; ++i) Lu[i + j * P] = 0.0;
-  }
+  const std::size_t P = padded(n), Q = factor_rows(n);
+  for (std::size_t j = 0; j < P; ++j)
+    for (std::size_t i = j; i < Q; ++i) {
+      F[i + j * Q] = j < n ? (i < n ? M[i + j * n] : 0.0) : (i == j ? 1.0 : 0.0);
+      if (j >= n) Lu[i + j * Q] = 0.0;
+    }
   for (std::size_t j = n; j < P; ++j) d_inv[j] = 1.0;
   for (std::size_t j = 0; j < n; ++j) {
-    double* Fj = F + j * P;
-    const std::size_t j0 = j & ~std::size_t{L - 1};
-    for (std::size_t row0 = j0; row0 < P; row0 += 8 * L)
-      with_chunks(std::min<std::size_t>(8, (P - row0) / L), [&]<int R>() ELDYN_DENSE_LAMBDA {
-        V c[R];
-        for (int r = 0; r < R; ++r) c[r] = load<L>(Fj + row0 + L * r);
-        subtract_columns<L, R>(F, P, row0, j, Lu + j, c);
-        for (int r = 0; r < R; ++r) store(Fj + row0 + L * r, c[r]);
-      });
-    // the rows above the diagonal that the first chunk covered stay zero
-    for (std::size_t i = j0; i < j; ++i) Fj[i] = 0;
-    const double d = Fj[j];
+    double* Fj = F + j * Q;
+    double d = 0;
+    for (std::size_t row0 = j; row0 < P; row0 += 8 * L)
+      with_chunks(std::min<std::size_t>(8, (P - row0 + L - 1) / L),
+                  [&]<int R>() ELDYN_DENSE_LAMBDA {
+                    V c[R];
+                    for (int r = 0; r < R; ++r) c[r] = load<L>(Fj + row0 + L * r);
+                    subtract_columns<L, R>(F, Q, row0, j, Lu + j, c);
+                    for (int r = 0; r < R; ++r) store(Fj + row0 + L * r, c[r]);
+                    if (row0 == j) d = c[0][0];
+                  });
     if (!(d > 0)) [[unlikely]]
       return false;
     d_inv[j] = 1.0 / d;
-    for (std::size_t i = j0; i < P; i += L) store(Lu + j * P + i, load<L>(Fj + i) * d_inv[j]);
+    for (std::size_t i = j; i < P; i += L) store(Lu + j * Q + i, load<L>(Fj + i) * d_inv[j]);
   }
   return true;
 }
@@ -161,8 +160,9 @@ bool factor(std::size_t n, const double* M, double* F, double* Lu, double* d_inv
 // group (one load of U[:, m] for all its columns), then the group's own triangle; Us = U D^-1
 // too, for the product
 template <int L, int R>
-ELDYN_DENSE void inverse_transpose_block(std::size_t P, const double* Lu, const double* d_inv,
-                                         std::size_t row0, std::size_t k, double* U, double* Us) {
+ELDYN_DENSE void inverse_transpose_block(std::size_t P, std::size_t Q, const double* Lu,
+                                         const double* d_inv, std::size_t row0, std::size_t k,
+                                         double* U, double* Us) {
   using V = typename Lanes<L>::type;
   constexpr std::size_t G = kColumns;
   V c[G][R];
@@ -173,13 +173,13 @@ ELDYN_DENSE void inverse_transpose_block(std::size_t P, const double* Lu, const 
     V a[R];
     for (int r = 0; r < R; ++r) a[r] = load<L>(U + m * P + row0 + L * r);
     for (std::size_t g = 0; g < G; ++g) {
-      const double b = Lu[k + g + m * P];
+      const double b = Lu[k + g + m * Q];
       for (int r = 0; r < R; ++r) c[g][r] -= a[r] * b;
     }
   }
   for (std::size_t g = 1; g < G; ++g)
     for (std::size_t h = 0; h < g; ++h) {
-      const double b = Lu[k + g + (k + h) * P];
+      const double b = Lu[k + g + (k + h) * Q];
       for (int r = 0; r < R; ++r) c[g][r] -= c[h][r] * b;
     }
   for (std::size_t g = 0; g < G; ++g)
@@ -195,12 +195,12 @@ ELDYN_DENSE void inverse_transpose_block(std::size_t P, const double* Lu, const 
 template <int L>
 void inverse_transpose(std::size_t n, const double* Lu, const double* d_inv, double* U,
                        double* Us) {
-  const std::size_t P = padded(n);
+  const std::size_t P = padded(n), Q = factor_rows(n);
   for (std::size_t k = 0; k < P; k += kColumns) {
     const std::size_t end = ((k + kColumns - 1) & ~std::size_t{L - 1}) + L;
     for (std::size_t row0 = 0; row0 < end; row0 += 4 * L)
       with_chunks(std::min<std::size_t>(4, (end - row0) / L), [&]<int R>() ELDYN_DENSE_LAMBDA {
-        if constexpr (R <= 4) inverse_transpose_block<L, R>(P, Lu, d_inv, row0, k, U, Us);
+        if constexpr (R <= 4) inverse_transpose_block<L, R>(P, Q, Lu, d_inv, row0, k, U, Us);
       });
     for (std::size_t g = k; g < k + kColumns; ++g)
       for (std::size_t i = end; i < P; ++i) U[i + g * P] = Us[i + g * P] = 0;
@@ -397,8 +397,8 @@ bool spd_inverse(std::size_t n, const double* M, double* Minv, double* scratch) 
   }
   const std::size_t P = padded(n);
   double* F = scratch;  // F = Lu D, then Us = U D^-1 over it
-  double* Lu = F + P * P;
-  double* U = Lu + P * P;
+  double* Lu = F + factor_rows(n) * P;
+  double* U = Lu + factor_rows(n) * P;
   double* d_inv = U + P * P;
   if (!factor<kWidest>(n, M, F, Lu, d_inv)) return false;
   inverse_transpose<kWidest>(n, Lu, d_inv, U, F);

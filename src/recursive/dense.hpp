@@ -21,9 +21,16 @@ constexpr std::size_t padded(std::size_t n) {
 /// articulated-body recursions on unit torques, O(n^2), which are faster beyond.
 inline constexpr std::size_t kDenseJoints = 96;
 
-/// The scratch spd_inverse needs: three padded(n) x padded(n) matrices and padded(n) pivots.
+/// The rows of the factors' columns: padded(n) and one more vector's, so that a column computed
+/// from its diagonal row down stays in its own column.
+constexpr std::size_t factor_rows(std::size_t n) {
+  return padded(n) + 8;
+}
+
+/// The scratch spd_inverse needs: two factor_rows(n) x padded(n) factors, padded(n) x
+/// padded(n) for U = Lu^-T, and padded(n) pivots.
 constexpr std::size_t spd_inverse_scratch(std::size_t n) {
-  return (3 * padded(n) + 1) * padded(n);
+  return (2 * factor_rows(n) + padded(n) + 1) * padded(n);
 }
 
 /// Minv = M^-1 for a symmetric positive definite n x n M (both triangles; Minv may be M):
