@@ -30,7 +30,7 @@ void mass_matrix(const detail::Tree& t, detail::Workspace& w, const double* q, d
     H(i, i) = joint::S_transpose(t.type[i], F) + t.rotor_inertia[i];
     // H_ij = H_ji = S0_j . F0 for the ancestors j, F0 = 0X_i^* F
     const Force F0 = apply_transpose(w.X0[i], F);
-    for (int j = p; j >= 0; j = t.parent[j]) H(i, j) = H(j, i) = dot(w.S0[j], F0);
+    for_each_ancestor(t, p, [&](int j) { H(i, j) = H(j, i) = dot(w.S0[j], F0); });
   }
   // entries of joints on different branches are zero: H_ij for i after j's subtree
   for (int j = 0; j < n; ++j)

@@ -19,5 +19,18 @@ void root_transforms(const detail::Tree& t, detail::Workspace& w);
 /// @pre joint_transforms; sets w.X0.
 void external_body_forces(const detail::Tree& t, detail::Workspace& w, Wrenches wrenches);
 
+/// f(k) for k = first, then each ancestor of it up to the root. On a single chain the ancestors
+/// are counted down: a walk up t.parent makes every step wait for the load of the step before,
+/// a chain of load latencies as long as the O(n^2) loop it drives.
+template <class F>
+inline __attribute__((always_inline)) void for_each_ancestor(const detail::Tree& t, int first,
+                                                             F&& f) {
+  if (t.single_chain) {
+    for (int k = first; k >= 0; --k) f(k);
+  } else {
+    for (int k = first; k >= 0; k = t.parent[k]) f(k);
+  }
+}
+
 }  // namespace ELDYN_ISA
 }  // namespace eldyn::kernels
