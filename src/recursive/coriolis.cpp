@@ -47,10 +47,10 @@ void coriolis_matrix(const detail::Tree& t, detail::Workspace& w, const double* 
     const Force F3 = A - B;
     // C_jj = S_j^T F1;  i = ancestors of j:  C_ij = S_i^T F1,  C_ji = Sdot_i^T F2 + S_i^T F3
     Cij(j, j) = dot(Sj, F1);
-    for_each_ancestor(t, t.parent[j], [&](int i) {
+    for (int i = t.parent[j]; i >= 0; i = t.parent[i]) {
       Cij(i, j) = dot(w.S0[i], F1);
       Cij(j, i) = dot(w.Sdot0[i], F2) + dot(w.S0[i], F3);
-    });
+    }
     // IC_p += IC_j;  dIC_p/dt += dIC_j/dt;  hC_p += hC_j
     const int p = t.parent[j];
     if (p < 0) continue;

@@ -99,7 +99,7 @@ void subtree_entries(const detail::Tree& t, detail::Workspace& w, int j, double*
   const Force wj = ICdot * Sj - cross(Sj, hC);
   Vec e{};
   if constexpr (kWrenches) e = wrench_form(w.wrench_sums[j], Sj);
-  for_each_ancestor(t, j, [&](int k) {
+  for (int k = j; k >= 0; k = t.parent[k]) {
     // k an ancestor of j or j: dtau_j/dq_k = -(u . alpha_k + wj . psi_k) [+ e . S_k,w],
     // dtau_j/dqd_k = wj . S_k - 2 u . psi_k, M_jk = u . S_k
     const Motion& Sk = w.S0[k];
@@ -108,18 +108,19 @@ void subtree_entries(const detail::Tree& t, detail::Workspace& w, int j, double*
     at(dq, j, k) = dtau;
     at(dqd, j, k) = dot(Sk, wj) - 2 * dot(w.psi0[k], u);
     at(M, j, k) = at(M, k, j) = dot(Sk, u);
-  });
+  }
+
   // G = S_j x* F - IC alpha_j - D psi_j [+ E(S_j,w)],  H = D S_j - 2 IC psi_j,  D x = ICdot x + x
   // x* hC
   const Motion& psi = w.psi0[j];
   Force G = cross(Sj, w.F0[j]) - IC * w.alpha0[j] - ICdot * psi - cross(psi, hC);
   if constexpr (kWrenches) G += turned_wrenches(w.wrench_sums[j], Sj.w);
   const Force H = ICdot * Sj + cross(Sj, hC) - (IC * psi) * 2.0;
-  for_each_ancestor(t, t.parent[j], [&](int k) {
+  for (int k = t.parent[j]; k >= 0; k = t.parent[k]) {
     // k a strict ancestor of j: dtau_k/dq_j = S_k . G, dtau_k/dqd_j = S_k . H
     at(dq, k, j) = dot(w.S0[k], G);
     at(dqd, k, j) = dot(w.S0[k], H);
-  });
+  }
 }
 
 // Leaves to root: the subtree sums and the entries of each joint, tau_j = S_j . F_j

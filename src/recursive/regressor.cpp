@@ -97,7 +97,7 @@ void project_on_axes(const detail::Tree& t, detail::Workspace& w, double* __rest
     for (int k = 0; k < 6; ++k)
       for (int c = 0; c < 3; ++c) A[k][c] = lanes(w.A[i], k, c);
     const Transform X = w.XB0[i];
-    for_each_ancestor(t, i, [&](int j) {
+    for (int j = i; j >= 0; j = t.parent[j]) {
       // s = BX0_i S0_j, row = s^T A_i
       const Motion s = apply(X, w.S0[j]);
       Vec r[3];
@@ -106,7 +106,7 @@ void project_on_axes(const detail::Tree& t, detail::Workspace& w, double* __rest
                broadcast<2>(s.w) * A[2][c] + broadcast<0>(s.v) * A[3][c] +
                broadcast<1>(s.v) * A[4][c] + broadcast<2>(s.v) * A[5][c];
       for (int p = 0; p < 10; ++p) col[static_cast<std::size_t>(p) * n + j] = r[p / 4][p % 4];
-    });
+    }
   }
 }
 
