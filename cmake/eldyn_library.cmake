@@ -4,6 +4,7 @@
 #   x86-64      -march=x86-64      every x86-64 CPU
 #   x86-64-v3   -march=x86-64-v3   AVX2, FMA, BMI2 (Haswell, Zen and later)
 #   x86-64-v4   -march=x86-64-v4   AVX-512 F/BW/CD/DQ/VL (Skylake-X, Zen 4 and later)
+#   armv8-a     -march=armv8-a     every 64-bit ARM CPU (aarch64; Advanced SIMD, i.e. NEON)
 #   native      -march=native      this machine only
 #   generic     no -march flag     any other processor
 # The kernel objects of each variant are target NAME_kernels_<tag>.
@@ -18,10 +19,13 @@ set(ELDYN_KERNEL_SOURCES
   src/recursive/transforms.cpp
   src/math/sincos.cpp)
 
-# The variants this processor can have: x86-64 gets the three levels, others one generic build.
+# The variants this processor can have: x86-64 gets the three levels, aarch64 one armv8-a build
+# (the portable kernels, whose GCC vector extensions lower to NEON), others one generic build.
 function(eldyn_default_variants out)
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
     set(${out} x86-64 x86-64-v3 x86-64-v4 PARENT_SCOPE)
+  elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+    set(${out} armv8-a PARENT_SCOPE)
   else()
     set(${out} generic PARENT_SCOPE)
   endif()
@@ -31,7 +35,7 @@ endfunction()
 function(eldyn_variant_traits variant tag flags runs)
   string(REPLACE "-" "_" t "${variant}")
   set(${tag} ${t} PARENT_SCOPE)
-  if(variant MATCHES "^x86-64")
+  if(variant MATCHES "^(x86-64|armv8)")
     set(${flags} -march=${variant} PARENT_SCOPE)
   elseif(variant STREQUAL "native")
     set(${flags} -march=native PARENT_SCOPE)
@@ -48,6 +52,7 @@ function(eldyn_variant_traits variant tag flags runs)
   elseif(variant STREQUAL "x86-64-v2")
     set(${runs} "__builtin_cpu_supports(\"sse4.2\") && __builtin_cpu_supports(\"popcnt\")" PARENT_SCOPE)
   else()
+    # x86-64, armv8-a (every aarch64 CPU), native (the build machine), generic: always runs
     set(${runs} 1 PARENT_SCOPE)
   endif()
 endfunction()

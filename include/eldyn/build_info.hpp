@@ -1,6 +1,6 @@
 // Which kernel variant runs. The recursive algorithms are compiled once per instruction set
-// (by default x86-64, x86-64-v3 with AVX2 and FMA, x86-64-v4 with AVX-512) and the best one this
-// CPU runs is chosen when first used; the environment variable ELDYN_ISA names another one
+// (by default x86-64, x86-64-v3 with AVX2 and FMA, x86-64-v4 with AVX-512 on x86-64; one
+// armv8-a variant on 64-bit ARM) and the best one this CPU runs is chosen when first used; the environment variable ELDYN_ISA names another one
 // (for example ELDYN_ISA=x86-64 to run the plain variant on an AVX-512 machine).
 #pragma once
 
@@ -10,7 +10,8 @@
 
 namespace eldyn {
 
-/// The kernel variant this process runs: "x86-64", "x86-64-v3", "x86-64-v4" or "native".
+/// The kernel variant this process runs: "x86-64", "x86-64-v3", "x86-64-v4", "armv8-a" (64-bit
+/// ARM), "native" or "generic".
 ELDYN_API const char* kernel_variant();
 
 /// Every kernel variant compiled into the library, plainest first.

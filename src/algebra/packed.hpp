@@ -1,8 +1,8 @@
 // Packed spatial algebra, the production algebra of the recursive algorithms (private to the
 // library): the quantities of spatial.hpp, each 3-vector held in one 4-lane SIMD register
 // [x, y, z, 0] (GCC/Clang vector extensions: AVX on x86-64-v3 and later, two SSE2 halves on
-// plain x86-64). A 3x3 product is then three broadcasts and three multiply-adds, a cross product
-// three shuffles and two multiplies, instead of nine and six scalar operations with their loads.
+// plain x86-64 and on aarch64, NEON there). A 3x3 product: three broadcasts and multiply-adds, a
+// cross product three shuffles and two multiplies, not nine and six scalar operations and loads.
 //
 // The types are plain data, laid out alike whatever the instruction set (a 32-byte vector is
 // 32-byte aligned everywhere), so a Model stores them once for every kernel variant. The

@@ -20,7 +20,7 @@ constexpr int kRegisters = 32, kWidest = 8;
 #elif defined(__AVX__)
 constexpr int kRegisters = 16, kWidest = 4;
 #else
-constexpr int kRegisters = 8, kWidest = 4;  // a 4-lane vector is two SSE2 registers
+constexpr int kRegisters = 8, kWidest = 4;  // a 4-lane vector is two SSE2 (or NEON) registers
 #endif
 
 // L doubles in one vector

@@ -26,7 +26,11 @@ struct Variant {
 };
 
 const Table& choose() {
+#if defined(__x86_64__) || defined(__i386__)
+  // the CPU model for __builtin_cpu_supports in the x86 variants' `runs` expressions; other
+  // processors' variants (armv8-a, generic) run everywhere and ask nothing of the CPU
   __builtin_cpu_init();
+#endif
 #define ELDYN_VARIANT_ENTRY(tag, name, runs) Variant{&tag::table, static_cast<bool>(runs)},
   const Variant variants[] = {ELDYN_KERNEL_VARIANTS(ELDYN_VARIANT_ENTRY)};
   const Variant* best = &variants[0];
