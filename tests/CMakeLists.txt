@@ -2,6 +2,26 @@ find_package(GTest REQUIRED)
 find_package(nlohmann_json REQUIRED)
 include(GoogleTest)
 
+# The built programs the tests run as processes (std::system, whose /bin/sh is the host's): the
+# tool and the iLQR example, or in a cross build a host script that starts each under the
+# emulator (CMAKE_CROSSCOMPILING_EMULATOR, cmake/toolchains/).
+set(ELDYN_TEST_CLI "$<$<TARGET_EXISTS:eldyn_cli>:$<TARGET_FILE:eldyn_cli>>")
+set(ELDYN_TEST_ILQR "$<$<TARGET_EXISTS:eldyn_ilqr>:$<TARGET_FILE:eldyn_ilqr>>")
+if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " ELDYN_TEST_EMULATOR)
+  foreach(program IN ITEMS cli ilqr)
+    if(TARGET eldyn_${program})
+      set(script ${CMAKE_CURRENT_BINARY_DIR}/emulated/eldyn_${program})
+      file(GENERATE OUTPUT ${script}
+           CONTENT "#!/bin/sh\nexec ${ELDYN_TEST_EMULATOR} \"$<TARGET_FILE:eldyn_${program}>\" \"$@\"\n"
+           FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                            WORLD_READ WORLD_EXECUTE)
+      string(TOUPPER ${program} upper)
+      set(ELDYN_TEST_${upper} ${script})
+    endif()
+  endforeach()
+endif()
+
 # every tests/test_*.cpp goes into one executable, linked against the library as a user links
 # it (its public API only); tests that need an oracle library or the library's private headers
 # live in their own executables (below)
@@ -15,8 +35,8 @@ target_compile_options(eldyn_tests PRIVATE -Wall -Wextra -Wno-missing-field-init
 target_compile_definitions(eldyn_tests PRIVATE
   ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   ELDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  ELDYN_CLI="$<$<TARGET_EXISTS:eldyn_cli>:$<TARGET_FILE:eldyn_cli>>"
-  ELDYN_ILQR="$<$<TARGET_EXISTS:eldyn_ilqr>:$<TARGET_FILE:eldyn_ilqr>>")
+  ELDYN_CLI="${ELDYN_TEST_CLI}"
+  ELDYN_ILQR="${ELDYN_TEST_ILQR}")
 # the CLI tests run the built tool, test_example_ilqr.cpp the iLQR example; yaml-cpp reads check
 # values in test_dh.cpp
 if(TARGET eldyn_cli)
@@ -39,8 +59,11 @@ endif()
 include(CheckCXXSourceRuns)
 foreach(v IN LISTS ELDYN_TEST_VARIANTS)
   eldyn_variant_traits(${v} tag flags runs)
-  check_cxx_source_runs("int main() { __builtin_cpu_init(); return (${runs}) ? 0 : 1; }"
-                        ELDYN_CPU_RUNS_${tag})
+  check_cxx_source_runs("int main() {
+    #if defined(__x86_64__) || defined(__i386__)
+    __builtin_cpu_init();
+    #endif
+    return (${runs}) ? 0 : 1; }" ELDYN_CPU_RUNS_${tag})
   if(ELDYN_CPU_RUNS_${tag})
     gtest_discover_tests(eldyn_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "isa_${v}/"
                          PROPERTIES ENVIRONMENT ELDYN_ISA=${v})
@@ -60,7 +83,7 @@ if(TARGET eldyn_symbolic)
   target_compile_definitions(eldyn_symbolic_tests PRIVATE
     ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     ELDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    ELDYN_CLI="$<$<TARGET_EXISTS:eldyn_cli>:$<TARGET_FILE:eldyn_cli>>")
+    ELDYN_CLI="${ELDYN_TEST_CLI}")
   if(TARGET eldyn_cli)
     add_dependencies(eldyn_symbolic_tests eldyn_cli)
   endif()
@@ -110,8 +133,10 @@ gtest_discover_tests(eldyn_internal_tests DISCOVERY_TIMEOUT 60)
 # AVX-512 copy of an inline function could otherwise be linked into the plain x86-64 path.
 foreach(v IN LISTS ELDYN_VARIANTS)
   eldyn_variant_traits(${v} tag flags runs)
+  # the toolchain's nm (CMAKE_NM): a cross build's objects are not the host's
   add_test(NAME KernelSymbols.${tag}
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_kernel_symbols.sh ${tag}
+           COMMAND ${CMAKE_COMMAND} -E env NM=${CMAKE_NM}
+                   bash ${CMAKE_CURRENT_SOURCE_DIR}/check_kernel_symbols.sh ${tag}
                    "$<TARGET_OBJECTS:eldyn_kernels_${tag}>"
            COMMAND_EXPAND_LISTS)
 endforeach()
@@ -122,13 +147,17 @@ add_subdirectory(docs)  # Docs.blocks: the code blocks of README.md and docs/*.m
 
 # a user's program against the installed library (find_package), built with plain flags, with
 # AVX2 and with the sanitizers, where this machine runs AVX2: the same results, bit for bit
-set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
-check_cxx_source_runs("
-  #include <immintrin.h>
-  int main() { __m256d a = _mm256_set1_pd(1.0); a = _mm256_fmadd_pd(a, a, a);
-               return __builtin_cpu_supports(\"avx2\") && _mm256_cvtsd_f64(a) == 2.0 ? 0 : 1; }"
-  ELDYN_CAN_RUN_AVX2)
-unset(CMAKE_REQUIRED_FLAGS)
+# (x86-64 only: the question means nothing on another processor, nor in a cross build)
+set(ELDYN_CAN_RUN_AVX2 OFF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT CMAKE_CROSSCOMPILING)
+  set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+  check_cxx_source_runs("
+    #include <immintrin.h>
+    int main() { __m256d a = _mm256_set1_pd(1.0); a = _mm256_fmadd_pd(a, a, a);
+                 return __builtin_cpu_supports(\"avx2\") && _mm256_cvtsd_f64(a) == 2.0 ? 0 : 1; }"
+    ELDYN_CAN_RUN_AVX2)
+  unset(CMAKE_REQUIRED_FLAGS)
+endif()
 if(ELDYN_CAN_RUN_AVX2)
   add_test(NAME Consumer.InstalledLibraryAnyFlags
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR}
@@ -146,7 +175,7 @@ if(TARGET eldyn_cli)
   target_compile_definitions(eldyn_view_tests PRIVATE
     ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     ELDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    ELDYN_CLI="$<TARGET_FILE:eldyn_cli>")
+    ELDYN_CLI="${ELDYN_TEST_CLI}")
   add_dependencies(eldyn_view_tests eldyn_cli)
   gtest_discover_tests(eldyn_view_tests DISCOVERY_TIMEOUT 60)
 endif()

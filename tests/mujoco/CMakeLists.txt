@@ -26,7 +26,7 @@ target_compile_options(eldyn_mjcf_tests PRIVATE -Wall -Wextra -Wno-missing-field
 target_compile_definitions(eldyn_mjcf_tests PRIVATE
   ELDYN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   ELDYN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
-  ELDYN_CLI="$<$<TARGET_EXISTS:eldyn_cli>:$<TARGET_FILE:eldyn_cli>>")
+  ELDYN_CLI="${ELDYN_TEST_CLI}")
 if(TARGET eldyn_cli)
   add_dependencies(eldyn_mjcf_tests eldyn_cli)
 endif()
