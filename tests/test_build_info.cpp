@@ -42,8 +42,9 @@ TEST(KernelVariant, ActiveIsACompiledVariant) {
   const std::vector<std::string> variants = eldyn::kernel_variants();
   EXPECT_NE(std::find(variants.begin(), variants.end(), active), variants.end()) << active;
   const std::string forced = forced_variant();
-  if (!forced.empty() && std::find(variants.begin(), variants.end(), forced) != variants.end())
+  if (!forced.empty() && std::find(variants.begin(), variants.end(), forced) != variants.end()) {
     EXPECT_EQ(active, forced);
+  }
 }
 
 // unforced, the dispatch picks the best variant this CPU runs
