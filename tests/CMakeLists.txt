@@ -148,7 +148,6 @@ add_subdirectory(docs)  # Docs.blocks: the code blocks of README.md and docs/*.m
 # a user's program against the installed library (find_package), built with plain flags, with
 # AVX2 and with the sanitizers, where this machine runs AVX2: the same results, bit for bit
 # (x86-64 only: the question means nothing on another processor, nor in a cross build)
-set(ELDYN_CAN_RUN_AVX2 OFF)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT CMAKE_CROSSCOMPILING)
   set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
   check_cxx_source_runs("
@@ -157,6 +156,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT CMAKE_CROSSCO
                  return __builtin_cpu_supports(\"avx2\") && _mm256_cvtsd_f64(a) == 2.0 ? 0 : 1; }"
     ELDYN_CAN_RUN_AVX2)
   unset(CMAKE_REQUIRED_FLAGS)
+else()
+  set(ELDYN_CAN_RUN_AVX2 OFF)
 endif()
 if(ELDYN_CAN_RUN_AVX2)
   add_test(NAME Consumer.InstalledLibraryAnyFlags
