@@ -87,6 +87,11 @@ function(eldyn_add_library name variants)
   list(REMOVE_ITEM all ${kernels})
   add_library(${name} SHARED ${all})
   eldyn_library_flags(${name})
+  # Outside the kernels no a*b+c is fused into one multiply-add: g++ fuses them in C++ wherever
+  # the target has FMA (aarch64 always), which on x86-64 only the kernels of x86-64-v3/v4 have.
+  # So the model building, the loaders' checks and the Lagrange path round alike on every
+  # processor (an exact cancellation, like a point mass on its joint's axis, stays exact).
+  target_compile_options(${name} PRIVATE -ffp-contract=off)
   target_link_libraries(${name} PRIVATE urdfdom::urdfdom_model yaml-cpp Ceres::ceres NLopt::nlopt
                                          tinyxml2::tinyxml2)
   # MJCF through MuJoCo (src/io/mjcf.cpp), when the top CMakeLists found it
