@@ -1,7 +1,7 @@
 // Which kernel variant runs. The recursive algorithms are compiled once per instruction set
-// (by default x86-64, x86-64-v3 with AVX2 and FMA, x86-64-v4 with AVX-512 on x86-64; one
-// armv8-a variant on 64-bit ARM) and the best one this CPU runs is chosen when first used; the environment variable ELDYN_ISA names another one
-// (for example ELDYN_ISA=x86-64 to run the plain variant on an AVX-512 machine).
+// (by default x86-64, x86-64-v3 with AVX2 and FMA, x86-64-v4 with AVX-512; armv8-a on 64-bit
+// ARM) and the best one this CPU runs is chosen when first used; the environment variable
+// ELDYN_ISA names another (for example ELDYN_ISA=x86-64 for the plain variant on AVX-512).
 #pragma once
 
 #include <eldyn/export.hpp>
