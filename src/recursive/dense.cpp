@@ -19,6 +19,8 @@ namespace {
 constexpr int kRegisters = 32, kWidest = 8;
 #elif defined(__AVX__)
 constexpr int kRegisters = 16, kWidest = 4;
+#elif defined(__aarch64__)
+constexpr int kRegisters = 32, kWidest = 2;  // NEON: 32 registers of 128 bits
 #else
 constexpr int kRegisters = 16, kWidest = 2;  // SSE2
 #endif
