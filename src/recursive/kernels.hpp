@@ -90,20 +90,19 @@ void task_space_inertia_inverse(const detail::Tree&, detail::Workspace&, const d
 // Every kernel, once: the table's members and its initializer (table.cpp) are both made from
 // this list, so an entry cannot name another kernel than its member (a new kernel: its
 // declaration above and its name here).
-#define ELDYN_KERNEL_LIST(X)                                                                   \
-  X(inverse_dynamics)                                                                          \
-  X(gravity)                                                                                   \
-  X(coriolis_forces)                                                                           \
-  X(bias_forces)                                                                               \
-  X(mass_matrix)                                                                               \
-  X(observer_terms)                                                                            \
-  X(observer_advance)                                                                          \
-  X(generalized_momentum)                                                                      \
-  X(forward_dynamics)                                                                          \
-  X(mass_matrix_inverse) X(coriolis_matrix) X(coriolis_transpose_forces) X(christoffel)        \
-      X(jacobians) X(inverse_dynamics_regressor) X(slotine_li_regressor) X(momentum_regressor) \
-          X(energy_regressor) X(inverse_dynamics_derivatives) X(forward_dynamics_derivatives)  \
-              X(task_space_inertia_inverse)
+#define ELDYN_KERNEL_LIST(X)                                                                 \
+  X(inverse_dynamics)                                                                        \
+  X(gravity)                                                                                 \
+  X(coriolis_forces)                                                                         \
+  X(bias_forces)                                                                             \
+  X(mass_matrix)                                                                             \
+  X(observer_terms)                                                                          \
+  X(observer_advance)                                                                        \
+  X(generalized_momentum)                                                                    \
+  X(forward_dynamics) X(mass_matrix_inverse) X(coriolis_matrix) X(coriolis_transpose_forces) \
+      X(christoffel) X(jacobians) X(inverse_dynamics_regressor) X(slotine_li_regressor)      \
+          X(momentum_regressor) X(energy_regressor) X(inverse_dynamics_derivatives)          \
+              X(forward_dynamics_derivatives) X(task_space_inertia_inverse)
 
 /// One variant's kernels, a member per kernel of the same name.
 struct Table {
