@@ -2,8 +2,9 @@
 // scalars, c -= sum_k A[:, k] s_k, with the rows of c held in registers of L lanes (8 with
 // AVX-512, 4 with AVX, 2 with SSE2 alone or NEON), so that the inner loop only loads and
 // multiply-adds; where the columns are independent (U = Lu^-T's sums over earlier columns, U D^-1
-// U^T, -A B), kColumns of them share each load. The factors are stored P x P, P = padded(n), their
-// other triangle and their padding zero. Up to 8 x 8, spd_inverse is unrolled on scalars instead.
+// U^T, -A B), kColumns of them share each load. The factors F = Lu D and Lu have P = padded(n)
+// columns of factor_rows(n) rows (their upper triangles never read), U is P x P with its lower
+// triangle zero; padding rows are zero. Up to 8 x 8, spd_inverse is unrolled on scalars instead.
 #include "dense.hpp"
 
 #include <algorithm>
