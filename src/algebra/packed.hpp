@@ -1,10 +1,11 @@
 // Packed spatial algebra, the production algebra of the recursive algorithms (private to the
-// library): the quantities of spatial.hpp, each 3-vector held in one 4-lane SIMD register
-// [x, y, z, 0] (GCC/Clang vector extensions: AVX on x86-64-v3 and later, two SSE2 halves on
-// plain x86-64 and on aarch64, NEON there). A 3x3 product: three broadcasts and multiply-adds, a
-// cross product three shuffles and two multiplies, not nine and six scalar operations and loads.
+// library): the quantities of spatial.hpp, each 3-vector [x, y, z, 0] held in SIMD registers
+// (GCC/Clang vector extensions): one 4-lane register with AVX (x86-64-v3 and later), two 2-lane
+// registers [x, y] and [z, 0] on plain x86-64 (SSE2) and on aarch64 (NEON). A 3x3 product: three
+// broadcasts and multiply-adds, a cross product three shuffles and two multiplies, not nine and
+// six scalar operations and loads.
 //
-// The types are plain data, laid out alike whatever the instruction set (a 32-byte vector is
+// The types are plain data, laid out alike whatever the instruction set (32 bytes a 3-vector,
 // 32-byte aligned everywhere), so a Model stores them once for every kernel variant. The
 // operations are free functions in the namespace of the translation unit's instruction set
 // (isa.hpp), always inlined: no out-of-line copy exists, and none is shared between variants.
@@ -13,15 +14,37 @@
 // Featherstone's symbols as in spatial.hpp: motion [w; v], force [n; f], BXA = plx(E, r).
 #pragma once
 
+#include <type_traits>
+
 #include "isa.hpp"
 
 namespace eldyn::packed {
 
-/// A 3-vector [x, y, z, 0] in one register. Aligned to 32 bytes explicitly: GCC aligns a
-/// 32-byte vector only to 16 without AVX, which would lay out the structs below differently in
-/// each kernel variant.
+/// A 3-vector [x, y, z, 0]. With AVX one 4-lane vector, aligned to 32 bytes explicitly (GCC
+/// aligns a 32-byte vector only to 16 without AVX). Without AVX GCC cannot hold a 4-lane vector
+/// in registers: it lives on the stack and every lane read, broadcast and scalar product goes
+/// through memory (3x the time of the layout below, measured on the kernels). There a Vec is
+/// two 2-lane registers, lo = [x, y] and hi = [z, 0], with the same bytes in the same place.
+/// Two definitions, one per kind of instruction set, of one layout (the static_asserts below);
+/// the kernel objects share no symbol (tests/check_kernel_symbols.sh), and the Model and the
+/// Workspace, built outside the kernels, are read alike by every variant.
+#ifdef __AVX__
 typedef double Vec __attribute__((vector_size(32), aligned(32)));
+#else
+struct alignas(32) Vec {
+  typedef double Half __attribute__((vector_size(16)));
+  Half lo, hi;  ///< [x, y] and [z, 0]
+  constexpr Vec() = default;
+  constexpr Vec(Half l, Half h) : lo(l), hi(h) {}
+  constexpr Vec(double x, double y, double z, double t) : lo{x, y}, hi{z, t} {}
+  /// lane k (k a constant once inlined)
+  __attribute__((always_inline)) double operator[](int k) const {
+    return k < 2 ? lo[k] : hi[k - 2];
+  }
+};
+#endif
 static_assert(alignof(Vec) == 32 && sizeof(Vec) == 32);
+static_assert(std::is_trivially_copyable_v<Vec> && std::is_standard_layout_v<Vec>);
 
 /// Spatial motion vector [w; v].
 struct Motion {
@@ -82,24 +105,50 @@ inline namespace ELDYN_ISA {
 inline constexpr Vec kUnit[3] = {{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}};
 
 #define ELDYN_PACKED inline __attribute__((always_inline))
+#ifndef __AVX__
+// a Vec of two halves: lane-wise arithmetic half by half (with AVX the vector extensions')
+ELDYN_PACKED Vec operator+(const Vec& a, const Vec& b) {
+  return {a.lo + b.lo, a.hi + b.hi};
+}
+ELDYN_PACKED Vec operator-(const Vec& a, const Vec& b) {
+  return {a.lo - b.lo, a.hi - b.hi};
+}
+ELDYN_PACKED Vec operator*(const Vec& a, const Vec& b) {
+  return {a.lo * b.lo, a.hi * b.hi};
+}
+ELDYN_PACKED Vec operator*(const Vec& a, double s) {
+  return {a.lo * s, a.hi * s};
+}
+ELDYN_PACKED Vec operator*(double s, const Vec& a) {
+  return {a.lo * s, a.hi * s};
+}
+ELDYN_PACKED Vec operator-(const Vec& a) {
+  return {-a.lo, -a.hi};
+}
+ELDYN_PACKED Vec& operator+=(Vec& a, const Vec& b) {
+  a.lo += b.lo;
+  a.hi += b.hi;
+  return a;
+}
+ELDYN_PACKED Vec& operator-=(Vec& a, const Vec& b) {
+  a.lo -= b.lo;
+  a.hi -= b.hi;
+  return a;
+}
+#endif
 
 /// [p_0, p_1, p_2, 0] from three doubles.
 ELDYN_PACKED Vec load(const double* p) {
   return Vec{p[0], p[1], p[2], 0.0};
 }
-/// [a_i0, a_i1, a_i2, a_i3]. Without AVX a Vec is two 2-lane halves, and GCC lowers a 4-lane
-/// shuffle across them through memory (two 8-byte stores and a 16-byte load: a stalled
-/// store-to-load forwarding); shuffling the halves as 2-lane vectors keeps it in registers.
+/// [a_i0, a_i1, a_i2, a_i3]: one 4-lane shuffle, or without AVX two 2-lane ones, each half of
+/// the result picked from the two halves of a.
 template <int i0, int i1, int i2, int i3>
 ELDYN_PACKED Vec shuffle(const Vec& a) {
 #ifdef __AVX__
   return __builtin_shufflevector(a, a, i0, i1, i2, i3);
 #else
-  typedef double Half __attribute__((vector_size(16)));
-  const Half lo = __builtin_shufflevector(a, a, 0, 1), hi = __builtin_shufflevector(a, a, 2, 3);
-  const Half out_lo = __builtin_shufflevector(lo, hi, i0, i1);
-  const Half out_hi = __builtin_shufflevector(lo, hi, i2, i3);
-  return __builtin_shufflevector(out_lo, out_hi, 0, 1, 2, 3);
+  return {__builtin_shufflevector(a.lo, a.hi, i0, i1), __builtin_shufflevector(a.lo, a.hi, i2, i3)};
 #endif
 }
 /// [y, z, x, 0]

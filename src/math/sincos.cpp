@@ -1,5 +1,6 @@
-// sin / cos four angles at a time (see sincos.hpp). x = j pi/2 + r with j = round(x 2/pi), |r| <=
-// pi/4; sin x and cos x are +-sin r or +-cos r by the quadrant j mod 4.
+// sin / cos four angles at a time with AVX, two with SSE2 or NEON (see sincos.hpp). x = j pi/2 + r
+// with j = round(x 2/pi), |r| <= pi/4; sin x and cos x are +-sin r or +-cos r by the quadrant j
+// mod 4.
 #include "sincos.hpp"
 
 #include <array>
@@ -18,9 +19,15 @@ constexpr double k2OverPi = 6.36619772367581382433e-01;
 constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52
 constexpr double kMaxReduced = 1e5;
 
-// Four lanes at a time: GCC/Clang vector extensions (AVX, or two SSE2 halves).
-using V = double __attribute__((vector_size(32)));
-using Mask = long long __attribute__((vector_size(32)));  // lanes all ones (true) or zero
+// kLanes at a time, one register (GCC/Clang vector extensions): 4 with AVX, 2 with SSE2 or
+// NEON (a 4-lane vector without AVX lives in memory).
+#ifdef __AVX__
+constexpr int kLanes = 4;
+#else
+constexpr int kLanes = 2;
+#endif
+using V = double __attribute__((vector_size(8 * kLanes)));
+using Mask = long long __attribute__((vector_size(8 * kLanes)));  // lanes all ones (true) or zero
 
 // c[0] + z (c[1] + z (c[2] + ...)) by Horner's rule.
 template <size_t N>
@@ -38,8 +45,8 @@ constexpr std::array<double, 8> kCos = {
     1.0 / 24,        -1.0 / 720,         1.0 / 40320,          -1.0 / 3628800,
     1.0 / 479001600, -1.0 / 87178291200, 1.0 / 20922789888000, -1.0 / 6402373705728000};
 
-// sin and cos of four angles; `outside` marks the lanes beyond the reduction's range.
-inline void sincos4(V x, V& s, V& c, Mask& outside) {
+// sin and cos of kLanes angles; `outside` marks the lanes beyond the reduction's range.
+inline void sincos_lanes(V x, V& s, V& c, Mask& outside) {
   // j = round(x 2/pi), r = x - j pi/2, quadrant m = j mod 4 = j - 4 floor(j / 4)
   const V j = (x * k2OverPi + kRound) - kRound;
   const V r = (x - j * kPio2Hi) - j * kPio2Lo;
@@ -62,21 +69,21 @@ inline void sincos4(V x, V& s, V& c, Mask& outside) {
 void sincos(const double* x, double* s, double* c, int n) {
   Mask outside{};
   V xv, sv, cv;
-  if (n >= 4) {
-    // blocks of four; the last block is x[n - 4, n), overlapping the one before
-    for (int i = 0;; i += 4) {
-      if (i > n - 4) i = n - 4;
+  if (n >= kLanes) {
+    // blocks of kLanes; the last block is x[n - kLanes, n), overlapping the one before
+    for (int i = 0;; i += kLanes) {
+      if (i > n - kLanes) i = n - kLanes;
       __builtin_memcpy(&xv, x + i, sizeof(V));
-      sincos4(xv, sv, cv, outside);
+      sincos_lanes(xv, sv, cv, outside);
       __builtin_memcpy(s + i, &sv, sizeof(V));
       __builtin_memcpy(c + i, &cv, sizeof(V));
-      if (i == n - 4) break;
+      if (i == n - kLanes) break;
     }
   } else if (n > 0) {
-    double in[4] = {}, out_s[4], out_c[4];
+    double in[kLanes] = {}, out_s[kLanes], out_c[kLanes];
     for (int i = 0; i < n; ++i) in[i] = x[i];
     __builtin_memcpy(&xv, in, sizeof(V));
-    sincos4(xv, sv, cv, outside);
+    sincos_lanes(xv, sv, cv, outside);
     __builtin_memcpy(out_s, &sv, sizeof(V));
     __builtin_memcpy(out_c, &cv, sizeof(V));
     for (int i = 0; i < n; ++i) {
@@ -84,7 +91,9 @@ void sincos(const double* x, double* s, double* c, int n) {
       c[i] = out_c[i];
     }
   }
-  if (!(outside[0] | outside[1] | outside[2] | outside[3])) return;
+  long long any_outside = 0;
+  for (int k = 0; k < kLanes; ++k) any_outside |= outside[k];
+  if (!any_outside) return;
   // outside the reduction's range (rare: joint angles are small)
   for (int i = 0; i < n; ++i) {
     if (!(std::abs(x[i]) <= kMaxReduced)) {

@@ -1,7 +1,7 @@
 // sin and cos of many angles in one pass: the joint transforms need sin q_i and cos q_i of
 // every revolute joint, and one libm sincos call per joint costs more than the rest of the
-// joint's transform. This computes four angles at a time in SIMD lanes, without branches or
-// calls.
+// joint's transform. This computes four angles at a time in SIMD lanes (two without AVX),
+// without branches or calls.
 #pragma once
 
 #include "../algebra/isa.hpp"
