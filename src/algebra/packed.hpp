@@ -42,9 +42,9 @@ struct alignas(32) Vec {
     return k < 2 ? lo[k] : hi[k - 2];
   }
 };
+static_assert(std::is_trivially_copyable_v<Vec> && std::is_standard_layout_v<Vec>);
 #endif
 static_assert(alignof(Vec) == 32 && sizeof(Vec) == 32);
-static_assert(std::is_trivially_copyable_v<Vec> && std::is_standard_layout_v<Vec>);
 
 /// Spatial motion vector [w; v].
 struct Motion {
