@@ -374,19 +374,28 @@ ELDYN_PACKED void subtract_outer(ArticulatedInertia& IA, const Force& U, double 
 }
 /// X^T IA X. With X = plx(E, r) = R T, R = diag(E, E), T = [1 0; -[r] 1]: first rotate,
 /// M = R^T IA R, then shift, T^T M T (RBDA Sec. 2.13): the angular columns j of M T are
-/// M e_j - sum_k (r x e_j)_k M e_(k+3), and T^T [n; f] = [n + r x f; f].
+/// M e_j - sum_k (r x e_j)_k M e_(k+3), and T^T [n; f] = [n + r x f; f]. IA and M are symmetric,
+/// [A B; B^T D]: M's block B is the transpose of the force halves of its angular columns, so the
+/// moment halves of its linear columns are not computed (and IA's are never read).
 ELDYN_PACKED ArticulatedInertia transformed_back(const ArticulatedInertia& IA, const Transform& X) {
-  // IA R: column j (and j + 3) = sum_k E_kj IA e_k (and IA e_(k+3))
+  // IA R: column j = sum_k E_kj IA e_k, and the force half of column j + 3 from IA e_(k+3)
   ArticulatedInertia M;
 #pragma GCC unroll 3
   for (int j = 0; j < 3; ++j) {
     const Vec& Ej = X.col[j];
     M.col[j] = IA.col[0] * Ej[0] + IA.col[1] * Ej[1] + IA.col[2] * Ej[2];
-    M.col[j + 3] = IA.col[3] * Ej[0] + IA.col[4] * Ej[1] + IA.col[5] * Ej[2];
+    M.col[j + 3].f = IA.col[3].f * Ej[0] + IA.col[4].f * Ej[1] + IA.col[5].f * Ej[2];
   }
-  // R^T (IA R): both halves of every column rotated back
-#pragma GCC unroll 6
-  for (int k = 0; k < 6; ++k) M.col[k] = {rotate_back(X, M.col[k].n), rotate_back(X, M.col[k].f)};
+  // R^T (IA R): those halves rotated back
+#pragma GCC unroll 3
+  for (int j = 0; j < 3; ++j) {
+    M.col[j] = {rotate_back(X, M.col[j].n), rotate_back(X, M.col[j].f)};
+    M.col[j + 3].f = rotate_back(X, M.col[j + 3].f);
+  }
+  // B e_j = [(B^T e_0)_j, (B^T e_1)_j, (B^T e_2)_j], B^T e_k the force half of column k
+#pragma GCC unroll 3
+  for (int j = 0; j < 3; ++j)
+    M.col[j + 3].n = Vec{M.col[0].f[j], M.col[1].f[j], M.col[2].f[j], 0.0};
   // M T: r x e_0 = [0, r_z, -r_y], r x e_1 = [-r_z, 0, r_x], r x e_2 = [r_y, -r_x, 0]
   const Vec& r = X.r;
   M.col[0] += M.col[5] * r[1] - M.col[4] * r[2];
