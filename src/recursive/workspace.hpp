@@ -37,7 +37,7 @@ struct Workspace {
   std::vector<packed::Motion> c;          ///< velocity-product accelerations v_i x S_i qd_i (n)
   std::vector<packed::Force> f;           ///< RNEA body forces (n)
   std::vector<packed::Force> f_ext;       ///< external wrenches, body coordinates (n)
-  std::vector<packed::Inertia> IC;  ///< composite inertias (CRBA, C, c_ijk: root frame) (n)
+  std::vector<packed::Inertia> IC;        ///< composite inertias (CRBA, C, c_ijk: root frame) (n)
   std::vector<packed::ArticulatedInertia> IA;  ///< articulated-body inertias (n)
   std::vector<packed::Force> pA;               ///< articulated bias forces (n)
   std::vector<double> d, d_inv, u;             ///< ABA: S^T IA S + rotor, its inverse, u_i (n)
